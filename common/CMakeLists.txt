@@ -1,0 +1,4 @@
+add_subdirectory(core)
+add_subdirectory(scenario)
+add_subdirectory(plant)
+add_subdirectory(sim)

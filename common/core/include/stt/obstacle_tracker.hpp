@@ -1,0 +1,62 @@
+// Obstacle estimation from noisy position measurements: one constant-velocity Kalman filter per
+// obstacle id. Its estimates feed the tube generator, which then sees inflated, merged balls.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "stt/types.hpp"
+
+namespace stt {
+
+struct ObstacleMeasurement {
+  std::int32_t id = 0;
+  double t = 0.0;       // s, time the position was measured
+  Vec position;         // measured centre (units)
+  double radius = 0.0;  // reported physical radius (units)
+};
+
+struct TrackerParameters {
+  double position_noise = 0.0;    // measurement standard deviation (units); 0 = exact
+  double acceleration_noise = 0.0;  // process noise spectral density (units/s^2)
+  double sigma_inflation = 3.0;   // radius grows by this many standard deviations of position
+  double speed_bound = 0.0;       // v_o: radius grows by v_o * (age of the data)
+  double acting_radius = 0.0;     // for merging (Assumption 4); 0 disables merging
+};
+
+// State of one filter, explicit: x = [p; v] (2n), P (2n x 2n).
+struct TrackState {
+  std::int32_t id = 0;
+  double t = 0.0;  // s, time of the last update
+  double radius = 0.0;
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd covariance;
+};
+
+struct TrackerState {
+  std::map<std::int32_t, TrackState> tracks;
+  std::int64_t rejected = 0;  // measurements dropped as non-finite or of the wrong dimension
+};
+
+struct TrackerOutput {
+  std::vector<Obstacle> estimates;  // inflated, merged, predicted to the query time
+  std::int32_t merges = 0;
+};
+
+class ObstacleTracker {
+ public:
+  ObstacleTracker(int dimension, TrackerParameters parameters);
+  int dimension() const { return n_; }
+  // Predict each track to the measurement time and fuse it; new ids start a track.
+  TrackerState update(const TrackerState& state, const std::vector<ObstacleMeasurement>& z) const;
+  // Estimates predicted to time t: centre and velocity of the filter, radius inflated by
+  // sigma_inflation * sqrt(max position variance) + speed_bound * (t - t_last), then merged.
+  TrackerOutput estimates(const TrackerState& state, double t) const;
+
+ private:
+  int n_;
+  TrackerParameters p_;
+};
+
+}  // namespace stt

@@ -1,0 +1,103 @@
+// The spatiotemporal tube Gamma(t) = B(c(t), r(t)): centre dynamics (eqn:cen_dyn, eqn:gamma),
+// radius (eqn:rad_sol) and their rates.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "stt/types.hpp"
+
+namespace stt {
+
+struct TubeParameters {
+  Vec start;                   // s = c(0), centre of the initial set's ball (configuration units)
+  Vec target;                  // eta, centre of the target ball
+  double target_radius = 0.0;  // radius of T, only used for the "reached" flag
+  double k1 = 0.0;             // goal gain (units/s)
+  double k2 = 0.0;             // radial avoidance gain, must be >= v_o (units/s)
+  double k3 = 0.0;             // tangential avoidance gain (units/s)
+  double epsilon = 0.0;        // smoothing of gamma near the target (units^(1/3))
+  double acting_radius = 0.0;  // r_a (units)
+  double r_max = 0.0;          // maximum tube radius (units)
+  double r_min = 0.0;          // minimum clearance of the centre from an unsafe set (units)
+  double nu = 0.0;             // smoothing of the min in eqn:rad_sol (1/units)
+};
+
+// Which branch of eqn:cen_dyn acted.
+enum class TubeMode : std::uint8_t { kGoal = 0, kAvoid = 1 };
+
+// Explicit state of the tube generator: only the centre is integrated; the radius is algebraic.
+struct TubeState {
+  double t = 0.0;  // s
+  Vec center;      // c(t)
+};
+
+// Everything a controller and a logger need about the tube at one instant.
+struct TubeSample {
+  double t = 0.0;              // s
+  Vec center;                  // c(t)
+  Vec center_rate;             // dc/dt (units/s)
+  double radius = 0.0;         // r(t) (units)
+  double radius_rate = 0.0;    // dr/dt (units/s)
+  TubeMode mode = TubeMode::kGoal;
+  std::int32_t nearest_obstacle = -1;  // id of the unsafe set with the smallest d1, -1 if none
+  double nearest_distance = 0.0;       // d1 = ||c - o|| - r_o of that set (units), +inf if none
+  bool reached = false;                // Gamma(t) is inside the target ball
+  std::int32_t merges = 0;             // obstacle merges performed for this sample (Assumption 4)
+};
+
+// Interface shared by the paper's tube and the Real-Time STT baseline so runners can swap them.
+class TubeLaw {
+ public:
+  virtual ~TubeLaw() = default;
+  virtual TubeState initial_state() const = 0;
+  // Tube at state.t given the unsafe sets at that instant. const: no hidden state.
+  virtual TubeSample evaluate(const TubeState& state, const std::vector<Obstacle>& obstacles) const = 0;
+  // Explicit Euler step of the centre with the rate in `sample` (the lockstep protocol's order).
+  TubeState advance(const TubeState& state, const TubeSample& sample, double dt) const {
+    return TubeState{state.t + dt, state.center + dt * sample.center_rate};
+  }
+};
+
+// --- closed-form pieces (free functions, unit-tested against hand-computed values) ---
+
+// Component-wise signed cube root.
+Vec SignedCubeRoot(const Vec& z);
+// gamma(c, eta) = -(c - eta)^(1/3) / sqrt(||(c - eta)^(1/3)||^2 + epsilon^2), eqn:gamma.
+Vec Gamma(const Vec& center, const Vec& target, double epsilon);
+// A unit vector orthogonal to the unit vector m. 2-D: m rotated by +90 degrees (counter-
+// clockwise), continuous everywhere. 3-D: normalize(e_z x m), the same rule lifted to 3-D; it is
+// continuous except at m = +-e_z, where (hairy-ball theorem) no continuous choice exists and
+// normalize(e_x x m) is used instead.
+Vec TangentDirection(const Vec& m);
+
+struct RadiusResult {
+  double radius = 0.0;  // r = -(1/nu) ln(e^{-nu r_max} + e^{-nu d1})
+  double weight = 0.0;  // e^{-nu d1} / (e^{-nu r_max} + e^{-nu d1}), so dr/dt = weight * dd1/dt
+};
+// eqn:rad_sol evaluated without overflow for any finite d1 (d1 = +inf gives r_max).
+RadiusResult SmoothMinRadius(double r_max, double d1, double nu);
+
+struct MergeResult {
+  std::vector<Obstacle> obstacles;
+  std::int32_t merges = 0;  // number of pairwise merges performed
+};
+// Assumption 4: repeatedly replaces any two unsafe sets whose surfaces are closer than
+// 2 * acting_radius by the smallest ball enclosing both, until none are. The merged velocity is
+// the radius-weighted mean of the members' (used only for diagnostics).
+MergeResult MergeCloseObstacles(const std::vector<Obstacle>& obstacles, double acting_radius);
+
+// The paper's tube (Section III).
+class TubeGenerator final : public TubeLaw {
+ public:
+  // Throws std::invalid_argument naming the parameter when a parameter is out of range.
+  explicit TubeGenerator(TubeParameters parameters);
+  const TubeParameters& parameters() const { return p_; }
+  TubeState initial_state() const override;
+  TubeSample evaluate(const TubeState& state, const std::vector<Obstacle>& obstacles) const override;
+
+ private:
+  TubeParameters p_;
+};
+
+}  // namespace stt

@@ -1,0 +1,5 @@
+add_subdirectory(stt_check)
+add_subdirectory(stt_sim)
+if(STT_BUILD_DDS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/dds_services.cmake)
+endif()
