@@ -28,6 +28,8 @@ struct DesignInputs {
   Ball initial_set;          // S
   Ball target_set;           // T
   PlantState initial_state;  // x(0), v(0) at t = 0
+  // The unsafe sets at t = 0, when known (the scenario's); empty skips the start-clearance check.
+  std::vector<Obstacle> initial_obstacles;
 };
 
 // Lemma lem:STT_bound.
@@ -55,6 +57,7 @@ struct FeasibilityReport {
   TubeRateBounds rates;
   BoundedTransformConstants psi;
   double reference_acceleration = 0.0;  // a_r
+  double minimum_radius = 0.0;          // -(1/nu) ln(e^{-nu r_max} + e^{-nu r_min}), Theorem 1 (iii)
   double required_v = 0.0;              // right-hand side of eqn:v_bar_feas
   Vec required_tau;                     // right-hand side of eqn:tau_bar_feas per axis
   std::vector<FeasibilityCondition> conditions;

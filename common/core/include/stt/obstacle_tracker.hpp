@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <Eigen/Core>
 #include <map>
 #include <vector>
 
@@ -25,13 +26,16 @@ struct TrackerParameters {
   double acting_radius = 0.0;     // for merging (Assumption 4); 0 disables merging
 };
 
-// State of one filter, explicit: x = [p; v] (2n), P (2n x 2n).
+// State of one filter, explicit. The constant-velocity model, its noise and the measurement are
+// identical and independent per axis, so the 2n-state filter splits into n filters sharing one
+// 2x2 covariance of (position, velocity) along an axis.
 struct TrackState {
   std::int32_t id = 0;
-  double t = 0.0;  // s, time of the last update
-  double radius = 0.0;
-  Eigen::VectorXd mean;
-  Eigen::MatrixXd covariance;
+  double t = 0.0;       // s, time of the last update
+  double radius = 0.0;  // reported physical radius (units)
+  Vec position;         // estimated centre at t (units)
+  Vec velocity;         // estimated velocity (units/s)
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  // per-axis [pos, vel] covariance
 };
 
 struct TrackerState {

@@ -1,0 +1,81 @@
+#include "stt/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "checks.hpp"
+
+namespace stt {
+
+Vec FunnelWidth(double t, double mu_v, const Vec& p_v, const Vec& q_v) {
+  return std::exp(-mu_v * t) * (p_v - q_v) + q_v;
+}
+
+InputConstrainedController::InputConstrainedController(ControllerParameters p)
+    : p_(std::move(p)), psi_(p_.psi_a) {
+  using namespace detail;
+  const Eigen::Index n = p_.tau_max.size();
+  if (n != 2 && n != 3) Fail("controller.tau_max", FormatVec(p_.tau_max), "must have 2 or 3 entries");
+  RequirePositiveEntries("bounds.tau_max", p_.tau_max, n);
+  RequirePositive("controller.v_max", p_.v_max);
+  RequirePositive("controller.mu_v", p_.mu_v);
+  RequirePositiveEntries("controller.p_v", p_.p_v, n);
+  RequirePositiveEntries("controller.q_v", p_.q_v, n);
+  if ((p_.q_v.array() >= p_.p_v.array()).any()) {
+    Fail("controller.q_v", FormatVec(p_.q_v), "must be < controller.p_v = " + FormatVec(p_.p_v));
+  }
+}
+
+Vec InputConstrainedController::brake(const Vec& v) const {
+  const Eigen::Index n = p_.tau_max.size();
+  Vec tau = Vec::Zero(n);
+  if (v.size() != n || !v.allFinite()) return tau;
+  for (Eigen::Index i = 0; i < n; ++i) tau[i] = -psi_.value(v[i] / p_.p_v[i]) * p_.tau_max[i];
+  return tau;
+}
+
+ControlOutput InputConstrainedController::compute(const PlantState& state,
+                                                  const TubeSample& tube) const {
+  const Eigen::Index n = p_.tau_max.size();
+  ControlOutput out;
+  out.tau = Vec::Zero(n);
+  out.v_r = Vec::Zero(n);
+  out.e_v = Vec::Zero(n);
+  out.eps_v = Vec::Zero(n);
+  out.rho_v = p_.p_v;
+
+  if (state.x.size() != n || state.v.size() != n) {
+    out.flags |= kControlDimensionMismatch;
+    return out;
+  }
+  if (!state.x.allFinite() || !state.v.allFinite() || !std::isfinite(state.t)) {
+    out.flags |= kControlNonFiniteState;
+    return out;
+  }
+  if (tube.center.size() != n || !tube.center.allFinite() || !std::isfinite(tube.radius) ||
+      tube.radius <= 0.0) {
+    out.flags |= kControlNonFiniteTube;
+    out.tau = brake(state.v);
+    return out;
+  }
+
+  // Stage 1: v_r = -v_bar Psi(e1) e1_hat (eqn:r2).
+  const Vec diff = state.x - tube.center;
+  const double dist = diff.norm();
+  out.e1 = dist / tube.radius;
+  if (dist > 0.0) out.v_r = (-p_.v_max * psi_.value(out.e1) / dist) * diff;
+  if (out.e1 >= 1.0) out.flags |= kControlOutsideTube;
+
+  // Stage 2: tau = -diag(Psi(eps_v)) tau_bar with eps_v = e_v / rho_v(t) (eqn:control_law).
+  // The funnel starts at t = 0; a negative time (clock skew) is held at the initial width.
+  out.rho_v = FunnelWidth(std::max(state.t, 0.0), p_.mu_v, p_.p_v, p_.q_v);
+  out.e_v = state.v - out.v_r;
+  out.eps_v = out.e_v.cwiseQuotient(out.rho_v);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out.tau[i] = -psi_.value(out.eps_v[i]) * p_.tau_max[i];
+    if (std::fabs(out.eps_v[i]) >= 1.0) out.flags |= kControlOutsideFunnel;
+  }
+  return out;
+}
+
+}  // namespace stt

@@ -1,0 +1,122 @@
+#include "stt/rt_stt.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "checks.hpp"
+
+namespace stt {
+namespace {
+
+// Closest approach to the barrier used when an error reaches or crosses it: keeps the log finite.
+constexpr double kBarrierLimit = 1.0 - 1e-12;
+
+double LogBarrier(double e) {
+  const double clamped = std::clamp(e, -kBarrierLimit, kBarrierLimit);
+  return std::log((1.0 + clamped) / (1.0 - clamped));
+}
+
+}  // namespace
+
+RtSttTubeGenerator::RtSttTubeGenerator(TubeParameters tube, RtSttParameters rt)
+    : p_(std::move(tube)), rt_(rt) {
+  // Reuse the paper tube's parameter validation: the parameters mean the same things.
+  TubeGenerator validate(p_);
+  detail::RequirePositive("rt_stt.t_c", rt_.t_c);
+  detail::RequirePositive("rt_stt.gain", rt_.gain);
+}
+
+TubeState RtSttTubeGenerator::initial_state() const { return TubeState{0.0, p_.start}; }
+
+TubeSample RtSttTubeGenerator::evaluate(const TubeState& state,
+                                        const std::vector<Obstacle>& obstacles) const {
+  const MergeResult merged = MergeCloseObstacles(obstacles, p_.acting_radius);
+  TubeSample out;
+  out.t = state.t;
+  out.center = state.center;
+  out.merges = merged.merges;
+
+  const Obstacle* nearest = nullptr;
+  double d1 = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : merged.obstacles) {
+    const double candidate = (state.center - o.center).norm() - o.radius;
+    if (candidate < d1) {
+      d1 = candidate;
+      nearest = &o;
+    }
+  }
+  out.nearest_distance = d1;
+
+  // Prescribed-time attraction: gain k1 t_c / (t_c - t), held once t_c - t < 1 ms.
+  const double time_gain = rt_.t_c / std::max(rt_.t_c - state.t, 1e-3);
+  const Vec goal = p_.k1 * time_gain * (p_.target - state.center);
+  Vec m = Vec::Zero(state.center.size());
+  if (nearest != nullptr) {
+    out.nearest_obstacle = nearest->id;
+    const Vec diff = state.center - nearest->center;
+    const double dist = diff.norm();
+    if (dist > 0.0) {
+      m = diff / dist;
+    } else {
+      m[0] = 1.0;
+    }
+  }
+  const double d = d1 - p_.r_min;
+  if (nearest == nullptr || d > p_.acting_radius) {
+    out.mode = TubeMode::kGoal;
+    out.center_rate = goal;
+  } else {
+    out.mode = TubeMode::kAvoid;
+    const double lambda = std::clamp(d / p_.acting_radius, 0.0, 1.0);
+    // The push grows like r_a / d as the distance shrinks (capped at 100 k2).
+    const double push = p_.k2 * p_.acting_radius / std::max(d, 0.01 * p_.acting_radius);
+    out.center_rate = lambda * goal + (1.0 - lambda) * (push * m + p_.k3 * TangentDirection(m));
+  }
+  const RadiusResult radius = SmoothMinRadius(p_.r_max, d1, p_.nu);
+  out.radius = radius.radius;
+  if (nearest != nullptr) out.radius_rate = radius.weight * m.dot(out.center_rate - nearest->velocity);
+  out.reached = (state.center - p_.target).norm() + out.radius <= p_.target_radius;
+  return out;
+}
+
+RtSttController::RtSttController(ControllerParameters parameters, RtSttParameters rt)
+    : p_(std::move(parameters)), rt_(rt) {
+  InputConstrainedController validate(p_);
+  detail::RequirePositive("rt_stt.gain", rt_.gain);
+}
+
+ControlOutput RtSttController::compute(const PlantState& state, const TubeSample& tube) const {
+  const Eigen::Index n = p_.tau_max.size();
+  ControlOutput out;
+  out.tau = Vec::Zero(n);
+  out.v_r = Vec::Zero(n);
+  out.e_v = Vec::Zero(n);
+  out.eps_v = Vec::Zero(n);
+  out.rho_v = p_.p_v;
+  if (state.x.size() != n || state.v.size() != n) {
+    out.flags |= kControlDimensionMismatch;
+    return out;
+  }
+  if (!state.x.allFinite() || !state.v.allFinite() || !std::isfinite(state.t) ||
+      tube.center.size() != n || !tube.center.allFinite() || !(tube.radius > 0.0) ||
+      !std::isfinite(tube.radius)) {
+    out.flags |= kControlNonFiniteState;
+    return out;
+  }
+  const Vec diff = state.x - tube.center;
+  const double dist = diff.norm();
+  out.e1 = dist / tube.radius;
+  if (out.e1 >= 1.0) out.flags |= kControlOutsideTube;
+  if (dist > 0.0) out.v_r = (-rt_.gain * LogBarrier(out.e1) / dist) * diff;
+  out.rho_v = FunnelWidth(std::max(state.t, 0.0), p_.mu_v, p_.p_v, p_.q_v);
+  out.e_v = state.v - out.v_r;
+  out.eps_v = out.e_v.cwiseQuotient(out.rho_v);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out.tau[i] = -rt_.gain * LogBarrier(out.eps_v[i]);
+    if (std::fabs(out.eps_v[i]) >= 1.0) out.flags |= kControlOutsideFunnel;
+  }
+  return out;
+}
+
+}  // namespace stt

@@ -1,0 +1,205 @@
+#include "stt/tube.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "checks.hpp"
+
+namespace stt {
+namespace {
+
+double SurfaceGap(const Obstacle& a, const Obstacle& b) {
+  return (a.center - b.center).norm() - a.radius - b.radius;
+}
+
+// Smallest ball enclosing two balls; velocity is the radius-weighted mean (diagnostic only).
+Obstacle EnclosingBall(const Obstacle& a, const Obstacle& b) {
+  const Vec diff = b.center - a.center;
+  const double dist = diff.norm();
+  Obstacle out;
+  out.id = std::min(a.id, b.id);
+  out.members = a.members + b.members;
+  const double wa = a.radius / (a.radius + b.radius);
+  out.velocity = wa * a.velocity + (1.0 - wa) * b.velocity;
+  if (dist + b.radius <= a.radius) {  // b inside a
+    out.center = a.center;
+    out.radius = a.radius;
+  } else if (dist + a.radius <= b.radius) {  // a inside b
+    out.center = b.center;
+    out.radius = b.radius;
+  } else {
+    out.radius = 0.5 * (dist + a.radius + b.radius);
+    out.center = a.center + ((out.radius - a.radius) / dist) * diff;
+  }
+  return out;
+}
+
+// Sweep along axis 0: true when some pair's surfaces are closer than `gap` (O(N log N + K)).
+bool HasClosePair(const std::vector<Obstacle>& obstacles, double gap) {
+  if (obstacles.size() < 2) return false;
+  std::vector<std::size_t> order(obstacles.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto lower = [&](std::size_t i) { return obstacles[i].center[0] - obstacles[i].radius; };
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return lower(i) < lower(j); });
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    const Obstacle& oa = obstacles[order[a]];
+    const double reach = oa.center[0] + oa.radius + gap;
+    for (std::size_t b = a + 1; b < order.size() && lower(order[b]) < reach; ++b) {
+      if (SurfaceGap(oa, obstacles[order[b]]) < gap) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Vec SignedCubeRoot(const Vec& z) {
+  Vec out(z.size());
+  for (Eigen::Index i = 0; i < z.size(); ++i) out[i] = std::cbrt(z[i]);
+  return out;
+}
+
+Vec Gamma(const Vec& center, const Vec& target, double epsilon) {
+  const Vec w = SignedCubeRoot(center - target);
+  return -w / std::sqrt(w.squaredNorm() + epsilon * epsilon);
+}
+
+Vec TangentDirection(const Vec& m) {
+  Vec v(m.size());
+  if (m.size() == 2) {
+    v << -m[1], m[0];
+    return v;
+  }
+  assert(m.size() == 3);
+  // e_z x m = [-m_y, m_x, 0].
+  const double planar = std::hypot(m[0], m[1]);
+  if (planar > 1e-12) {
+    v << -m[1] / planar, m[0] / planar, 0.0;
+    return v;
+  }
+  // m = +-e_z: e_x x m = [0, -m_z, m_y].
+  const double norm = std::hypot(m[2], m[1]);
+  v << 0.0, -m[2] / norm, m[1] / norm;
+  return v;
+}
+
+RadiusResult SmoothMinRadius(double r_max, double d1, double nu) {
+  if (d1 == std::numeric_limits<double>::infinity()) return {r_max, 0.0};
+  const double lo = std::min(r_max, d1);
+  const double hi = std::max(r_max, d1);
+  RadiusResult out;
+  out.radius = lo - std::log1p(std::exp(-nu * (hi - lo))) / nu;
+  // weight = 1 / (1 + e^{nu (d1 - r_max)}), evaluated on the side that cannot overflow.
+  const double x = nu * (d1 - r_max);
+  out.weight = x > 0.0 ? std::exp(-x) / (1.0 + std::exp(-x)) : 1.0 / (1.0 + std::exp(x));
+  return out;
+}
+
+MergeResult MergeCloseObstacles(const std::vector<Obstacle>& obstacles, double acting_radius) {
+  MergeResult out{obstacles, 0};
+  const double gap = 2.0 * acting_radius;
+  if (!HasClosePair(out.obstacles, gap)) return out;
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    for (std::size_t i = 0; i < out.obstacles.size() && !merged; ++i) {
+      for (std::size_t j = i + 1; j < out.obstacles.size(); ++j) {
+        if (SurfaceGap(out.obstacles[i], out.obstacles[j]) < gap) {
+          out.obstacles[i] = EnclosingBall(out.obstacles[i], out.obstacles[j]);
+          out.obstacles.erase(out.obstacles.begin() + static_cast<std::ptrdiff_t>(j));
+          ++out.merges;
+          merged = true;
+          break;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+TubeGenerator::TubeGenerator(TubeParameters p) : p_(std::move(p)) {
+  using namespace detail;
+  const Eigen::Index n = p_.start.size();
+  if (n != 2 && n != 3) Fail("tube.start", FormatVec(p_.start), "must have 2 or 3 entries");
+  RequireDimension("tube.start", p_.start, n);
+  RequireDimension("tube.target", p_.target, n);
+  RequireNonNegative("tube.target_radius", p_.target_radius);
+  RequirePositive("tube.k1", p_.k1);
+  RequirePositive("tube.k2", p_.k2);
+  RequireNonNegative("tube.k3", p_.k3);
+  RequirePositive("tube.epsilon", p_.epsilon);
+  RequirePositive("tube.acting_radius", p_.acting_radius);
+  RequirePositive("tube.r_max", p_.r_max);
+  RequirePositive("tube.r_min", p_.r_min);
+  RequirePositive("tube.nu", p_.nu);
+}
+
+TubeState TubeGenerator::initial_state() const { return TubeState{0.0, p_.start}; }
+
+TubeSample TubeGenerator::evaluate(const TubeState& state,
+                                   const std::vector<Obstacle>& obstacles) const {
+  // Assumption 4 is restored by merging before anything else (Remark after Assumption 4).
+  const std::vector<Obstacle>* unsafe = &obstacles;
+  MergeResult merged;
+  if (HasClosePair(obstacles, 2.0 * p_.acting_radius)) {
+    merged = MergeCloseObstacles(obstacles, p_.acting_radius);
+    unsafe = &merged.obstacles;
+  }
+
+  TubeSample out;
+  out.t = state.t;
+  out.center = state.center;
+  out.merges = merged.merges;
+
+  // The nearest unsafe set by d1 = ||c - o|| - r_o (also nearest by d = d1 - r_min).
+  const Obstacle* nearest = nullptr;
+  double d1 = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : *unsafe) {
+    const double candidate = (state.center - o.center).norm() - o.radius;
+    if (candidate < d1) {
+      d1 = candidate;
+      nearest = &o;
+    }
+  }
+
+  const Vec goal = Gamma(state.center, p_.target, p_.epsilon);
+  Vec m = Vec::Zero(state.center.size());
+  if (nearest != nullptr) {
+    out.nearest_obstacle = nearest->id;
+    const Vec diff = state.center - nearest->center;
+    const double dist = diff.norm();
+    if (dist > 0.0) {
+      m = diff / dist;
+    } else {
+      m[0] = 1.0;  // centre on the obstacle's centre: any direction is as good
+    }
+  }
+  out.nearest_distance = d1;
+
+  const double d = d1 - p_.r_min;  // d^(j) of eqn:cen_dyn
+  if (nearest == nullptr || d > p_.acting_radius) {
+    out.mode = TubeMode::kGoal;
+    out.center_rate = p_.k1 * goal;
+  } else {
+    out.mode = TubeMode::kAvoid;
+    // lambda = d / r_a lies in [0, 1] in continuous time (Theorem 1 (ii)); a discrete step can
+    // dip just below 0, and the clamp keeps ||c_dot|| within Lemma lem:STT_bound's bound.
+    const double lambda = std::clamp(d / p_.acting_radius, 0.0, 1.0);
+    out.center_rate =
+        lambda * p_.k1 * goal + (1.0 - lambda) * (p_.k2 * m + p_.k3 * TangentDirection(m));
+  }
+
+  const RadiusResult radius = SmoothMinRadius(p_.r_max, d1, p_.nu);
+  out.radius = radius.radius;
+  if (nearest != nullptr) {
+    const double d1_rate = m.dot(out.center_rate - nearest->velocity);
+    out.radius_rate = radius.weight * d1_rate;
+  }
+  out.reached = (state.center - p_.target).norm() + out.radius <= p_.target_radius;
+  return out;
+}
+
+}  // namespace stt

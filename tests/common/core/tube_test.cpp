@@ -1,0 +1,316 @@
+#include "stt/tube.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "stt/feasibility.hpp"
+
+namespace stt {
+namespace {
+
+Vec V2(double a, double b) {
+  Vec v(2);
+  v << a, b;
+  return v;
+}
+Vec V3(double a, double b, double c) {
+  Vec v(3);
+  v << a, b, c;
+  return v;
+}
+
+TubeParameters Paper2D() {
+  TubeParameters p;
+  p.start = V2(0.0, -0.3);
+  p.target = V2(3.0, 3.0);
+  p.target_radius = 0.8;
+  p.k1 = 0.06;
+  p.k2 = 0.03;
+  p.k3 = 0.03;
+  p.epsilon = 0.1;
+  p.acting_radius = 0.5;
+  p.r_max = 0.45;
+  p.r_min = 0.4;
+  p.nu = 50.0;
+  return p;
+}
+
+Obstacle MakeObstacle(int id, const Vec& c, double r, const Vec& v) {
+  Obstacle o;
+  o.id = id;
+  o.center = c;
+  o.radius = r;
+  o.velocity = v;
+  return o;
+}
+
+Vec RandomUnit(std::mt19937_64& rng, int n) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  Vec v(n);
+  for (int i = 0; i < n; ++i) v[i] = g(rng);
+  return v / v.norm();
+}
+
+TEST(SignedCubeRoot, KeepsTheSignOfEachComponent) {
+  const Vec r = SignedCubeRoot(V3(8.0, -27.0, 0.0));
+  EXPECT_DOUBLE_EQ(r[0], 2.0);
+  EXPECT_DOUBLE_EQ(r[1], -3.0);
+  EXPECT_DOUBLE_EQ(r[2], 0.0);
+}
+
+TEST(Gamma, MatchesAHandComputedValue) {
+  // c - eta = [8, -1]: cube roots [2, -1], norm^2 5, eps 1: gamma = -[2, -1] / sqrt(6).
+  const Vec g = Gamma(V2(9.0, 0.0), V2(1.0, 1.0), 1.0);
+  EXPECT_NEAR(g[0], -2.0 / std::sqrt(6.0), 1e-15);
+  EXPECT_NEAR(g[1], 1.0 / std::sqrt(6.0), 1e-15);
+}
+
+TEST(Gamma, HasNormBelowOneAndPointsAtTheTargetForRandomInputs) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  for (int i = 0; i < 100000; ++i) {
+    const int n = 2 + i % 2;
+    Vec c(n), eta(n);
+    for (int k = 0; k < n; ++k) {
+      c[k] = u(rng);
+      eta[k] = u(rng);
+    }
+    const Vec g = Gamma(c, eta, 0.1);
+    ASSERT_LT(g.norm(), 1.0);
+    ASSERT_LE(g.dot(c - eta), 0.0);
+  }
+}
+
+TEST(TangentDirection, IsAUnitVectorOrthogonalToMForRandomDirections) {
+  std::mt19937_64 rng(2);
+  for (int i = 0; i < 100000; ++i) {
+    const int n = 2 + i % 2;
+    Vec m = RandomUnit(rng, n);
+    if (i % 1000 == 0 && n == 3) m = V3(0.0, 0.0, (i % 2000) ? 1.0 : -1.0);  // the poles too
+    const Vec v = TangentDirection(m);
+    ASSERT_NEAR(v.norm(), 1.0, 1e-12);
+    ASSERT_NEAR(v.dot(m), 0.0, 1e-12);
+  }
+}
+
+TEST(TangentDirection, RotatesCounterClockwiseInTwoDimensionsAndIsContinuous) {
+  const Vec v = TangentDirection(V2(1.0, 0.0));
+  EXPECT_DOUBLE_EQ(v[0], 0.0);
+  EXPECT_DOUBLE_EQ(v[1], 1.0);
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 10000; ++i) {
+    const Vec m = RandomUnit(rng, 2);
+    const Vec m2 = (m + 1e-6 * RandomUnit(rng, 2)).normalized();
+    ASSERT_LT((TangentDirection(m) - TangentDirection(m2)).norm(), 1e-5);
+  }
+}
+
+TEST(TangentDirection, IsContinuousInThreeDimensionsAwayFromTheVerticalAxis) {
+  std::mt19937_64 rng(4);
+  for (int i = 0; i < 10000; ++i) {
+    const Vec m = RandomUnit(rng, 3);
+    if (std::hypot(m[0], m[1]) < 0.1) continue;
+    const Vec m2 = (m + 1e-6 * RandomUnit(rng, 3)).normalized();
+    ASSERT_LT((TangentDirection(m) - TangentDirection(m2)).norm(), 1e-4);
+  }
+}
+
+TEST(SmoothMinRadius, MatchesEquationRadSolAtHandPickedValues) {
+  // r = -(1/nu) ln(e^{-nu r_max} + e^{-nu d1}); with d1 = r_max: r = r_max - ln 2 / nu.
+  EXPECT_NEAR(SmoothMinRadius(0.45, 0.45, 50.0).radius, 0.45 - std::log(2.0) / 50.0, 1e-15);
+  EXPECT_NEAR(SmoothMinRadius(0.45, 0.45, 50.0).weight, 0.5, 1e-15);
+  const double literal = -std::log(std::exp(-50.0 * 0.45) + std::exp(-50.0 * 0.6)) / 50.0;
+  EXPECT_NEAR(SmoothMinRadius(0.45, 0.6, 50.0).radius, literal, 1e-15);
+  EXPECT_EQ(SmoothMinRadius(0.45, std::numeric_limits<double>::infinity(), 50.0).radius, 0.45);
+}
+
+TEST(SmoothMinRadius, StaysBelowMinOfRMaxAndD1AndAboveZeroForRandomInputs) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double r_min = 0.05 + 0.5 * u(rng);
+    const double r_max = r_min + 0.5 * u(rng);
+    const double nu = std::log(2.0) / r_min * (1.0 + 1e-3 + 100.0 * u(rng));
+    const double d1 = r_min + 5.0 * u(rng) * u(rng);  // Theorem 1 (ii): d1 >= r_min
+    const RadiusResult r = SmoothMinRadius(r_max, d1, nu);
+    ASSERT_LE(r.radius, std::min(r_max, d1));
+    ASSERT_GT(r.radius, 0.0) << "r_min " << r_min << " r_max " << r_max << " nu " << nu;
+    ASSERT_GE(r.weight, 0.0);
+    ASSERT_LE(r.weight, 1.0);
+    // dr/dd1 = weight (eqn:radius_dynamics), checked by central differences.
+    const double h = 1e-7;
+    const double fd =
+        (SmoothMinRadius(r_max, d1 + h, nu).radius - SmoothMinRadius(r_max, d1 - h, nu).radius) /
+        (2 * h);
+    ASSERT_NEAR(fd, r.weight, 1e-5);
+  }
+}
+
+TEST(TubeGenerator, FollowsGammaWhenNoUnsafeSetIsWithinTheActingRadius) {
+  const TubeGenerator tube(Paper2D());
+  const TubeState s = tube.initial_state();
+  const std::vector<Obstacle> far = {MakeObstacle(0, V2(10.0, 10.0), 0.2, V2(0.0, 0.0))};
+  const TubeSample out = tube.evaluate(s, far);
+  EXPECT_EQ(out.mode, TubeMode::kGoal);
+  const Vec expected = 0.06 * Gamma(V2(0.0, -0.3), V2(3.0, 3.0), 0.1);
+  EXPECT_NEAR((out.center_rate - expected).norm(), 0.0, 1e-15);
+  EXPECT_EQ(out.nearest_obstacle, 0);
+}
+
+TEST(TubeGenerator, BlendsGoalAndAvoidanceTermsInsideTheActingRadius) {
+  const TubeGenerator tube(Paper2D());
+  // Obstacle 0.9 m to the right of c: d1 = 0.9 - 0.2 = 0.7, d = 0.3, lambda = 0.6.
+  const TubeState s{0.0, V2(1.0, 1.0)};
+  const std::vector<Obstacle> near = {MakeObstacle(4, V2(1.9, 1.0), 0.2, V2(-0.01, 0.0))};
+  const TubeSample out = tube.evaluate(s, near);
+  ASSERT_EQ(out.mode, TubeMode::kAvoid);
+  const double lambda = 0.6;
+  const Vec m = V2(-1.0, 0.0);
+  const Vec v = V2(0.0, -1.0);  // m rotated +90 degrees
+  const Vec expected = lambda * 0.06 * Gamma(s.center, V2(3.0, 3.0), 0.1) +
+                       (1 - lambda) * (0.03 * m + 0.03 * v);
+  EXPECT_NEAR((out.center_rate - expected).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(out.nearest_distance, 0.7, 1e-15);
+  const RadiusResult r = SmoothMinRadius(0.45, 0.7, 50.0);
+  EXPECT_DOUBLE_EQ(out.radius, r.radius);
+  EXPECT_NEAR(out.radius_rate, r.weight * m.dot(out.center_rate - V2(-0.01, 0.0)), 1e-15);
+}
+
+TEST(TubeGenerator, RejectsParametersOutOfRangeNamingThem) {
+  TubeParameters p = Paper2D();
+  p.nu = -1.0;
+  try {
+    TubeGenerator tube(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tube.nu = -1"), std::string::npos) << e.what();
+  }
+}
+
+// Lemma lem:STT_bound over random tube/obstacle configurations in 2-D and 3-D.
+TEST(TubeGenerator, RatesStayWithinLemmaSttBoundForRandomConfigurations) {
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 100000; ++i) {
+    const int n = 2 + i % 2;
+    TubeParameters p;
+    p.start = Vec::Zero(n);
+    p.target = 5.0 * RandomUnit(rng, n);
+    p.target_radius = 1.0;
+    p.k1 = 0.01 + u(rng);
+    p.k2 = 0.01 + u(rng);
+    p.k3 = u(rng);
+    p.epsilon = 0.01 + u(rng);
+    p.acting_radius = 0.1 + u(rng);
+    p.r_min = 0.05 + 0.5 * u(rng);
+    p.r_max = p.r_min + 0.3 * u(rng);
+    p.nu = std::log(2.0) / p.r_min + 100 * u(rng);
+    const TubeGenerator tube(p);
+    const double v_o = 0.5 * p.k2 * u(rng);
+    const TubeRateBounds bound = ComputeTubeRateBounds(p.k1, p.k2, p.k3, v_o);
+    const TubeState s{0.0, 3.0 * u(rng) * RandomUnit(rng, n)};
+    // One unsafe set somewhere with d >= 0 (Theorem 1 (ii) keeps the centre there).
+    const double r_o = 0.05 + 0.5 * u(rng);
+    const double dist = r_o + p.r_min + 1.5 * p.acting_radius * u(rng);
+    const std::vector<Obstacle> obs = {
+        MakeObstacle(1, s.center + dist * RandomUnit(rng, n), r_o, v_o * u(rng) * RandomUnit(rng, n))};
+    const TubeSample out = tube.evaluate(s, obs);
+    ASSERT_LE(out.center_rate.norm(), bound.center_rate * (1 + 1e-12));
+    ASSERT_LE(std::fabs(out.radius_rate), bound.radius_rate * (1 + 1e-12));
+    ASSERT_GT(out.radius, 0.0);
+    ASSERT_LE(out.radius, std::min(p.r_max, out.nearest_distance));
+  }
+}
+
+TEST(MergeCloseObstacles, ReplacesTwoCloseBallsByTheSmallestBallEnclosingBoth) {
+  const std::vector<Obstacle> obs = {MakeObstacle(3, V2(0.0, 0.0), 0.2, V2(0.0, 0.0)),
+                                     MakeObstacle(1, V2(1.0, 0.0), 0.3, V2(0.0, 0.0)),
+                                     MakeObstacle(7, V2(10.0, 0.0), 0.3, V2(0.0, 0.0))};
+  // Gap between the first two: 1.0 - 0.5 = 0.5 < 2 r_a = 1.0: merged; the third is far.
+  const MergeResult m = MergeCloseObstacles(obs, 0.5);
+  ASSERT_EQ(m.merges, 1);
+  ASSERT_EQ(m.obstacles.size(), 2u);
+  const Obstacle& merged = m.obstacles[0];
+  EXPECT_EQ(merged.id, 1);
+  EXPECT_EQ(merged.members, 2);
+  EXPECT_NEAR(merged.radius, 0.75, 1e-15);  // (1.0 + 0.2 + 0.3) / 2
+  EXPECT_NEAR(merged.center[0], 0.55, 1e-15);
+  EXPECT_EQ(MergeCloseObstacles(obs, 0.2).merges, 0);  // 2 r_a = 0.4 < 0.5: separate
+}
+
+TEST(MergeCloseObstacles, LeavesBallsSeparatedByTwoActingRadiiAndEnclosesEveryOriginal) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = 2 + trial % 2;
+    std::vector<Obstacle> obs;
+    const int count = 1 + trial % 30;
+    for (int j = 0; j < count; ++j) {
+      Vec c(n);
+      for (int k = 0; k < n; ++k) c[k] = 10.0 * u(rng);
+      obs.push_back(MakeObstacle(j, c, 0.05 + 0.3 * u(rng), Vec::Zero(n)));
+    }
+    const double r_a = 0.6 * u(rng);
+    const MergeResult m = MergeCloseObstacles(obs, r_a);
+    for (std::size_t i = 0; i < m.obstacles.size(); ++i) {
+      for (std::size_t j = i + 1; j < m.obstacles.size(); ++j) {
+        const double gap = (m.obstacles[i].center - m.obstacles[j].center).norm() -
+                           m.obstacles[i].radius - m.obstacles[j].radius;
+        ASSERT_GE(gap, 2.0 * r_a);
+      }
+    }
+    int members = 0;
+    for (const Obstacle& merged : m.obstacles) members += merged.members;
+    ASSERT_EQ(members, count);
+    ASSERT_EQ(static_cast<int>(m.obstacles.size()) + m.merges, count);
+    for (const Obstacle& o : obs) {
+      bool enclosed = false;
+      for (const Obstacle& merged : m.obstacles) {
+        enclosed |= (o.center - merged.center).norm() + o.radius <= merged.radius + 1e-9;
+      }
+      ASSERT_TRUE(enclosed) << "obstacle " << o.id << " lost by the merge";
+    }
+  }
+}
+
+// Theorem 1 (ii)-(iii) in discrete time: integrating the centre with Euler steps while an unsafe
+// set moves at up to v_o <= k2, often straight at the tube, keeps the centre r_min away (up to
+// one step of motion) and the radius positive.
+TEST(TubeGenerator, KeepsTheCentreClearOfAMovingUnsafeSetAndTheRadiusPositive) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 2 + trial % 2;
+    TubeParameters p = Paper2D();
+    p.start = Vec::Zero(n);
+    p.target = Vec::Constant(n, 3.0);
+    p.k1 = 0.2;
+    p.k2 = 0.1;
+    p.k3 = 0.1;
+    const double v_o = 0.1 * u(rng);
+    const TubeGenerator tube(p);
+    const Vec on_path = (1.2 + 1.5 * u(rng)) * Vec::Constant(n, 1.0 / std::sqrt(n));
+    const Vec heading = (-on_path.normalized() + 0.5 * RandomUnit(rng, n)).normalized();
+    const Obstacle initial = MakeObstacle(0, on_path + 0.2 * RandomUnit(rng, n),
+                                          0.1 + 0.2 * u(rng), v_o * heading);
+    TubeState s = tube.initial_state();
+    const double dt = 0.01;
+    const double tolerance = 2 * dt * (ComputeTubeRateBounds(p.k1, p.k2, p.k3, v_o).center_rate + v_o);
+    for (int k = 0; k < 4000; ++k) {
+      Obstacle now = initial;
+      now.center += s.t * now.velocity;
+      const TubeSample out = tube.evaluate(s, {now});
+      ASSERT_GT(out.radius, 0.0);
+      ASSERT_LE(out.radius, out.nearest_distance);
+      ASSERT_GE((s.center - now.center).norm() - now.radius, p.r_min - tolerance)
+          << "trial " << trial << " t " << s.t;
+      s = tube.advance(s, out, dt);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stt
