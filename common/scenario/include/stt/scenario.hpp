@@ -21,7 +21,7 @@ enum class PlantModel { kPlanarBody, kQuadrotor, kSpacecraft };
 enum class ClockMode { kLockstep, kRealtime };
 
 struct DisturbanceConfig {
-  Vec bound;              // |d_i(t)| <= bound_i (N or N m); empty = no disturbance
+  Vec bound;  // |d_i(t)| <= bound_i (N or N m); empty = no disturbance
   std::uint64_t seed = 0;
 };
 
@@ -37,7 +37,7 @@ struct PlantConfig {
 };
 
 struct ExplicitObstacle {
-  Vec center;    // at t = 0
+  Vec center;  // at t = 0
   double radius = 0.0;
   Vec velocity;  // constant
 };
@@ -52,16 +52,16 @@ struct RandomObstacles {
 };
 
 struct ObstacleConfig {
-  double speed_bound = 0.0;                // v_o
-  std::vector<ExplicitObstacle> list;      // optional
-  std::optional<RandomObstacles> random;   // optional
-  double measurement_noise = 0.0;          // std dev of measured centres (units), optional, 0
-  std::uint64_t measurement_seed = 1;      // optional
+  double speed_bound = 0.0;               // v_o
+  std::vector<ExplicitObstacle> list;     // optional
+  std::optional<RandomObstacles> random;  // optional
+  double measurement_noise = 0.0;         // std dev of measured centres (units), optional, 0
+  std::uint64_t measurement_seed = 1;     // optional
 };
 
 struct SimConfig {
-  double dt = 0.001;        // s
-  double duration = 0.0;    // s, upper limit
+  double dt = 0.001;      // s
+  double duration = 0.0;  // s, upper limit
   ClockMode clock = ClockMode::kLockstep;
   double settle_time = 5.0;  // s the state must stay in T (with the tube inside T) to end early
 };
@@ -73,9 +73,9 @@ struct Scenario {
   Method method = Method::kInputConstrained;
   PlantConfig plant;
   PlantBounds bounds;
-  Ball initial_set;  // S
-  Ball target_set;   // T
-  TubeParameters tube;      // start = S centre, target = T centre
+  Ball initial_set;     // S
+  Ball target_set;      // T
+  TubeParameters tube;  // start = S centre, target = T centre
   ControllerParameters controller;
   std::optional<RtSttParameters> rt_stt;
   ObstacleConfig obstacles;
@@ -104,7 +104,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
 // Throws ScenarioError if 10000 draws cannot place them.
 std::vector<Obstacle> InitialObstacles(const Scenario& scenario);
 
-// Everything CheckFeasibility needs, taken from the scenario.
+// Everything CheckFeasibility needs, taken from the scenario, including InitialObstacles(scenario)
+// (so it throws ScenarioError when the random obstacles cannot be placed).
 DesignInputs DesignFromScenario(const Scenario& scenario);
 
 const char* ToString(Method m);

@@ -1,0 +1,721 @@
+// Scenario loader: YAML text -> validated Scenario.
+//
+// The schema is the one in ARCHITECTURE.md ("Scenario file (YAML)"). This loader adds three
+// optional keys of its own:
+//
+//   obstacles.measurement_noise  m (configuration units), >= 0, default 0: standard deviation of
+//                                the noise the simulator adds to measured obstacle centres.
+//   obstacles.measurement_seed   unsigned 64-bit integer, default 1: seed of that noise.
+//   sim.settle_time              s, > 0, default 5: how long the state must stay in T (with the
+//                                tube inside T) before a run may end early.
+//
+// Rules that are not spelled out in ARCHITECTURE.md:
+//   * The dimension n is the length of task.initial.center and must be 2 or 3; every other vector
+//     has n entries, except plant.inertia (always 3, spacecraft only; spacecraft needs n = 3).
+//   * A vector written as a scalar is a shape error (no broadcasting), a quoted number ('1.0') is a
+//     string, an empty value is never a default, and duplicate keys are errors.
+//   * tube.start / tube.target / tube.target_radius are not keys: they are task.initial.center,
+//     task.target.center and task.target.radius.
+//   * Only what makes the file meaningless is rejected. The paper's feasibility conditions
+//     (k2 >= v_o, r_max <= r_a, x0 in Gamma(0), eqn:v_bar_feas, ...) are the feasibility report's
+//     business, so an infeasible but well-formed design loads. The one paper-derived check kept is
+//     nu > ln(2) / r_min (remark after Theorem 1): below it the tube radius can reach zero, so
+//     the tube itself is undefined.
+//   * An obstacle velocity may exceed speed_bound by a relative 1e-9 so that a diagonal velocity
+//     written with a few decimals (0.0177, 0.0177 for v_o = 0.025) is not refused for rounding.
+//
+// Every error is a ScenarioError whose key is the full dotted path of the offending entry
+// (controller.p_v[1], obstacles.list[2].radius) and whose message holds the value as written,
+// the allowed range or shape, and the place in the file. Errors that belong to no key use
+// "<file>" (unreadable file), "<yaml>" (syntax error, several documents) and "<root>" (the
+// document is empty or not a map).
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <system_error>
+#include <utility>
+
+#include "stt/scenario.hpp"
+
+namespace stt {
+namespace {
+
+constexpr double kLn2 = 0.69314718055994530942;
+constexpr double kMaxTimeStep = 0.1;  // s: coarser steps make the Euler-integrated tube meaningless
+constexpr std::uint64_t kMaxRandomCount = 100000;
+// Relative slack on |velocity| <= v_o for explicit obstacles (see the comment block above).
+constexpr double kSpeedBoundSlack = 1e-9;
+
+// Four significant digits, locale-independent: enough to recognise a bound in a message.
+std::string FormatNumber(double value) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out.precision(4);
+  out << value;
+  return out.str();
+}
+
+// Optimal string alignment distance: insertions, deletions, substitutions and adjacent
+// transpositions each cost 1, so "mas" -> "mass" and "k21" -> "k12" are both distance 1.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  const std::size_t rows = a.size() + 1;
+  const std::size_t cols = b.size() + 1;
+  std::vector<std::size_t> d(rows * cols, 0);
+  auto at = [&](std::size_t i, std::size_t j) -> std::size_t& { return d[i * cols + j]; };
+  for (std::size_t i = 0; i < rows; ++i) at(i, 0) = i;
+  for (std::size_t j = 0; j < cols; ++j) at(0, j) = j;
+  for (std::size_t i = 1; i < rows; ++i) {
+    for (std::size_t j = 1; j < cols; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
+      }
+    }
+  }
+  return at(rows - 1, cols - 1);
+}
+
+// The closest candidate within edit distance 2, or "" when there is none (ties: first listed).
+std::string ClosestWithin2(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = 3;
+  for (const std::string& candidate : candidates) {
+    const std::size_t distance = EditDistance(word, candidate);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+std::string JoinNames(const std::vector<std::string>& names, const char* separator) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += separator;
+    out += names[i];
+  }
+  return out;
+}
+
+std::string Lowercase(std::string text) {
+  for (char& ch : text) {
+    if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+  }
+  return text;
+}
+
+// YAML 1.2 core-schema spellings of NaN and infinity, plus the C spellings, so that
+// "inf" is reported as non-finite rather than as "not a number".
+bool IsNonFiniteSpelling(const std::string& text) {
+  std::string t = Lowercase(text);
+  if (!t.empty() && (t[0] == '+' || t[0] == '-')) t.erase(0, 1);
+  return t == ".inf" || t == ".nan" || t == "inf" || t == "nan" || t == "infinity";
+}
+
+// Compact one-line rendering of a node for messages, e.g. "[0.03, 0.0]" or "{a: 1}".
+std::string Brief(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "an empty value";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  out << node;
+  std::string text = out.c_str();
+  constexpr std::size_t kMaxLength = 60;
+  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength - 3) + "...";
+  return (node.IsSequence() ? "the list " : "the map ") + text;
+}
+
+// A YAML node with the dotted path that names it in errors and where it sits in the file.
+struct Field {
+  YAML::Node node;
+  std::string path;  // "" for the document root
+  YAML::Mark mark;
+};
+
+std::string ChildPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+// Extra words for unknown keys that people are likely to try.
+const char* HintFor(const std::string& path) {
+  static const std::map<std::string, const char*> kHints = {
+      {"tube.start", "the tube starts at task.initial.center"},
+      {"tube.target", "the tube's target is task.target.center"},
+      {"tube.target_radius", "the target radius is task.target.radius"},
+      {"controller.tau_max", "the input bound is bounds.tau_max"},
+      {"plant.tau_max", "the input bound is bounds.tau_max"},
+  };
+  const auto it = kHints.find(path);
+  return it == kHints.end() ? nullptr : it->second;
+}
+
+enum class Sign { kAny, kPositive, kNonNegative };
+
+class Parser;
+
+// The entries of one YAML map, checked on construction for shape, duplicate and unknown keys.
+class MapView {
+ public:
+  MapView(const Parser& parser, Field field, std::vector<std::string> known);
+  const Field& field() const { return field_; }
+  bool Has(const std::string& key) const { return children_.count(key) != 0; }
+  std::optional<Field> Optional(const std::string& key) const;
+  // `why` is appended to the "missing required key" message, e.g. "(model quadrotor)".
+  Field Required(const std::string& key, const std::string& why = "") const;
+
+ private:
+  const Parser& parser_;
+  Field field_;
+  std::vector<std::string> known_;
+  std::map<std::string, Field> children_;
+};
+
+class Parser {
+ public:
+  explicit Parser(std::string source) : source_(std::move(source)) {}
+
+  Scenario Parse(const YAML::Node& root);
+
+  [[noreturn]] void Fail(const Field& field, const std::string& message) const {
+    throw ScenarioError(field.path.empty() ? "<root>" : field.path, message + Where(field.mark));
+  }
+
+  std::string Where(const YAML::Mark& mark) const {
+    if (mark.is_null()) return " (in " + source_ + ")";
+    return " (" + source_ + ":" + std::to_string(mark.line + 1) + ":" +
+           std::to_string(mark.column + 1) + ")";
+  }
+
+ private:
+  // --- scalars ---
+  double Number(const Field& f, Sign sign = Sign::kAny) const;
+  std::uint64_t Unsigned(const Field& f, std::uint64_t max) const;
+  std::string String(const Field& f) const;
+  std::size_t Choice(const Field& f, const std::vector<std::string>& names) const;
+  // --- vectors ---
+  Field Element(const Field& list, std::size_t i) const;
+  void RequireList(const Field& f, const std::string& shape) const;
+  Vec Vector(const Field& f, int n, const std::string& why, Sign sign) const;
+  Vec Vector(const Field& f, Sign sign) const { return Vector(f, n_, kDimensionWhy, sign); }
+  // --- sections ---
+  void ParseTask(const Field& f, Scenario& s);
+  void ParsePlant(const Field& f, Scenario& s) const;
+  void ParseBounds(const Field& f, Scenario& s) const;
+  void ParseTube(const Field& f, Scenario& s) const;
+  void ParseController(const Field& f, Scenario& s) const;
+  void ParseRtStt(const MapView& top, Scenario& s) const;
+  void ParseObstacles(const Field& f, Scenario& s) const;
+  ExplicitObstacle ParseExplicitObstacle(const Field& f, double speed_bound) const;
+  RandomObstacles ParseRandomObstacles(const Field& f) const;
+  void ParseSim(const Field& f, Scenario& s) const;
+  Ball ParseBall(const Field& f) const;
+
+  static constexpr const char* kDimensionWhy = "the dimension of task.initial.center";
+  std::string source_;
+  int n_ = 0;
+};
+
+MapView::MapView(const Parser& parser, Field field, std::vector<std::string> known)
+    : parser_(parser), field_(std::move(field)), known_(std::move(known)) {
+  const YAML::Node& node = field_.node;
+  if (!node.IsMap()) {
+    parser_.Fail(field_,
+                 "expected a map with keys " + JoinNames(known_, ", ") + ", got " + Brief(node));
+  }
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    // By value: the iterator's pair is a temporary, so references into it would dangle.
+    const YAML::Node key_node = it->first;
+    const YAML::Node value_node = it->second;
+    if (!key_node.IsScalar()) {
+      parser_.Fail(Field{key_node, field_.path, key_node.Mark()},
+                   "keys must be plain names, got " + Brief(key_node));
+    }
+    const std::string key = key_node.Scalar();
+    // An empty value has no useful mark of its own: point at its key instead.
+    const YAML::Mark mark = value_node.IsNull() ? key_node.Mark() : value_node.Mark();
+    Field child{value_node, ChildPath(field_.path, key), mark};
+    if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
+      std::string message = "unknown key '" + key + "'";
+      const std::string suggestion = ClosestWithin2(key, known_);
+      if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+      if (const char* hint = HintFor(child.path)) message += std::string("; ") + hint;
+      message += "; allowed here: " + JoinNames(known_, ", ");
+      child.mark = key_node.Mark();
+      parser_.Fail(child, message);
+    }
+    if (children_.count(key) != 0) {
+      child.mark = key_node.Mark();
+      parser_.Fail(child, "duplicate key '" + key + "' (first given on line " +
+                              std::to_string(children_.at(key).mark.line + 1) + ")");
+    }
+    children_.emplace(key, std::move(child));
+  }
+}
+
+std::optional<Field> MapView::Optional(const std::string& key) const {
+  const auto it = children_.find(key);
+  if (it == children_.end()) return std::nullopt;
+  return it->second;
+}
+
+Field MapView::Required(const std::string& key, const std::string& why) const {
+  const auto it = children_.find(key);
+  if (it == children_.end()) {
+    Field missing{YAML::Node(), ChildPath(field_.path, key), field_.mark};
+    std::string message = "missing required key '" + key + "'";
+    if (!why.empty()) message += " " + why;
+    parser_.Fail(missing, message);
+  }
+  return it->second;
+}
+
+double Parser::Number(const Field& f, Sign sign) const {
+  if (!f.node.IsScalar()) Fail(f, "expected a number, got " + Brief(f.node));
+  const std::string& text = f.node.Scalar();
+  if (f.node.Tag() == "!") Fail(f, "expected a number, got the quoted string '" + text + "'");
+  if (IsNonFiniteSpelling(text)) {
+    Fail(f, text + " is not a finite number (NaN and infinity are not allowed)");
+  }
+  // std::from_chars: locale-independent and exact; it refuses a leading '+', which YAML allows.
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  if (begin != end && (*begin == '+' || *begin == '-') && begin != text.data()) {
+    Fail(f, "expected a number, got '" + text + "'");  // "+-1", "++1"
+  }
+  double value = 0.0;
+  const auto result = std::from_chars(begin, end, value);
+  if (result.ec == std::errc::result_out_of_range) {
+    Fail(f, text + " is not a finite number: it is out of the range of a double");
+  }
+  if (result.ec != std::errc() || result.ptr != end || text.empty()) {
+    Fail(f, "expected a number, got '" + text + "'");
+  }
+  if (!std::isfinite(value)) Fail(f, text + " is not a finite number");
+  if (sign == Sign::kPositive && !(value > 0.0)) {
+    Fail(f, text + " is out of range: must be > 0");
+  }
+  if (sign == Sign::kNonNegative && !(value >= 0.0)) {
+    Fail(f, text + " is out of range: must be >= 0");
+  }
+  return value;
+}
+
+std::uint64_t Parser::Unsigned(const Field& f, std::uint64_t max) const {
+  const std::string range = "must be a whole number in [0, " + std::to_string(max) + "]";
+  if (!f.node.IsScalar()) Fail(f, "expected a whole number, got " + Brief(f.node));
+  const std::string& text = f.node.Scalar();
+  if (f.node.Tag() == "!") {
+    Fail(f, "expected a whole number, got the quoted string '" + text + "'");
+  }
+  if (IsNonFiniteSpelling(text)) Fail(f, text + " is not a finite number; " + range);
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  const bool negative = begin != end && *begin == '-';
+  if (negative) ++begin;
+  const bool all_digits =
+      begin != end && std::all_of(begin, end, [](char ch) { return ch >= '0' && ch <= '9'; });
+  if (!all_digits) Fail(f, "expected a whole number, got '" + text + "'; " + range);
+  std::uint64_t value = 0;
+  const auto result = std::from_chars(begin, end, value);
+  const bool zero = result.ec == std::errc() && value == 0;
+  if (result.ec == std::errc::result_out_of_range || (negative && !zero) || value > max) {
+    Fail(f, text + " is out of range: " + range);
+  }
+  return value;
+}
+
+std::string Parser::String(const Field& f) const {
+  if (!f.node.IsScalar()) Fail(f, "expected a string, got " + Brief(f.node));
+  if (f.node.Scalar().empty()) Fail(f, "must not be empty");
+  return f.node.Scalar();
+}
+
+std::size_t Parser::Choice(const Field& f, const std::vector<std::string>& names) const {
+  if (!f.node.IsScalar()) {
+    Fail(f, "expected one of " + JoinNames(names, " | ") + ", got " + Brief(f.node));
+  }
+  const std::string& text = f.node.Scalar();
+  const auto it = std::find(names.begin(), names.end(), text);
+  if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
+  std::string message = "'" + text + "' is not one of " + JoinNames(names, " | ");
+  const std::string suggestion = ClosestWithin2(text, names);
+  if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+  Fail(f, message);
+}
+
+Field Parser::Element(const Field& list, std::size_t i) const {
+  const YAML::Node element = list.node[i];
+  return Field{element, list.path + "[" + std::to_string(i) + "]",
+               element.IsNull() ? list.mark : element.Mark()};
+}
+
+void Parser::RequireList(const Field& f, const std::string& shape) const {
+  if (f.node.IsSequence()) return;
+  if (f.node.IsScalar()) {
+    Fail(f, "expected " + shape + ", got the scalar '" + f.node.Scalar() +
+                "' (a vector must be written as a list, e.g. [1.0, 2.0])");
+  }
+  Fail(f, "expected " + shape + ", got " + Brief(f.node));
+}
+
+Vec Parser::Vector(const Field& f, int n, const std::string& why, Sign sign) const {
+  RequireList(f, "a list of " + std::to_string(n) + " numbers");
+  const std::size_t size = f.node.size();
+  if (size != static_cast<std::size_t>(n)) {
+    Fail(f, "has " + std::to_string(size) + " entries, expected " + std::to_string(n) + " (" + why +
+                "): " + Brief(f.node));
+  }
+  Vec v(n);
+  for (int i = 0; i < n; ++i) v(i) = Number(Element(f, static_cast<std::size_t>(i)), sign);
+  return v;
+}
+
+Ball Parser::ParseBall(const Field& f) const {
+  const MapView map(*this, f, {"center", "radius"});
+  Ball ball;
+  ball.center = Vector(map.Required("center"), Sign::kAny);
+  ball.radius = Number(map.Required("radius"), Sign::kPositive);
+  return ball;
+}
+
+void Parser::ParseTask(const Field& f, Scenario& s) {
+  const MapView task(*this, f, {"initial", "target"});
+  const MapView initial(*this, task.Required("initial"), {"center", "radius"});
+  const Field center = initial.Required("center");
+  RequireList(center, "a list of 2 or 3 numbers");
+  const std::size_t size = center.node.size();
+  if (size != 2 && size != 3) {
+    Fail(center, "has " + std::to_string(size) +
+                     " entries, expected 2 or 3 (its length is the dimension n of the scenario): " +
+                     Brief(center.node));
+  }
+  n_ = static_cast<int>(size);
+  s.dimension = n_;
+  s.initial_set = ParseBall(initial.field());
+  s.target_set = ParseBall(task.Required("target"));
+}
+
+void Parser::ParsePlant(const Field& f, Scenario& s) const {
+  const MapView plant(*this, f, {"model", "mass", "inertia", "damping", "disturbance", "x0", "v0"});
+  PlantConfig& p = s.plant;
+  const Field model = plant.Required("model");
+  p.model = static_cast<PlantModel>(Choice(model, {"planar_body", "quadrotor", "spacecraft"}));
+  const std::string model_name = ToString(p.model);
+  if (p.model == PlantModel::kSpacecraft) {
+    if (n_ != 3) {
+      Fail(model, "'spacecraft' needs a 3-D scenario, but task.initial.center has " +
+                      std::to_string(n_) + " entries");
+    }
+    if (const auto mass = plant.Optional("mass")) {
+      Fail(*mass, Brief(mass->node) + " is not allowed for model spacecraft (it has " +
+                      "plant.inertia, not plant.mass)");
+    }
+    p.inertia = Vector(plant.Required("inertia", "(model spacecraft)"), 3,
+                       "principal moments of inertia", Sign::kPositive);
+  } else {
+    if (const auto inertia = plant.Optional("inertia")) {
+      Fail(*inertia, Brief(inertia->node) + " is not allowed for model " + model_name +
+                         " (it has plant.mass; plant.inertia is for spacecraft only)");
+    }
+    p.mass = Number(plant.Required("mass", "(model " + model_name + ")"), Sign::kPositive);
+  }
+  p.damping = Number(plant.Required("damping"), Sign::kNonNegative);
+  if (const auto disturbance = plant.Optional("disturbance")) {
+    const MapView d(*this, *disturbance, {"bound", "seed"});
+    p.disturbance.bound = Vector(d.Required("bound"), Sign::kNonNegative);
+    p.disturbance.seed = Unsigned(d.Required("seed"), std::numeric_limits<std::uint64_t>::max());
+  }
+  p.x0 = Vector(plant.Required("x0"), Sign::kAny);
+  if (const auto v0 = plant.Optional("v0")) {
+    p.v0 = Vector(*v0, Sign::kAny);
+  } else {
+    p.v0 = Vec::Zero(n_);
+  }
+}
+
+void Parser::ParseBounds(const Field& f, Scenario& s) const {
+  const MapView bounds(*this, f, {"tau_max", "m_lower", "m_i", "d_max", "vm_max"});
+  PlantBounds& b = s.bounds;
+  b.tau_max = Vector(bounds.Required("tau_max"), Sign::kPositive);
+  b.m_lower = Number(bounds.Required("m_lower"), Sign::kPositive);
+  b.m_i = Number(bounds.Required("m_i"), Sign::kPositive);
+  b.d_max = Vector(bounds.Required("d_max"), Sign::kNonNegative);
+  b.vm_max = Vector(bounds.Required("vm_max"), Sign::kNonNegative);
+}
+
+void Parser::ParseTube(const Field& f, Scenario& s) const {
+  const MapView tube(*this, f,
+                     {"k1", "k2", "k3", "epsilon", "acting_radius", "r_max", "r_min", "nu"});
+  TubeParameters& t = s.tube;
+  t.start = s.initial_set.center;
+  t.target = s.target_set.center;
+  t.target_radius = s.target_set.radius;
+  t.k1 = Number(tube.Required("k1"), Sign::kPositive);
+  t.k2 = Number(tube.Required("k2"), Sign::kPositive);
+  t.k3 = Number(tube.Required("k3"), Sign::kPositive);
+  t.epsilon = Number(tube.Required("epsilon"), Sign::kPositive);
+  t.acting_radius = Number(tube.Required("acting_radius"), Sign::kPositive);
+  t.r_max = Number(tube.Required("r_max"), Sign::kPositive);
+  const Field r_min = tube.Required("r_min");
+  t.r_min = Number(r_min, Sign::kPositive);
+  if (t.r_min > t.r_max) {
+    Fail(r_min, r_min.node.Scalar() +
+                    " is out of range: must be <= tube.r_max = " + FormatNumber(t.r_max));
+  }
+  const Field nu = tube.Required("nu");
+  t.nu = Number(nu, Sign::kPositive);
+  const double nu_min = kLn2 / t.r_min;
+  if (!(t.nu > nu_min)) {
+    Fail(nu, nu.node.Scalar() + " is out of range: must be > ln(2)/r_min = " +
+                 FormatNumber(nu_min) + " (Theorem 1 remark: otherwise the radius can reach 0)");
+  }
+}
+
+void Parser::ParseController(const Field& f, Scenario& s) const {
+  const MapView controller(*this, f, {"v_max", "mu_v", "p_v", "q_v", "psi_a"});
+  ControllerParameters& c = s.controller;
+  c.tau_max = s.bounds.tau_max;
+  c.v_max = Number(controller.Required("v_max"), Sign::kPositive);
+  c.mu_v = Number(controller.Required("mu_v"), Sign::kPositive);
+  c.p_v = Vector(controller.Required("p_v"), Sign::kPositive);
+  const Field q_v = controller.Required("q_v");
+  c.q_v = Vector(q_v, Sign::kPositive);
+  for (int i = 0; i < n_; ++i) {
+    if (!(c.q_v(i) < c.p_v(i))) {
+      const Field qi = Element(q_v, static_cast<std::size_t>(i));
+      Fail(qi, qi.node.Scalar() + " is out of range: must be < controller.p_v[" +
+                   std::to_string(i) + "] = " + FormatNumber(c.p_v(i)) + " (0 < q_v < p_v)");
+    }
+  }
+  c.psi_a = Number(controller.Required("psi_a"), Sign::kPositive);
+}
+
+void Parser::ParseRtStt(const MapView& top, Scenario& s) const {
+  const auto rt = top.Optional("rt_stt");
+  if (s.method != Method::kRtStt) {
+    if (rt) {
+      Fail(*rt, Brief(rt->node) + " is only allowed with method: rt_stt (method is " +
+                    ToString(s.method) + ")");
+    }
+    return;
+  }
+  const MapView map(*this, top.Required("rt_stt", "(method is rt_stt)"), {"t_c", "gain"});
+  RtSttParameters p;
+  p.t_c = Number(map.Required("t_c"), Sign::kPositive);
+  p.gain = Number(map.Required("gain"), Sign::kPositive);
+  s.rt_stt = p;
+}
+
+ExplicitObstacle Parser::ParseExplicitObstacle(const Field& f, double speed_bound) const {
+  const MapView map(*this, f, {"center", "radius", "velocity"});
+  ExplicitObstacle o;
+  o.center = Vector(map.Required("center"), Sign::kAny);
+  o.radius = Number(map.Required("radius"), Sign::kPositive);
+  const Field velocity = map.Required("velocity");
+  o.velocity = Vector(velocity, Sign::kAny);
+  const double speed = o.velocity.norm();
+  if (speed > speed_bound * (1.0 + kSpeedBoundSlack)) {
+    Fail(velocity,
+         Brief(velocity.node) + " has speed " + FormatNumber(speed) +
+             ", out of range: must be <= obstacles.speed_bound = " + FormatNumber(speed_bound));
+  }
+  return o;
+}
+
+RandomObstacles Parser::ParseRandomObstacles(const Field& f) const {
+  const MapView map(*this, f, {"count", "seed", "radius", "region"});
+  RandomObstacles r;
+  r.count = static_cast<int>(Unsigned(map.Required("count"), kMaxRandomCount));
+  r.seed = Unsigned(map.Required("seed"), std::numeric_limits<std::uint64_t>::max());
+  const Field radius = map.Required("radius");
+  const Vec range = Vector(radius, 2, "[min, max]", Sign::kPositive);
+  r.radius_min = range(0);
+  r.radius_max = range(1);
+  if (r.radius_min > r.radius_max) {
+    const Field upper = Element(radius, 1);
+    Fail(upper, upper.node.Scalar() + " is out of range: must be >= " + radius.path +
+                    "[0] = " + FormatNumber(r.radius_min));
+  }
+  const MapView region(*this, map.Required("region"), {"min", "max"});
+  r.region_min = Vector(region.Required("min"), Sign::kAny);
+  const Field max = region.Required("max");
+  r.region_max = Vector(max, Sign::kAny);
+  for (int i = 0; i < n_; ++i) {
+    if (!(r.region_min(i) < r.region_max(i))) {
+      const Field upper = Element(max, static_cast<std::size_t>(i));
+      Fail(upper, upper.node.Scalar() + " is out of range: must be > " + region.field().path +
+                      ".min[" + std::to_string(i) + "] = " + FormatNumber(r.region_min(i)));
+    }
+  }
+  return r;
+}
+
+void Parser::ParseObstacles(const Field& f, Scenario& s) const {
+  const MapView obstacles(
+      *this, f, {"speed_bound", "list", "random", "measurement_noise", "measurement_seed"});
+  ObstacleConfig& o = s.obstacles;
+  o.speed_bound = Number(obstacles.Required("speed_bound"), Sign::kNonNegative);
+  if (const auto list = obstacles.Optional("list")) {
+    RequireList(*list, "a list of obstacles ({center, radius, velocity} maps)");
+    for (std::size_t i = 0; i < list->node.size(); ++i) {
+      o.list.push_back(ParseExplicitObstacle(Element(*list, i), o.speed_bound));
+    }
+  }
+  if (const auto random = obstacles.Optional("random")) {
+    o.random = ParseRandomObstacles(*random);
+  }
+  if (const auto noise = obstacles.Optional("measurement_noise")) {
+    o.measurement_noise = Number(*noise, Sign::kNonNegative);
+  }
+  if (const auto seed = obstacles.Optional("measurement_seed")) {
+    o.measurement_seed = Unsigned(*seed, std::numeric_limits<std::uint64_t>::max());
+  }
+}
+
+void Parser::ParseSim(const Field& f, Scenario& s) const {
+  const MapView sim(*this, f, {"dt", "duration", "clock", "settle_time"});
+  SimConfig& c = s.sim;
+  const Field dt = sim.Required("dt");
+  c.dt = Number(dt, Sign::kPositive);
+  if (c.dt > kMaxTimeStep) {
+    Fail(dt, dt.node.Scalar() + " is out of range: must be in (0, " + FormatNumber(kMaxTimeStep) +
+                 "] s");
+  }
+  c.duration = Number(sim.Required("duration"), Sign::kPositive);
+  if (const auto clock = sim.Optional("clock")) {
+    c.clock = static_cast<ClockMode>(Choice(*clock, {"lockstep", "realtime"}));
+  }
+  if (const auto settle = sim.Optional("settle_time")) {
+    c.settle_time = Number(*settle, Sign::kPositive);
+  }
+}
+
+Scenario Parser::Parse(const YAML::Node& root) {
+  const Field root_field{root, "", root.Mark()};
+  const MapView top(*this, root_field,
+                    {"name", "method", "plant", "bounds", "task", "tube", "controller", "rt_stt",
+                     "obstacles", "sim"});
+  Scenario s;
+  s.name = String(top.Required("name"));
+  if (const auto method = top.Optional("method")) {
+    s.method = static_cast<Method>(Choice(*method, {"input_constrained", "rt_stt"}));
+  }
+  // The task comes first: the length of task.initial.center fixes n for every other vector.
+  ParseTask(top.Required("task"), s);
+  ParsePlant(top.Required("plant"), s);
+  ParseBounds(top.Required("bounds"), s);
+  ParseTube(top.Required("tube"), s);
+  ParseController(top.Required("controller"), s);
+  ParseRtStt(top, s);
+  ParseObstacles(top.Required("obstacles"), s);
+  ParseSim(top.Required("sim"), s);
+  return s;
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::Exception& e) {
+    std::string where = source_name;
+    if (!e.mark.is_null()) {
+      where = "line " + std::to_string(e.mark.line + 1) + ", column " +
+              std::to_string(e.mark.column + 1) + " of " + source_name;
+    }
+    throw ScenarioError("<yaml>", "YAML syntax error at " + where + ": " + e.msg);
+  }
+  if (documents.size() > 1) {
+    throw ScenarioError("<yaml>", std::to_string(documents.size()) + " YAML documents in " +
+                                      source_name + ", expected 1");
+  }
+  Parser parser(source_name);
+  // An empty file has no document at all; let the root check report it as an empty value.
+  const YAML::Node root = documents.empty() ? YAML::Node(YAML::NodeType::Null) : documents[0];
+  return parser.Parse(root);
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError("<file>", "cannot read '" + path + "': it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ScenarioError("<file>", "cannot read '" + path + "': " + std::strerror(errno));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw ScenarioError("<file>", "cannot read '" + path + "': read failed");
+  }
+  Scenario s = ParseScenario(text.str(), path);
+  s.source_path = path;
+  return s;
+}
+
+DesignInputs DesignFromScenario(const Scenario& scenario) {
+  DesignInputs d;
+  d.tube = scenario.tube;
+  d.controller = scenario.controller;
+  d.bounds = scenario.bounds;
+  d.speed_bound = scenario.obstacles.speed_bound;
+  d.initial_set = scenario.initial_set;
+  d.target_set = scenario.target_set;
+  d.initial_state.t = 0.0;
+  d.initial_state.x = scenario.plant.x0;
+  d.initial_state.v = scenario.plant.v0;
+  // The report's start-clearance check needs the true unsafe sets at t = 0.
+  d.initial_obstacles = InitialObstacles(scenario);
+  return d;
+}
+
+const char* ToString(Method m) {
+  switch (m) {
+    case Method::kInputConstrained:
+      return "input_constrained";
+    case Method::kRtStt:
+      return "rt_stt";
+  }
+  return "?";
+}
+
+const char* ToString(PlantModel m) {
+  switch (m) {
+    case PlantModel::kPlanarBody:
+      return "planar_body";
+    case PlantModel::kQuadrotor:
+      return "quadrotor";
+    case PlantModel::kSpacecraft:
+      return "spacecraft";
+  }
+  return "?";
+}
+
+const char* ToString(ClockMode m) {
+  switch (m) {
+    case ClockMode::kLockstep:
+      return "lockstep";
+    case ClockMode::kRealtime:
+      return "realtime";
+  }
+  return "?";
+}
+
+}  // namespace stt

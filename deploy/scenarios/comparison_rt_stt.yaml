@@ -1,0 +1,53 @@
+# The paper's comparison (Section VII-A): a 1 kg point mass (Turtlebot3-like) with
+# tau_bar = [2.5, 2.5] N among moving obstacles, one heading straight at the robot and one
+# sitting in front of the target that moves away later. The paper gives only tau_bar, the mass and
+# t_c = 200 s for the baseline; everything else is chosen here so that the proposed design passes
+# stt-check (required tau = [2.30, 2.30] N). This file runs the Real-Time STT baseline with the
+# same parameters plus its prescribed reaching time t_c = 200 s and funnel gain; the baseline
+# enforces no input bound, so its |tau| exceeds tau_bar (the paper's finding).
+name: comparison_rt_stt
+method: rt_stt
+plant:
+  model: planar_body
+  mass: 1.0
+  damping: 0.05
+  disturbance: {bound: [0.05, 0.05], seed: 17}
+  x0: [0.0, 0.0]
+  v0: [0.0, 0.0]
+bounds:
+  tau_max: [2.5, 2.5]
+  m_lower: 1.0
+  m_i: 1.0
+  d_max: [0.05, 0.05]
+  vm_max: [0.02, 0.02]
+task:
+  initial: {center: [0.0, 0.0], radius: 0.6}
+  target: {center: [4.0, 4.0], radius: 0.6}
+tube:
+  k1: 0.05
+  k2: 0.03
+  k3: 0.03
+  epsilon: 0.1
+  acting_radius: 0.5
+  r_max: 0.45
+  r_min: 0.42
+  nu: 50.0
+rt_stt:
+  t_c: 200.0
+  gain: 1.0
+controller:
+  v_max: 0.2
+  mu_v: 0.5
+  p_v: [0.04, 0.04]
+  q_v: [0.004, 0.004]
+  psi_a: 1.0
+obstacles:
+  speed_bound: 0.025
+  list:
+    - {center: [1.3, 1.3], radius: 0.25, velocity: [-0.0176, -0.0176]}  # heads at the robot
+    - {center: [3.2, 3.2], radius: 0.3, velocity: [0.0176, -0.0176]}    # uncovers the target
+    - {center: [0.5, 3.0], radius: 0.3, velocity: [0.02, 0.0]}
+sim:
+  dt: 0.001
+  duration: 400.0
+  clock: lockstep

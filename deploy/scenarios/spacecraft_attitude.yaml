@@ -1,0 +1,56 @@
+# The paper's spacecraft attitude case study (Section VI-C), made feasible.
+# From the paper: J = diag(1.5, 1.2, 1.0) kg m^2, tau_bar = [0.23]*3 N m, q(0) = 0,
+# q_d = [2.5, 2.0, 1.5] rad, one static unsafe attitude B([1.8, 1.5, 1.0], 0.4 rad), r_a = 0.6,
+# r_max = 0.54 rad.
+# NOT from the paper: its gains k1 = 0.4, k2 = k3 = 0.2 do not satisfy its own condition
+# eqn:tau_bar_feas with these tau_bar and J: they need about 14 N m (see
+# spacecraft_paper_gains.yaml, which stt-check refuses). The gains below are the largest round
+# ones that pass: k1 = 0.004, k2 = k3 = 0.002 rad/s, v_bar = 0.0105 rad/s, p_v = 0.001,
+# q_v = 0.0002 rad/s, mu_v = 0.5, r_min = 0.5 rad, epsilon = 0.1, nu = 50, a = 1; so the
+# manoeuvre takes ~15 min instead of the paper's 202 s.
+# Designer's bounds: m = 0.5 (M^-1 = T^-1 J^-1 T^-T is >= 1/1.5 at q = 0 and grows towards the
+# Euler singularity), m_i = 0.7, V_M^max = 0.002 rad/s^2 (gyroscopic and Euler-rate terms at
+# these rates), d_bar = 0.0005 N m. S = B(0, 0.6) and T = B(q_d, 0.6) (radii >= r_max).
+# Plant: Euler angles in the sequence R = Rx(phi) Rz(psi) Ry(theta), singular at psi = +-pi/2,
+# which this manoeuvre does not cross; tau is the generalized force, body torque = T(q)^-T tau.
+name: spacecraft_attitude
+method: input_constrained
+plant:
+  model: spacecraft
+  inertia: [1.5, 1.2, 1.0]
+  damping: 0.001
+  disturbance: {bound: [0.0005, 0.0005, 0.0005], seed: 13}
+  x0: [0.0, 0.0, 0.0]
+  v0: [0.0, 0.0, 0.0]
+bounds:
+  tau_max: [0.23, 0.23, 0.23]
+  m_lower: 0.5
+  m_i: 0.7
+  d_max: [0.0005, 0.0005, 0.0005]
+  vm_max: [0.002, 0.002, 0.002]
+task:
+  initial: {center: [0.0, 0.0, 0.0], radius: 0.6}
+  target: {center: [2.5, 2.0, 1.5], radius: 0.6}
+tube:
+  k1: 0.004
+  k2: 0.002
+  k3: 0.002
+  epsilon: 0.1
+  acting_radius: 0.6
+  r_max: 0.54
+  r_min: 0.5
+  nu: 50.0
+controller:
+  v_max: 0.0105
+  mu_v: 0.5
+  p_v: [0.001, 0.001, 0.001]
+  q_v: [0.0002, 0.0002, 0.0002]
+  psi_a: 1.0
+obstacles:
+  speed_bound: 0.0
+  list:
+    - {center: [1.8, 1.5, 1.0], radius: 0.4, velocity: [0.0, 0.0, 0.0]}
+sim:
+  dt: 0.001
+  duration: 1500.0
+  clock: lockstep

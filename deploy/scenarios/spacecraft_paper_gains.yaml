@@ -1,0 +1,45 @@
+# The spacecraft case study with the paper's own gains k1 = 0.4, k2 = k3 = 0.2 rad/s (and
+# v_bar = 0.9 >= ||p_v|| + c_bar + r_bar = 0.887, p_v = 0.05, q_v = 0.005 chosen to satisfy the
+# velocity condition). stt-check refuses it: eqn:tau_bar_feas needs about 17 N m per axis against
+# tau_bar = 0.23 N m. Kept to show the offline check at work; see spacecraft_attitude.yaml.
+name: spacecraft_paper_gains
+method: input_constrained
+plant:
+  model: spacecraft
+  inertia: [1.5, 1.2, 1.0]
+  damping: 0.001
+  disturbance: {bound: [0.0005, 0.0005, 0.0005], seed: 13}
+  x0: [0.0, 0.0, 0.0]
+  v0: [0.0, 0.0, 0.0]
+bounds:
+  tau_max: [0.23, 0.23, 0.23]
+  m_lower: 0.5
+  m_i: 0.7
+  d_max: [0.0005, 0.0005, 0.0005]
+  vm_max: [0.002, 0.002, 0.002]
+task:
+  initial: {center: [0.0, 0.0, 0.0], radius: 0.6}
+  target: {center: [2.5, 2.0, 1.5], radius: 0.6}
+tube:
+  k1: 0.4
+  k2: 0.2
+  k3: 0.2
+  epsilon: 0.1
+  acting_radius: 0.6
+  r_max: 0.54
+  r_min: 0.5
+  nu: 50.0
+controller:
+  v_max: 0.9
+  mu_v: 0.5
+  p_v: [0.05, 0.05, 0.05]
+  q_v: [0.005, 0.005, 0.005]
+  psi_a: 1.0
+obstacles:
+  speed_bound: 0.0
+  list:
+    - {center: [1.8, 1.5, 1.0], radius: 0.4, velocity: [0.0, 0.0, 0.0]}
+sim:
+  dt: 0.001
+  duration: 1500.0
+  clock: lockstep

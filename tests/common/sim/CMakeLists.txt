@@ -1,0 +1,6 @@
+stt_add_test(closed_loop_tests closed_loop_test.cpp run_outputs_test.cpp)
+target_link_libraries(closed_loop_tests PRIVATE stt_sim)
+
+# The paper's case studies run to the end: minutes of simulated time each, so a label of their own.
+stt_add_test(case_study_tests case_study_test.cpp)
+target_link_libraries(case_study_tests PRIVATE stt_sim)

@@ -1,0 +1,145 @@
+#include "stt/closed_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "stt/scenario.hpp"
+
+namespace stt {
+namespace {
+
+std::string ScenarioPath(const std::string& name) {
+  return std::string(STT_SOURCE_DIR) + "/deploy/scenarios/" + name;
+}
+
+FeasibilityReport Check(const Scenario& s) {
+  DesignInputs d = DesignFromScenario(s);
+  d.initial_obstacles = InitialObstacles(s);
+  return CheckFeasibility(d);
+}
+
+// The guarantees as properties, checked at EVERY step of many short randomized runs of the 2-D
+// case study (random obstacle fields and disturbances): |tau_i| <= tau_max_i, x(t) in Gamma(t),
+// r(t) > 0 and no collision with the true obstacles.
+TEST(ClosedLoop, KeepsEveryGuaranteeAtEveryStepOverRandomObstacleFields) {
+  Scenario base = LoadScenario(ScenarioPath("mobile_robot_2d.yaml"));
+  base.sim.duration = 40.0;
+  base.sim.dt = 0.002;
+  int runs = 0;
+  for (std::uint64_t seed = 100; runs < 12 && seed < 200; ++seed) {
+    Scenario s = base;
+    s.obstacles.random->seed = seed;
+    s.obstacles.random->count = 25;
+    s.obstacles.random->region_min << -0.5, -0.5;
+    s.obstacles.random->region_max << 2.5, 2.5;
+    s.plant.disturbance.seed = seed;
+    const FeasibilityReport report = Check(s);
+    if (!report.feasible()) continue;  // a draw too close to the start: not a valid task
+    ++runs;
+    std::int64_t steps = 0;
+    ClosedLoopCallbacks callbacks;
+    callbacks.on_step = [&](const StepRecord& r, const std::vector<Obstacle>&) {
+      ++steps;
+      for (Eigen::Index i = 0; i < r.control.tau.size(); ++i) {
+        ASSERT_LE(std::fabs(r.control.tau[i]), s.controller.tau_max[i]) << "seed " << seed;
+      }
+      ASSERT_GT(r.tube.radius, 0.0) << "seed " << seed << " t " << r.state.t;
+      ASSERT_LE((r.state.x - r.tube.center).norm(), r.tube.radius)
+          << "seed " << seed << " t " << r.state.t;
+      ASSERT_GT(r.clearance, 0.0) << "seed " << seed << " t " << r.state.t;
+      ASSERT_FALSE(r.contact) << "seed " << seed << " t " << r.state.t;
+      ASSERT_LT(r.control.eps_v.cwiseAbs().maxCoeff(), 1.0) << "seed " << seed;
+    };
+    const RunSummary summary = RunClosedLoop(s, report, callbacks);
+    EXPECT_EQ(summary.steps, steps);
+    EXPECT_EQ(summary.tube_exits, 0);
+    EXPECT_EQ(summary.collisions, 0);
+    EXPECT_LE(summary.max_tau_ratio, 1.0);
+    EXPECT_LT(summary.max_funnel_ratio, 1.0);
+  }
+  EXPECT_GE(runs, 10);
+}
+
+TEST(ClosedLoop, IsDeterministicForAScenario) {
+  Scenario s = LoadScenario(ScenarioPath("mobile_robot_2d.yaml"));
+  s.sim.duration = 5.0;
+  s.obstacles.measurement_noise = 0.01;
+  const FeasibilityReport report = Check(s);
+  std::vector<double> first, second;
+  ClosedLoopCallbacks a, b;
+  a.on_step = [&](const StepRecord& r, const std::vector<Obstacle>&) {
+    first.push_back(r.state.x[0] + r.control.tau[1] + r.tube.radius);
+  };
+  b.on_step = [&](const StepRecord& r, const std::vector<Obstacle>&) {
+    second.push_back(r.state.x[0] + r.control.tau[1] + r.tube.radius);
+  };
+  RunClosedLoop(s, report, a);
+  RunClosedLoop(s, report, b);
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t i = 0; i < first.size(); ++i) ASSERT_EQ(first[i], second[i]) << "step " << i;
+}
+
+TEST(ClosedLoop, StepTimeIsAWholeNumberOfNanosecondsTimesK) {
+  EXPECT_EQ(StepStampNs(3, 0.001), 3000000);
+  EXPECT_EQ(StepTime(1000, 0.001), 1.0);
+  EXPECT_EQ(StepStampNs(7, 0.0025), 17500000);
+}
+
+TEST(MeasureObstacles, IsExactWithoutNoiseAndReproducibleWithIt) {
+  Obstacle o;
+  o.id = 4;
+  o.center = Vec::Zero(2);
+  o.velocity = Vec::Zero(2);
+  o.radius = 0.3;
+  const auto exact = MeasureObstacles({o}, 1.0, 10, 0.0, 1);
+  EXPECT_EQ(exact[0].position, o.center);
+  const auto a = MeasureObstacles({o}, 1.0, 10, 0.1, 1);
+  const auto b = MeasureObstacles({o}, 1.0, 10, 0.1, 1);
+  const auto c = MeasureObstacles({o}, 1.0, 11, 0.1, 1);
+  EXPECT_EQ(a[0].position, b[0].position);
+  EXPECT_NE(a[0].position, c[0].position);
+  // The noise has the requested standard deviation.
+  double sum2 = 0.0;
+  const int draws = 20000;
+  for (int k = 0; k < draws; ++k) sum2 += MeasureObstacles({o}, 0.0, k, 0.1, 9)[0].position.squaredNorm();
+  EXPECT_NEAR(std::sqrt(sum2 / (2.0 * draws)), 0.1, 0.003);
+}
+
+TEST(SummaryAccumulator, CountsTubeExitsCollisionsAndTheFirstTimeFromWhichTheStateStaysInT) {
+  Scenario s = LoadScenario(ScenarioPath("mobile_robot_2d.yaml"));
+  const FeasibilityReport report = Check(s);
+  SummaryAccumulator acc(s, report);
+  auto record = [&](double t, double x0, double r, double tau0, double clearance) {
+    StepRecord rec;
+    rec.state.t = t;
+    rec.state.x = Vec::Zero(2);
+    rec.state.x << x0, 3.0;
+    rec.state.v = Vec::Zero(2);
+    rec.tube.center = rec.state.x;
+    rec.tube.center[0] = 3.0;
+    rec.tube.radius = r;
+    rec.control.tau = Vec::Zero(2);
+    rec.control.tau[0] = tau0;
+    rec.control.eps_v = Vec::Zero(2);
+    rec.clearance = clearance;
+    acc.add(rec);
+  };
+  record(0.0, 0.0, 0.4, 1.0, 1.0);    // outside T, outside the tube (|x - c| = 3 > 0.4)
+  record(1.0, 3.5, 0.6, 6.5, 0.5);    // in T
+  record(2.0, 4.0, 0.6, 13.0, -0.1);  // left T again; a collision
+  record(3.0, 3.2, 0.6, 2.0, 0.2);    // back in T for good
+  record(4.0, 3.0, 0.6, 2.0, 0.2);
+  const RunSummary out = acc.finish(0.5);
+  EXPECT_EQ(out.steps, 5);
+  EXPECT_EQ(out.tube_exits, 2);
+  EXPECT_EQ(out.collisions, 1);
+  EXPECT_DOUBLE_EQ(out.min_clearance, -0.1);
+  EXPECT_DOUBLE_EQ(out.max_tau_ratio, 1.0);
+  EXPECT_TRUE(out.reached);
+  EXPECT_DOUBLE_EQ(out.reach_time, 3.0);
+}
+
+}  // namespace
+}  // namespace stt

@@ -1,0 +1,1 @@
+# Broken on purpose (no document at all); see README.md.
