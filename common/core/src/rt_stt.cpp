@@ -31,21 +31,14 @@ TubeState RtSttTubeGenerator::initial_state() const { return TubeState{0.0, p_.s
 
 TubeSample RtSttTubeGenerator::evaluate(const TubeState& state,
                                         const std::vector<Obstacle>& obstacles) const {
-  const MergeResult merged = MergeCloseObstacles(obstacles, p_.acting_radius);
+  const ActingUnsafeSet acting =
+      FindActingUnsafeSet(state.center, obstacles, p_.r_min, p_.acting_radius);
   TubeSample out;
   out.t = state.t;
   out.center = state.center;
-  out.merges = merged.merges;
-
-  const Obstacle* nearest = nullptr;
-  double d1 = std::numeric_limits<double>::infinity();
-  for (const Obstacle& o : merged.obstacles) {
-    const double candidate = (state.center - o.center).norm() - o.radius;
-    if (candidate < d1) {
-      d1 = candidate;
-      nearest = &o;
-    }
-  }
+  out.merges = acting.merges;
+  const Obstacle* nearest = acting.any ? &acting.set : nullptr;
+  const double d1 = acting.d1;
   out.nearest_distance = d1;
 
   // Prescribed-time attraction: gain k1 t_c / (t_c - t), held once t_c - t < 1 ms.

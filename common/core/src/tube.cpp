@@ -139,31 +139,52 @@ TubeGenerator::TubeGenerator(TubeParameters p) : p_(std::move(p)) {
 
 TubeState TubeGenerator::initial_state() const { return TubeState{0.0, p_.start}; }
 
+ActingUnsafeSet FindActingUnsafeSet(const Vec& center, const std::vector<Obstacle>& obstacles,
+                                    double r_min, double acting_radius) {
+  ActingUnsafeSet out;
+  const double separation = 2.0 * acting_radius;
+  std::vector<const Obstacle*> acting;
+  for (const Obstacle& o : obstacles) {
+    const double d1 = (center - o.center).norm() - o.radius;
+    if (d1 - r_min <= acting_radius) acting.push_back(&o);
+    if (d1 < out.d1) {
+      out.set = o;
+      out.d1 = d1;
+      out.any = true;
+    }
+  }
+  // The nearest acting set absorbs every other acting set that overlaps it, repeatedly, since each
+  // merge enlarges it (see the header for why sets merely closer than 2 r_a are not merged).
+  if (acting.size() < 2) return out;
+  std::vector<bool> absorbed(acting.size(), false);
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < acting.size(); ++i) {
+      if (absorbed[i] || acting[i]->id == out.set.id) continue;
+      if (SurfaceGap(out.set, *acting[i]) < 0.0) {
+        out.set = EnclosingBall(out.set, *acting[i]);
+        absorbed[i] = true;
+        ++out.merges;
+        grew = true;
+      } else if (SurfaceGap(out.set, *acting[i]) < separation) {
+        ++out.crowded;
+      }
+    }
+  }
+  out.d1 = (center - out.set.center).norm() - out.set.radius;
+  return out;
+}
+
 TubeSample TubeGenerator::evaluate(const TubeState& state,
                                    const std::vector<Obstacle>& obstacles) const {
-  // Assumption 4 is restored by merging before anything else (Remark after Assumption 4).
-  const std::vector<Obstacle>* unsafe = &obstacles;
-  MergeResult merged;
-  if (HasClosePair(obstacles, 2.0 * p_.acting_radius)) {
-    merged = MergeCloseObstacles(obstacles, p_.acting_radius);
-    unsafe = &merged.obstacles;
-  }
-
+  const ActingUnsafeSet acting =
+      FindActingUnsafeSet(state.center, obstacles, p_.r_min, p_.acting_radius);
   TubeSample out;
   out.t = state.t;
   out.center = state.center;
-  out.merges = merged.merges;
-
-  // The nearest unsafe set by d1 = ||c - o|| - r_o (also nearest by d = d1 - r_min).
-  const Obstacle* nearest = nullptr;
-  double d1 = std::numeric_limits<double>::infinity();
-  for (const Obstacle& o : *unsafe) {
-    const double candidate = (state.center - o.center).norm() - o.radius;
-    if (candidate < d1) {
-      d1 = candidate;
-      nearest = &o;
-    }
-  }
+  out.merges = acting.merges;
+  const Obstacle* nearest = acting.any ? &acting.set : nullptr;
+  const double d1 = acting.d1;
 
   const Vec goal = Gamma(state.center, p_.target, p_.epsilon);
   Vec m = Vec::Zero(state.center.size());

@@ -126,7 +126,9 @@ TrackerParameters TrackerParametersFromScenario(const Scenario& s) {
   p.acceleration_noise = 0.01;
   p.sigma_inflation = 3.0;
   p.speed_bound = s.obstacles.speed_bound;
-  p.acting_radius = s.tube.acting_radius;
+  // No merging in the tracker: the tube generator merges the sets acting on its centre, and a
+  // global merge of every pair closer than 2 r_a cascades (see FindActingUnsafeSet).
+  p.acting_radius = 0.0;
   return p;
 }
 

@@ -314,3 +314,52 @@ TEST(TubeGenerator, KeepsTheCentreClearOfAMovingUnsafeSetAndTheRadiusPositive) {
 
 }  // namespace
 }  // namespace stt
+
+namespace stt {
+namespace {
+
+TEST(FindActingUnsafeSet, MergesOnlyTheSetsInsideTheActingRegion) {
+  Vec c = Vec::Zero(2);
+  auto ball = [](int id, double x, double y, double r) {
+    Obstacle o;
+    o.id = id;
+    o.center = Vec::Zero(2);
+    o.center << x, y;
+    o.velocity = Vec::Zero(2);
+    o.radius = r;
+    return o;
+  };
+  // r_min 0.4, r_a 0.5: a set acts when ||c - o|| - r_o <= 0.9. Sets 5 and 2 both act and
+  // overlap, so the nearest (2) absorbs 5; set 1 acts too but stays 1.6 away.
+  const std::vector<Obstacle> obs = {ball(5, 1.0, 0.0, 0.2),  ball(2, 0.9, 0.3, 0.2),
+                                     ball(9, 0.0, 3.0, 0.2),  ball(4, 3.0, 3.0, 0.2),
+                                     ball(1, -1.0, -0.3, 0.2)};
+  const ActingUnsafeSet a = FindActingUnsafeSet(c, obs, 0.4, 0.5);
+  ASSERT_TRUE(a.any);
+  EXPECT_EQ(a.merges, 1);
+  EXPECT_EQ(a.set.members, 2);
+  EXPECT_EQ(a.set.id, 2);
+  const double gap = std::hypot(0.1, 0.3);
+  EXPECT_NEAR(a.set.radius, (gap + 0.4) / 2, 1e-15);  // encloses both
+  EXPECT_EQ(a.crowded, 0);
+  // Acting sets 2 r_a apart are left alone: the nearest one drives the centre.
+  const ActingUnsafeSet apart = FindActingUnsafeSet(c, {obs[0], obs[4]}, 0.4, 0.5);
+  EXPECT_EQ(apart.merges, 0);
+  // ... and counted when they are closer than 2 r_a (here 0.6 apart, surfaces 0.2 apart).
+  const ActingUnsafeSet crowded =
+      FindActingUnsafeSet(c, {ball(5, 0.6, 0.0, 0.2), ball(2, 0.6, 0.6, 0.2)}, 0.4, 0.5);
+  EXPECT_EQ(crowded.merges, 0);
+  EXPECT_EQ(crowded.crowded, 1);
+  EXPECT_EQ(apart.set.id, 5);
+  EXPECT_NEAR(apart.d1, 0.8, 1e-15);
+  EXPECT_EQ(apart.crowded, 0);
+  // Nothing acting: the nearest set, unmerged.
+  const ActingUnsafeSet far = FindActingUnsafeSet(c, {obs[2], obs[3]}, 0.4, 0.5);
+  EXPECT_EQ(far.merges, 0);
+  EXPECT_EQ(far.set.id, 9);
+  EXPECT_NEAR(far.d1, 2.8, 1e-15);
+  EXPECT_FALSE(FindActingUnsafeSet(c, {}, 0.4, 0.5).any);
+}
+
+}  // namespace
+}  // namespace stt

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "stt/types.hpp"
@@ -86,6 +87,30 @@ struct MergeResult {
 // 2 * acting_radius by the smallest ball enclosing both, until none are. The merged velocity is
 // the radius-weighted mean of the members' (used only for diagnostics).
 MergeResult MergeCloseObstacles(const std::vector<Obstacle>& obstacles, double acting_radius);
+
+// The unsafe set that acts on a tube centre c: the one with the smallest d1 = ||c - o|| - r_o.
+// Acting sets (d = d1 - r_min <= r_a) that overlap it are merged into the smallest ball enclosing
+// them, so one connected unsafe region acts as one set. Departures from a literal reading of the
+// Remark after Assumption 4 ("merge sets closer than 2 r_a"), each measured on the 2-D case study:
+//  - Merging every pair closer than 2 r_a cascades (each merged ball is bigger and reaches further
+//    neighbours): it swallowed the tube within 0.54 s.
+//  - Merging only the acting sets closer than 2 r_a still makes d1 jump down the instant a second
+//    set enters the acting region (the enclosing ball bulges towards c), so r(t) jumps and the
+//    state leaves the tube (thousands of tube exits per run; min radius < 0).
+//  - The paper says Assumption 4 leaves at most one set in the acting region; that needs a
+//    separation of 2 (r_a + r_min), not 2 r_a. With the NEAREST set driving eqn:cen_dyn the
+//    boundary argument of Theorem 1 (ii) still holds (at d^(j) = 0, set j is the nearest) and the
+//    radius min(.) stays continuous. Acting sets closer than 2 r_a that do not overlap are
+//    counted in `crowded` instead of merged.
+struct ActingUnsafeSet {
+  bool any = false;         // false when there are no unsafe sets
+  Obstacle set;             // the nearest, or the merged ball
+  double d1 = std::numeric_limits<double>::infinity();  // ||c - o|| - r_o of `set`
+  std::int32_t merges = 0;  // how many sets were folded into `set` (0: none)
+  std::int32_t crowded = 0;  // acting sets within 2 r_a of `set` but not merged (Assumption 4)
+};
+ActingUnsafeSet FindActingUnsafeSet(const Vec& center, const std::vector<Obstacle>& obstacles,
+                                    double r_min, double acting_radius);
 
 // The paper's tube (Section III).
 class TubeGenerator final : public TubeLaw {
