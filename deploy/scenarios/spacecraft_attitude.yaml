@@ -7,12 +7,13 @@
 # spacecraft_paper_gains.yaml, which stt-check refuses). The gains below are the largest round
 # ones that pass: k1 = 0.004, k2 = k3 = 0.002 rad/s, v_bar = 0.0105 rad/s, p_v = 0.001,
 # q_v = 0.0002 rad/s, mu_v = 0.5, r_min = 0.5 rad, epsilon = 0.1, nu = 50, a = 1; so the
-# manoeuvre takes ~15 min instead of the paper's 202 s.
-# Designer's bounds: m = 0.5 (M^-1 = T^-1 J^-1 T^-T is >= 1/1.5 at q = 0 and grows towards the
-# Euler singularity), m_i = 0.7, V_M^max = 0.002 rad/s^2 (gyroscopic and Euler-rate terms at
-# these rates), d_bar = 0.0005 N m. S = B(0, 0.6) and T = B(q_d, 0.6) (radii >= r_max).
+# manoeuvre takes ~30 min instead of the paper's 202 s.
 # Plant: Euler angles in the sequence R = Rx(phi) Rz(psi) Ry(theta), singular at psi = +-pi/2,
-# which this manoeuvre does not cross; tau is the generalized force, body torque = T(q)^-T tau.
+# which this manoeuvre does not cross; tau is a per-axis command that the torque allocator maps
+# to body torque J T(q) J^-1 tau, so q_ddot = J^-1 tau + V_M (see common/plant/.../plant.hpp).
+# Designer's bounds: m = 0.5 (M^-1 = J^-1 >= 1/1.5, with margin), m_i = 0.7, V_M^max = 0.002
+# rad/s^2 (gyroscopic and Euler-rate terms at these rates), d_bar = 0.0005 N m.
+# S = B(0, 0.6) and T = B(q_d, 0.6) (radii >= r_max).
 name: spacecraft_attitude
 method: input_constrained
 plant:
@@ -52,5 +53,5 @@ obstacles:
     - {center: [1.8, 1.5, 1.0], radius: 0.4, velocity: [0.0, 0.0, 0.0]}
 sim:
   dt: 0.001
-  duration: 1500.0
+  duration: 2500.0
   clock: lockstep

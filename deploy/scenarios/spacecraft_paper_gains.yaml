@@ -41,5 +41,5 @@ obstacles:
     - {center: [1.8, 1.5, 1.0], radius: 0.4, velocity: [0.0, 0.0, 0.0]}
 sim:
   dt: 0.001
-  duration: 1500.0
+  duration: 2500.0
   clock: lockstep

@@ -325,22 +325,20 @@ TEST(Spacecraft, SmallConstantTorqueOnAllAxesFromRestMatchesForAShortTime) {
   }
 }
 
-TEST(Spacecraft, FromRestAtAGenericAttitudeAcceleratesAsTheInverseMassMatrix) {
-  // M(q) q_ddot = tau with M = T^T J T (C q_dot = 0 at rest): after one step of 1e-3 s,
-  // q_dot = M^-1 tau dt up to the change of M within the step (relative ~1e-6).
+TEST(Spacecraft, FromRestAtAGenericAttitudeAcceleratesAsJInverseTau) {
+  // The torque allocation tau_body = J T J^-1 tau gives q_ddot = J^-1 tau at rest (V_M = 0):
+  // after one step of 1e-3 s, q_dot = J^-1 tau dt up to the change of T within the step.
   const Vec q0 = V(0.7, -1.2, 0.9);
   const Eigen::Vector3d tau(0.02, -0.01, 0.03);  // N m (generalized)
   auto plant = MakePlant(Spacecraft(q0, V(0.0, 0.0, 0.0)), 3);
   plant->step(Vec(tau), kDt);
-  const Eigen::Matrix3d t = EulerRateMatrix(q0);
-  const Eigen::Matrix3d m = t.transpose() * Eigen::Vector3d(1.5, 1.2, 1.0).asDiagonal() * t;
-  const Eigen::Vector3d expected = m.inverse() * tau * kDt;
+  const Eigen::Vector3d expected = tau.cwiseQuotient(Eigen::Vector3d(1.5, 1.2, 1.0)) * kDt;
   EXPECT_LT((Eigen::Vector3d(plant->state().v) - expected).norm(), 1e-4 * expected.norm());
 }
 
-TEST(Spacecraft, GeneralizedTorqueDoesWorkTauDotQDot) {
-  // Power balance of the Euler-Lagrange form: dE/dt = tau . q_dot. Checks that tau is
-  // conjugate to q (tau_body = T^-T tau), at a generic attitude and rate, over 3 s.
+TEST(Spacecraft, AllocatedBodyTorqueDoesTheWorkTheKineticEnergyGains) {
+  // Power balance of the rigid body: dE/dt = tau_body . omega_body with the allocation
+  // tau_body = J T(q) J^-1 tau, at a generic attitude and rate, over 3 s.
   const Eigen::Vector3d j(1.5, 1.2, 1.0);
   const Vec q0 = V(0.3, 0.8, -0.5);
   auto plant = MakePlant(Spacecraft(q0, V(0.05, -0.1, 0.08)), 3);
@@ -352,9 +350,14 @@ TEST(Spacecraft, GeneralizedTorqueDoesWorkTauDotQDot) {
   const double e0 = energy(plant->state());
   double work = 0.0;
   for (int k = 0; k < 3000; ++k) {
-    const Vec before = plant->state().v;
+    auto power = [&](const PlantState& s) {
+      const Eigen::Vector3d torque_body =
+          j.asDiagonal() * (EulerRateMatrix(s.x) * Eigen::Vector3d(tau).cwiseQuotient(j));
+      return torque_body.dot(BodyRate(s));
+    };
+    const double before = power(plant->state());
     plant->step(tau, kDt);
-    work += tau.dot(0.5 * (before + plant->state().v)) * kDt;  // trapezoid
+    work += 0.5 * (before + power(plant->state())) * kDt;  // trapezoid
   }
   const double gained = energy(plant->state()) - e0;
   ASSERT_GT(std::abs(work), 0.05);  // J

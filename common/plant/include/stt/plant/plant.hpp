@@ -55,9 +55,12 @@ class Plant {
 // - spacecraft (n = 3): rigid body with principal inertia J = diag(inertia) [kg m^2], no
 //   gravity, body damping torque -damping omega_body. q = Euler angles [phi, theta, psi] [rad]
 //   with R = Rx(phi) Rz(psi) Ry(theta), omega_body = T(q) q_dot (see EulerRateMatrix). tau is
-//   the generalized force conjugate to q in M(q) q_ddot + C(q, q_dot) q_dot = tau with
-//   M = T^T J T, so the body torque applied is tau_body = T(q)^-T tau [N m]. T is singular at
-//   psi = +-pi/2 (there tau_body grows without bound); the paper's manoeuvre stays clear of it.
+//   a per-axis torque command [N m] that the spacecraft's torque allocator turns into the body
+//   torque tau_body = J T(q) J^-1 tau, so q_ddot = J^-1 tau + V_M(q, q_dot): the Euler-Lagrange
+//   form with M = J (Assumption 2 with m = 1/max J). The plain generalized force of M = T^T J T
+//   (tau_body = T^-T tau) breaks Assumption 2 on the way to the paper's q_d (M^-1 reaches ~190
+//   and changes sign patterns), which made the closed loop leave its tube. T is singular at
+//   psi = +-pi/2; the paper's manoeuvre stays clear of it.
 //   x0 are Euler angles, v0 = q_dot at t = 0. q is unwrapped continuously between steps.
 // The disturbance d(t) is an extra generalized force (same units as tau), evaluated at the
 // start time of each step.

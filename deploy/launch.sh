@@ -1,0 +1,148 @@
+#!/usr/bin/env bash
+# Runs the distributed STT stack: stt-obstacle-tracker, stt-tube-generator, stt-controller and
+# stt-plant-sim, over Fast DDS with the loopback profile by default.
+#
+#   deploy/launch.sh SCENARIO [--realtime] [--out DIR] [--profile XML] [--domain ID]
+#                    [--timeout S] [-- EXTRA ARGS FOR EVERY PROCESS]
+#
+# Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
+# into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
+# the plant simulator writes summary.json, trace.csv, obstacles.csv and stack_report.json there.
+# Exit code: the plant simulator's (0 only when the task was met; 1 task not met; 2 bad
+# configuration; 3 fault), 130 when interrupted. SIGINT/SIGTERM stop every process this script
+# started (by PID), wait for them and remove the Fast DDS shared-memory files they left behind
+# (only files created during this run whose lock no live process holds).
+set -uo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(dirname "$here")
+bin_dir=${STT_BIN_DIR:-$root/build/bin}
+profile=$here/profiles/loopback.xml
+domain=0
+out=""
+realtime=()
+timeout=5
+extra=()
+
+usage() { sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+(( $# >= 1 )) || usage
+scenario=""
+while (( $# )); do
+  case $1 in
+    --realtime) realtime=(--realtime); shift ;;
+    --out) out=${2:?--out needs a folder}; shift 2 ;;
+    --profile) profile=${2:?--profile needs a file}; shift 2 ;;
+    --domain) domain=${2:?--domain needs an id}; shift 2 ;;
+    --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
+    --) shift; extra=("$@"); break ;;
+    -h|--help) usage ;;
+    -*) echo "launch.sh: unknown option $1" >&2; usage ;;
+    *) [[ -z $scenario ]] || { echo "launch.sh: one scenario only" >&2; usage; }; scenario=$1; shift ;;
+  esac
+done
+[[ -n $scenario ]] || usage
+[[ -f $scenario ]] || { echo "launch.sh: scenario '$scenario' not found" >&2; exit 2; }
+[[ -f $profile ]] || { echo "launch.sh: DDS profile '$profile' not found" >&2; exit 2; }
+names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
+for n in "${names[@]}"; do
+  [[ -x $bin_dir/$n ]] || { echo "launch.sh: $bin_dir/$n missing (build it or set STT_BIN_DIR)" >&2; exit 2; }
+done
+[[ -n $out ]] || out=$root/runs/$(basename "${scenario%.*}")-$(date +%Y%m%d-%H%M%S)
+mkdir -p "$out" || exit 2
+out=$(cd "$out" && pwd)
+rm -f "$out"/*.ready
+profile=$(cd "$(dirname "$profile")" && pwd)/$(basename "$profile")
+
+# Belt and braces: the services load --profile explicitly; the factory default is the same file.
+export FASTRTPS_DEFAULT_PROFILES_FILE=$profile
+
+shm_before=$(mktemp)
+ls /dev/shm 2>/dev/null | sort >"$shm_before"
+
+declare -A pid_of=()
+pids=()
+start() {
+  local name=$1
+  "$bin_dir/$name" --scenario "$scenario" --profile "$profile" --domain "$domain" --out "$out" \
+    --timeout "$timeout" "${realtime[@]}" "${extra[@]}" >"$out/$name.console.log" 2>&1 &
+  pid_of[$name]=$!
+  pids+=($!)
+}
+
+# Removes Fast DDS SHM files created during this run that no live process holds any more.
+shm_cleanup() {
+  local f lock
+  while read -r f; do
+    case $f in
+      fastrtps_*_el|fastrtps_*_sl)
+        lock=/dev/shm/$f
+        [[ -e $lock ]] || continue
+        if flock -n -x "$lock" true 2>/dev/null; then
+          rm -f "$lock" "/dev/shm/${f%_??}" "/dev/shm/sem.${f%_??}_mutex"
+        fi ;;
+      fastrtps_port[0-9]*)  # a port segment left without its lock file (its owner was killed)
+        [[ $f == *_el || $f == *_sl ]] && continue
+        [[ -e /dev/shm/${f}_el || -e /dev/shm/${f}_sl ]] && continue
+        rm -f "/dev/shm/$f" "/dev/shm/sem.${f}_mutex" ;;
+    esac
+  done < <(ls /dev/shm 2>/dev/null | sort | comm -13 "$shm_before" -)
+  rm -f "$shm_before"
+}
+
+stop_all() {
+  local pid deadline
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
+  deadline=$((SECONDS + 5))
+  for pid in "${pids[@]}"; do
+    while kill -0 "$pid" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
+    kill -0 "$pid" 2>/dev/null && { echo "launch.sh: $pid did not stop, killing" >&2; kill -KILL "$pid" 2>/dev/null; }
+    wait "$pid" 2>/dev/null
+  done
+  pids=()
+  shm_cleanup
+}
+
+interrupted=0
+on_signal() { interrupted=1; }
+trap on_signal INT TERM
+
+for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
+echo "launch.sh: started ${names[*]} (pids ${pids[*]}), domain $domain, profile $profile, out $out"
+
+# Wait until every process has matched its peers (each writes <out>/<name>.ready).
+ready_deadline=$((SECONDS + 40))
+while :; do
+  (( interrupted )) && { echo "launch.sh: interrupted" >&2; stop_all; exit 130; }
+  missing=()
+  for n in "${names[@]}"; do [[ -f $out/$n.ready ]] || missing+=("$n"); done
+  (( ${#missing[@]} == 0 )) && break
+  for n in "${names[@]}"; do
+    if ! kill -0 "${pid_of[$n]}" 2>/dev/null; then
+      wait "${pid_of[$n]}"; rc=$?
+      echo "launch.sh: $n exited with $rc before the stack was ready (see $out/$n.console.log):" >&2
+      tail -3 "$out/$n.console.log" >&2
+      stop_all
+      (( rc == 0 )) && rc=3
+      exit $rc
+    fi
+  done
+  (( SECONDS > ready_deadline )) && { echo "launch.sh: not ready: ${missing[*]}" >&2; stop_all; exit 3; }
+  sleep 0.1
+done
+echo "launch.sh: all processes matched"
+
+# Run to the end: the plant simulator decides.
+plant=${pid_of[stt-plant-sim]}
+while kill -0 "$plant" 2>/dev/null; do
+  (( interrupted )) && { echo "launch.sh: interrupted, stopping the stack" >&2; stop_all; exit 130; }
+  sleep 0.1
+done
+wait "$plant"; rc=$?
+# The stages leave on the run-finished event; give them a moment, then stop what is left.
+deadline=$((SECONDS + 3))
+for n in stt-obstacle-tracker stt-tube-generator stt-controller; do
+  while kill -0 "${pid_of[$n]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
+done
+stop_all
+echo "launch.sh: stt-plant-sim exited with $rc ($( ((rc == 0)) && echo "task met" || echo "see $out/stt-plant-sim.log"))"
+exit $rc

@@ -1,0 +1,135 @@
+// IDL <-> core conversions of every topic, in one place. Outgoing: plain copies. Incoming: every
+// message is checked for the expected dimension and finite fields first; a malformed message is
+// dropped (std::nullopt) and counted in a DropCounter, whose total the services publish in health.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stt/controller.hpp"
+#include "stt/obstacle_tracker.hpp"
+#include "stt/tube.hpp"
+#include "stt/types.hpp"
+#include "stt_msgs/msg/Command.h"
+#include "stt_msgs/msg/Health.h"
+#include "stt_msgs/msg/ObstacleEstimates.h"
+#include "stt_msgs/msg/ObstacleMeasurements.h"
+#include "stt_msgs/msg/PlantState.h"
+#include "stt_msgs/msg/SimEvents.h"
+#include "stt_msgs/msg/Tube.h"
+
+namespace stt::dds {
+
+// Header fields: sim/robot time stamp, lockstep step k, publishing process.
+struct Meta {
+  std::int64_t stamp_ns = 0;
+  std::int64_t seq = 0;
+  std::string source;
+};
+
+// A converted incoming message with its header.
+template <class T>
+struct Received {
+  Meta meta;
+  T value;
+};
+
+// Counts dropped incoming messages (thread-safe: listeners run on DDS threads).
+class DropCounter {
+ public:
+  void drop(const std::string& topic, const std::string& reason);
+  std::uint64_t total() const { return total_.load(); }
+  std::string last_reason() const;
+
+ private:
+  std::atomic<std::uint64_t> total_{0};
+  mutable std::mutex mutex_;
+  std::string last_;
+};
+
+// --- payloads that have no single core struct ---
+
+struct MeasurementBatch {
+  double t = 0.0;  // s, time of the batch (t_k)
+  std::vector<ObstacleMeasurement> measurements;
+};
+
+struct EstimateBatch {
+  double t = 0.0;  // s, time the estimates are predicted to
+  TrackerOutput output;
+};
+
+struct CommandSample {
+  double t = 0.0;  // s, time of the state the command was computed from
+  ControlOutput control;
+};
+
+enum class SimEventKind : std::uint8_t {
+  kContact = stt_msgs::msg::SIM_EVENT_CONTACT,
+  kRunStarted = stt_msgs::msg::SIM_EVENT_RUN_STARTED,
+  kRunFinished = stt_msgs::msg::SIM_EVENT_RUN_FINISHED,
+  kFault = stt_msgs::msg::SIM_EVENT_FAULT,
+  kRunAborted = stt_msgs::msg::SIM_EVENT_RUN_ABORTED,
+};
+
+struct SimEvent {
+  double t = 0.0;
+  SimEventKind kind = SimEventKind::kRunStarted;
+  std::int32_t obstacle_id = -1;
+  double value = 0.0;
+  std::string detail;
+};
+
+enum class HealthState : std::uint8_t {
+  kStarting = stt_msgs::msg::HEALTH_STARTING,
+  kReady = stt_msgs::msg::HEALTH_READY,
+  kRunning = stt_msgs::msg::HEALTH_RUNNING,
+  kDegraded = stt_msgs::msg::HEALTH_DEGRADED,
+  kFault = stt_msgs::msg::HEALTH_FAULT,
+  kStopping = stt_msgs::msg::HEALTH_STOPPING,
+};
+const char* ToString(HealthState s);
+
+struct HealthReport {
+  std::string node;
+  HealthState state = HealthState::kStarting;
+  std::uint64_t processed = 0;
+  std::uint64_t dropped = 0;
+  std::uint64_t stale = 0;
+  std::uint64_t deadline_missed = 0;
+  std::uint32_t flags = 0;
+  double input_age = 0.0;  // s; +inf when an input never arrived
+  std::string detail;
+};
+
+// ns stamp of a time in s (rounded to the nearest ns).
+std::int64_t TimeToNs(double t);
+
+// --- outgoing ---
+stt_msgs::msg::PlantState ToMsg(const PlantState& s, const Meta& meta);
+stt_msgs::msg::ObstacleMeasurements ToMsg(const MeasurementBatch& b, const Meta& meta);
+stt_msgs::msg::ObstacleEstimates ToMsg(const EstimateBatch& b, const Meta& meta);
+stt_msgs::msg::Tube ToMsg(const TubeSample& s, const Meta& meta);
+stt_msgs::msg::Command ToMsg(const CommandSample& c, const Meta& meta);
+stt_msgs::msg::SimEvent ToMsg(const SimEvent& e, const Meta& meta);
+stt_msgs::msg::Health ToMsg(const HealthReport& h, const Meta& meta);
+
+// --- incoming: nullopt (and one count in `drops`) when malformed; n = the scenario's dimension ---
+std::optional<Received<PlantState>> FromMsg(const stt_msgs::msg::PlantState& m, int n,
+                                            DropCounter& drops);
+std::optional<Received<MeasurementBatch>> FromMsg(const stt_msgs::msg::ObstacleMeasurements& m,
+                                                  int n, DropCounter& drops);
+std::optional<Received<EstimateBatch>> FromMsg(const stt_msgs::msg::ObstacleEstimates& m, int n,
+                                               DropCounter& drops);
+std::optional<Received<TubeSample>> FromMsg(const stt_msgs::msg::Tube& m, int n,
+                                            DropCounter& drops);
+std::optional<Received<CommandSample>> FromMsg(const stt_msgs::msg::Command& m, int n,
+                                               DropCounter& drops);
+std::optional<Received<SimEvent>> FromMsg(const stt_msgs::msg::SimEvent& m, DropCounter& drops);
+std::optional<Received<HealthReport>> FromMsg(const stt_msgs::msg::Health& m, DropCounter& drops);
+
+}  // namespace stt::dds

@@ -1,0 +1,32 @@
+// Topic names of the distributed stack (ROS 2 conventions: "rt/" prefix) and the names of the
+// XML QoS profiles of their endpoints (deploy/profiles/*.xml). The only place these strings live.
+#pragma once
+
+#include <string>
+
+namespace stt::dds {
+
+inline constexpr const char kPlantStateTopic[] = "rt/stt/plant_state";
+inline constexpr const char kObstacleMeasurementsTopic[] = "rt/stt/obstacle_measurements";
+inline constexpr const char kObstacleEstimatesTopic[] = "rt/stt/obstacle_estimates";
+inline constexpr const char kTubeTopic[] = "rt/stt/tube";
+inline constexpr const char kCommandTopic[] = "rt/stt/command";
+inline constexpr const char kSimEventsTopic[] = "rt/stt/sim_events";
+inline constexpr const char kHealthTopic[] = "rt/stt/health";
+
+// The participant profile every profile file must define.
+inline constexpr const char kParticipantProfile[] = "stt_participant";
+
+enum class Endpoint { kWriter, kReader };
+
+// "stt.<key>.<lockstep|realtime>.<writer|reader>" for the per-step topics (key is the topic name
+// without "rt/stt/"), "stt.<key>.<writer|reader>" for sim_events and health.
+std::string QosProfileName(const std::string& topic, bool realtime, Endpoint endpoint);
+
+// Process names (also the source_id of their messages and the stem of their log/ready files).
+inline constexpr const char kPlantSimNode[] = "stt-plant-sim";
+inline constexpr const char kObstacleTrackerNode[] = "stt-obstacle-tracker";
+inline constexpr const char kTubeGeneratorNode[] = "stt-tube-generator";
+inline constexpr const char kControllerNode[] = "stt-controller";
+
+}  // namespace stt::dds

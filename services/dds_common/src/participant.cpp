@@ -1,0 +1,178 @@
+#include "stt/dds/participant.hpp"
+
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <thread>
+
+#include <fastrtps/attributes/PublisherAttributes.h>
+#include <fastrtps/attributes/SubscriberAttributes.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include "stt/dds/topics.hpp"
+
+namespace stt::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+using eprosima::fastrtps::xmlparser::XMLP_ret;
+using eprosima::fastrtps::xmlparser::XMLProfileManager;
+
+bool IsReadableFile(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string RealPath(const std::string& path) {
+  char* resolved = ::realpath(path.c_str(), nullptr);
+  if (resolved == nullptr) return path;
+  std::string out(resolved);
+  std::free(resolved);
+  return out;
+}
+
+}  // namespace
+
+std::string QosProfileName(const std::string& topic, bool realtime, Endpoint endpoint) {
+  std::string key = topic;
+  const std::string prefix = "rt/stt/";
+  if (key.rfind(prefix, 0) == 0) key = key.substr(prefix.size());
+  const char* end = endpoint == Endpoint::kWriter ? "writer" : "reader";
+  if (topic == kSimEventsTopic || topic == kHealthTopic) return "stt." + key + "." + end;
+  return "stt." + key + (realtime ? ".realtime." : ".lockstep.") + end;
+}
+
+void LoadProfiles(const std::string& path, const std::vector<std::string>& writer_profiles,
+                  const std::vector<std::string>& reader_profiles) {
+  if (path.empty()) throw ConfigError("--profile: no DDS profile file given");
+  if (!IsReadableFile(path)) {
+    throw ConfigError("--profile: DDS profile file '" + path + "' does not exist or is not a file");
+  }
+  fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+  // The factory's own defaults (DEFAULT_FASTRTPS_PROFILES.xml, FASTRTPS_DEFAULT_PROFILES_FILE)
+  // are loaded first so that they never override ours later; the same file twice would be an
+  // error (duplicate profile names), so it is loaded only once.
+  factory->load_profiles();
+  const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  const bool already = env != nullptr && RealPath(env) == RealPath(path);
+  if (!already && factory->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
+    throw ConfigError("--profile: DDS profile file '" + path +
+                      "' could not be loaded (XML syntax or schema error; Fast DDS logs the "
+                      "line)");
+  }
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw ConfigError("--profile: '" + path + "' defines no participant profile '" +
+                      std::string(kParticipantProfile) + "'");
+  }
+  for (const std::string& name : writer_profiles) {
+    eprosima::fastrtps::PublisherAttributes attributes;
+    if (XMLProfileManager::fillPublisherAttributes(name, attributes, false) != XMLP_ret::XML_OK) {
+      throw ConfigError("--profile: '" + path + "' defines no data_writer profile '" + name + "'");
+    }
+  }
+  for (const std::string& name : reader_profiles) {
+    eprosima::fastrtps::SubscriberAttributes attributes;
+    if (XMLProfileManager::fillSubscriberAttributes(name, attributes, false) != XMLP_ret::XML_OK) {
+      throw ConfigError("--profile: '" + path + "' defines no data_reader profile '" + name + "'");
+    }
+  }
+}
+
+Participant::Participant(const std::string& name, int domain) : name_(name) {
+  fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError("participant: profile '" + std::string(kParticipantProfile) +
+                   "' is not loaded (call LoadProfiles first)");
+  }
+  qos.name(name);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos);
+  if (participant_ == nullptr) {
+    throw DdsError("participant: could not create '" + name + "' in domain " +
+                   std::to_string(domain) + " from profile '" + kParticipantProfile + "'");
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  if (publisher_ == nullptr) {
+    factory->delete_participant(participant_);
+    throw DdsError("publisher: could not create the publisher of '" + name + "'");
+  }
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw DdsError("subscriber: could not create the subscriber of '" + name + "'");
+  }
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::topic(const std::string& name,
+                                const std::function<fdds::TopicDataType*()>& make_type) {
+  auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  fdds::TypeSupport type(make_type());
+  const std::string type_name = type.get_type_name();
+  if (participant_->find_type(type_name).empty() &&
+      type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("type: could not register '" + type_name + "' for topic '" + name + "'");
+  }
+  fdds::Topic* topic = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) {
+    throw DdsError("topic: could not create '" + name + "' of type '" + type_name + "'");
+  }
+  topics_.emplace(name, topic);
+  return topic;
+}
+
+fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const std::string& profile) {
+  fdds::DataWriter* writer = publisher_->create_datawriter_with_profile(topic, profile);
+  if (writer == nullptr) {
+    throw DdsError("data writer: could not create the writer of '" + topic->get_name() +
+                   "' from profile '" + profile + "'");
+  }
+  return writer;
+}
+
+fdds::DataReader* Participant::create_reader(fdds::Topic* topic, const std::string& profile,
+                                             fdds::DataReaderListener* listener) {
+  fdds::DataReader* reader = subscriber_->create_datareader_with_profile(topic, profile, listener);
+  if (reader == nullptr) {
+    throw DdsError("data reader: could not create the reader of '" + topic->get_name() +
+                   "' from profile '" + profile + "'");
+  }
+  return reader;
+}
+
+std::string WaitForMatches(const std::vector<MatchRequirement>& requirements, double timeout_s,
+                           const std::atomic<bool>& stop) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(timeout_s));
+  for (;;) {
+    std::string missing;
+    for (const MatchRequirement& r : requirements) {
+      const int have = r.endpoint->matched();
+      if (have < r.count) {
+        if (!missing.empty()) missing += "; ";
+        missing += r.endpoint->description() + ": " + std::to_string(have) + " of " +
+                   std::to_string(r.count) + " matched";
+      }
+    }
+    if (missing.empty()) return "";
+    if (stop.load()) return "stopped while waiting: " + missing;
+    if (std::chrono::steady_clock::now() >= deadline) return "matching timed out: " + missing;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+}  // namespace stt::dds

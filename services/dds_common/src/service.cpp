@@ -1,0 +1,178 @@
+#include "stt/dds/service.hpp"
+
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+
+#include "stt/dds/topics.hpp"
+
+namespace stt::dds {
+namespace {
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void OnStopSignal(int /*signal*/) { g_stop.store(true); }
+
+std::string DefaultProfile() {
+  if (const char* env = std::getenv("STT_DDS_PROFILE")) return env;
+#ifdef STT_DEFAULT_PROFILE
+  return STT_DEFAULT_PROFILE;
+#else
+  return "deploy/profiles/loopback.xml";
+#endif
+}
+
+}  // namespace
+
+void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
+  o.profile = DefaultProfile();
+  app.add_option("--scenario", o.scenario, "scenario YAML file")->required();
+  app.add_option("--profile", o.profile,
+                 "Fast DDS XML profile file (participant profile 'stt_participant' and the "
+                 "endpoint QoS profiles)")
+      ->capture_default_str();
+  app.add_option("--domain", o.domain, "DDS domain id")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("--out", o.out, "output folder (log file, readiness file, run outputs)");
+  app.add_flag("--realtime", o.realtime,
+               "run on wall time with the latest inputs (default: the scenario's sim.clock)");
+  app.add_option("--timeout", o.timeout, "lockstep: s to wait for a stage's answer (fault after)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--match-timeout", o.match_timeout, "s to wait for the other processes")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--stale", o.stale,
+                 "realtime: input age in s beyond which the bounded stale brake is commanded")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--health-period", o.health_period, "s between health messages")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+std::shared_ptr<spdlog::logger> MakeLogger(const std::string& node, const std::string& out_dir) {
+  std::vector<spdlog::sink_ptr> sinks;
+  sinks.push_back(std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);
+    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(
+        (std::filesystem::path(out_dir) / (node + ".log")).string(), true));
+  }
+  auto logger = std::make_shared<spdlog::logger>(node, sinks.begin(), sinks.end());
+  logger->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%n] [%l] %v");
+  logger->flush_on(spdlog::level::info);
+  spdlog::set_default_logger(logger);
+  return logger;
+}
+
+void InstallStopHandlers() {
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+}
+
+const std::atomic<bool>& StopFlag() { return g_stop; }
+bool StopRequested() { return g_stop.load(); }
+
+Scenario PrepareService(ServiceOptions& options, const ServiceEndpoints& endpoints) {
+  Scenario scenario = LoadScenario(options.scenario);
+  if (scenario.sim.clock == ClockMode::kRealtime) options.realtime = true;
+  std::vector<std::string> writers, readers;
+  for (const std::string& t : endpoints.writes) {
+    writers.push_back(QosProfileName(t, options.realtime, Endpoint::kWriter));
+  }
+  for (const std::string& t : endpoints.reads) {
+    readers.push_back(QosProfileName(t, options.realtime, Endpoint::kReader));
+  }
+  LoadProfiles(options.profile, writers, readers);
+  return scenario;
+}
+
+int RunService(int argc, char** argv, const std::string& node, const std::string& description,
+               const ServiceEndpoints& endpoints, const std::function<void(CLI::App&)>& add_options,
+               const ServiceRun& run) {
+  CLI::App app{description, node};
+  ServiceOptions options;
+  AddServiceOptions(app, options);
+  if (add_options) add_options(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitConfig;
+  }
+  std::shared_ptr<spdlog::logger> log;
+  try {
+    log = MakeLogger(node, options.out);
+  } catch (const std::exception& e) {
+    std::cerr << node << ": --out " << options.out << ": " << e.what() << std::endl;
+    return kExitConfig;
+  }
+  Scenario scenario;
+  try {
+    scenario = PrepareService(options, endpoints);
+  } catch (const ScenarioError& e) {
+    log->error("scenario '{}' rejected: {}", options.scenario, e.what());
+    return kExitConfig;
+  } catch (const ConfigError& e) {
+    log->error("profile rejected: {}", e.what());
+    return kExitConfig;
+  } catch (const std::exception& e) {
+    log->error("configuration error: {}", e.what());
+    return kExitConfig;
+  }
+  log->info("scenario '{}' ({}), profile '{}', domain {}, clock {}", scenario.name,
+            options.scenario, options.profile, options.domain,
+            options.realtime ? "realtime" : "lockstep");
+  InstallStopHandlers();
+  try {
+    const int code = run(scenario, options, *log);
+    log->info("exit code {}", code);
+    return code;
+  } catch (const DdsError& e) {
+    log->error("DDS error: {}", e.what());
+  } catch (const std::exception& e) {
+    log->error("fault: {}", e.what());
+  }
+  return kExitFault;
+}
+
+void AnnounceReady(const std::string& node, const std::string& out_dir, const std::string& detail) {
+  if (!out_dir.empty()) {
+    std::ofstream(std::filesystem::path(out_dir) / (node + ".ready")) << detail << "\n";
+  }
+  std::cout << "READY " << node << " " << detail << std::endl;
+}
+
+std::int64_t StepStampNs(std::int64_t k, double dt) { return k * std::llround(dt * 1e9); }
+double StepTime(std::int64_t k, double dt) {
+  return static_cast<double>(StepStampNs(k, dt)) * 1e-9;
+}
+
+HealthPublisher::HealthPublisher(Participant& participant, std::string node, double period_s)
+    : writer_(participant, kHealthTopic, QosProfileName(kHealthTopic, false, Endpoint::kWriter)),
+      node_(std::move(node)),
+      period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(period_s))),
+      next_(std::chrono::steady_clock::now()) {}
+
+void HealthPublisher::update(const HealthReport& report, std::int64_t stamp_ns, std::int64_t seq,
+                             bool force) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now < next_) return;
+  next_ = now + period_;
+  HealthReport r = report;
+  r.node = node_;
+  stt_msgs::msg::Health msg = ToMsg(r, Meta{stamp_ns, seq, node_});
+  writer_.write(msg);
+}
+
+}  // namespace stt::dds

@@ -1,0 +1,38 @@
+# Tests of the distributed stack. Every DDS test uses its own domain id and, where the tool
+# exists, runs inside /work/shared/tools/no-offhost-traffic (fails if a packet leaves loopback).
+if(NOT STT_BUILD_DDS)
+  return()
+endif()
+
+stt_add_test(stt_dds_adapters_test adapters_test.cpp)
+target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)
+
+set(STT_NO_OFFHOST /work/shared/tools/no-offhost-traffic)
+if(EXISTS ${STT_NO_OFFHOST})
+  set(stt_guard ${STT_NO_OFFHOST} --)
+else()
+  set(stt_guard)
+endif()
+
+# Participant/profile tests open DDS participants (domains 71, 72): run them in the guard.
+add_executable(stt_dds_profiles_test profiles_test.cpp)
+target_link_libraries(stt_dds_profiles_test PRIVATE stt_dds GTest::gtest GTest::gtest_main
+                                                    stt_warnings)
+target_compile_definitions(stt_dds_profiles_test PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME stt_dds_profiles COMMAND ${stt_guard} $<TARGET_FILE:stt_dds_profiles_test>)
+
+set(stt_dds_bins stt_plant_sim stt_obstacle_tracker stt_tube_generator stt_controller)
+set(stt_env STT_BIN_DIR=${PROJECT_BINARY_DIR}/bin STT_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+function(stt_add_stack_test name domain script timeout)
+  add_test(NAME ${name}
+           COMMAND ${stt_guard} bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${domain} ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${stt_env}" TIMEOUT ${timeout}
+                                          RESOURCE_LOCK stt_dds_cpu)
+endfunction()
+
+stt_add_stack_test(stt_dds_lockstep_equality 61 lockstep_equality.sh 900)
+stt_add_stack_test(stt_dds_bad_config 62 bad_config.sh 300)
+stt_add_stack_test(stt_dds_realtime_2d 63 realtime_run.sh 1000)
+set_tests_properties(stt_dds_realtime_2d PROPERTIES LABELS long)
+stt_add_stack_test(stt_dds_kill_restart 64 kill_restart.sh 1000)
+set_tests_properties(stt_dds_kill_restart PROPERTIES LABELS long)
