@@ -31,6 +31,15 @@ function(stt_add_stack_test name domain script timeout)
 endfunction()
 
 stt_add_stack_test(stt_dds_lockstep_equality 61 lockstep_equality.sh 900)
+# Each case study through the full stack, first seconds only (about 300 lockstep steps/s).
+stt_add_stack_test(stt_dds_lockstep_equality_mobile_robot_2d 65 lockstep_equality.sh 900
+                   ${PROJECT_SOURCE_DIR}/deploy/scenarios/mobile_robot_2d.yaml 4.0)
+stt_add_stack_test(stt_dds_lockstep_equality_quadrotor_3d 66 lockstep_equality.sh 900
+                   ${PROJECT_SOURCE_DIR}/deploy/scenarios/quadrotor_3d.yaml 4.0)
+stt_add_stack_test(stt_dds_lockstep_equality_spacecraft 67 lockstep_equality.sh 900
+                   ${PROJECT_SOURCE_DIR}/deploy/scenarios/spacecraft_attitude.yaml 4.0)
+stt_add_stack_test(stt_dds_lockstep_equality_comparison_rt_stt 68 lockstep_equality.sh 900
+                   ${PROJECT_SOURCE_DIR}/deploy/scenarios/comparison_rt_stt.yaml 4.0)
 stt_add_stack_test(stt_dds_bad_config 62 bad_config.sh 300)
 stt_add_stack_test(stt_dds_realtime_2d 63 realtime_run.sh 1000)
 set_tests_properties(stt_dds_realtime_2d PROPERTIES LABELS long)

@@ -75,8 +75,8 @@ BoundedTransformConstants ComputeBoundedTransformConstants(double a) {
   BoundedTransformConstants c;
   c.alpha = MaximizeOnInterval([a](double s) { return PsiDerivativeInside(s, a); }, kLo, kHi);
   c.beta = MaximizeOnInterval([a](double s) { return PsiDerivativeInside(s, a) * s; }, kLo, kHi);
-  c.theta = std::max(
-      1.0, MaximizeOnInterval([a](double s) { return PsiInside(s, a) / s; }, kLo, kHi));
+  c.theta =
+      std::max(1.0, MaximizeOnInterval([a](double s) { return PsiInside(s, a) / s; }, kLo, kHi));
   return c;
 }
 

@@ -15,7 +15,8 @@ InputConstrainedController::InputConstrainedController(ControllerParameters p)
     : p_(std::move(p)), psi_(p_.psi_a) {
   using namespace detail;
   const Eigen::Index n = p_.tau_max.size();
-  if (n != 2 && n != 3) Fail("controller.tau_max", FormatVec(p_.tau_max), "must have 2 or 3 entries");
+  if (n != 2 && n != 3)
+    Fail("controller.tau_max", FormatVec(p_.tau_max), "must have 2 or 3 entries");
   RequirePositiveEntries("bounds.tau_max", p_.tau_max, n);
   RequirePositive("controller.v_max", p_.v_max);
   RequirePositive("controller.mu_v", p_.mu_v);

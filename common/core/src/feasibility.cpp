@@ -86,8 +86,8 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design) {
       design.initial_set.radius, false);
   Add(r, "r_max<=d_T", "eqn:rad_max: r_max <= d_T (radius of the target set)", tube.r_max,
       design.target_set.radius, false);
-  Add(r, "r_max<=r_a", "eqn:rad_max: r_max <= r_a (acting radius)", tube.r_max,
-      tube.acting_radius, false);
+  Add(r, "r_max<=r_a", "eqn:rad_max: r_max <= r_a (acting radius)", tube.r_max, tube.acting_radius,
+      false);
   Add(r, "k2>=v_o", "Theorem 1 (ii): k2 >= v_o so the centre outruns every unsafe set",
       design.speed_bound, tube.k2, false);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -100,13 +100,14 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design) {
   const double offset = (x0 - tube.start).norm();
   Add(r, "x(0)_in_Gamma(0)", "Theorem 2: ||x(0) - c(0)|| < r_min_tube (guaranteed radius)", offset,
       r.minimum_radius, true);
-  Add(r, "x(0)_in_S", "Definition 1: x(0) in the initial set S", offset,
-      design.initial_set.radius, false);
+  Add(r, "x(0)_in_S", "Definition 1: x(0) in the initial set S", offset, design.initial_set.radius,
+      false);
   // |e_v(0)| < p_v: the velocity error must start inside the funnel (eqn:funnel at t = 0), with
   // v_r(0) evaluated at the guaranteed radius (the largest |v_r| the start can produce).
   const BoundedTransform psi(ctl.psi_a);
   Vec v_r0 = Vec::Zero(n);
-  if (offset > 0.0) v_r0 = (-ctl.v_max * psi.value(offset / r.minimum_radius) / offset) * (x0 - tube.start);
+  if (offset > 0.0)
+    v_r0 = (-ctl.v_max * psi.value(offset / r.minimum_radius) / offset) * (x0 - tube.start);
   const Vec e_v0 = design.initial_state.v - v_r0;
   for (Eigen::Index i = 0; i < n; ++i) {
     Add(r, Indexed("|e_v(0)|<p_v", i), "eqn:funnel: the velocity error starts inside the funnel",
@@ -117,8 +118,8 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design) {
     for (const Obstacle& o : design.initial_obstacles) {
       clearance = std::min(clearance, (tube.start - o.center).norm() - o.radius);
     }
-    Add(r, "start_clear", "Theorem 1 (ii): every unsafe set starts >= r_min from c(0)",
-        tube.r_min, clearance, false);
+    Add(r, "start_clear", "Theorem 1 (ii): every unsafe set starts >= r_min from c(0)", tube.r_min,
+        clearance, false);
   }
   return r;
 }

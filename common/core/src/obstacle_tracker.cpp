@@ -79,8 +79,7 @@ TrackerState ObstacleTracker::update(const TrackerState& state,
     joseph(0, 0) -= gain[0];
     joseph(1, 0) -= gain[1];
     // Joseph form keeps the covariance symmetric positive semi-definite.
-    track.covariance = joseph * track.covariance * joseph.transpose() +
-                       r * gain * gain.transpose();
+    track.covariance = joseph * track.covariance * joseph.transpose() + r * gain * gain.transpose();
     track.radius = m.radius;
     it->second = track;
   }

@@ -68,7 +68,8 @@ TubeSample RtSttTubeGenerator::evaluate(const TubeState& state,
   }
   const RadiusResult radius = SmoothMinRadius(p_.r_max, d1, p_.nu);
   out.radius = radius.radius;
-  if (nearest != nullptr) out.radius_rate = radius.weight * m.dot(out.center_rate - nearest->velocity);
+  if (nearest != nullptr)
+    out.radius_rate = radius.weight * m.dot(out.center_rate - nearest->velocity);
   out.reached = (state.center - p_.target).norm() + out.radius <= p_.target_radius;
   return out;
 }

@@ -43,7 +43,8 @@ bool HasClosePair(const std::vector<Obstacle>& obstacles, double gap) {
   std::vector<std::size_t> order(obstacles.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   auto lower = [&](std::size_t i) { return obstacles[i].center[0] - obstacles[i].radius; };
-  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return lower(i) < lower(j); });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t i, std::size_t j) { return lower(i) < lower(j); });
   for (std::size_t a = 0; a < order.size(); ++a) {
     const Obstacle& oa = obstacles[order[a]];
     const double reach = oa.center[0] + oa.radius + gap;

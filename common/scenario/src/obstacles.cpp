@@ -6,9 +6,9 @@
 //
 // Per obstacle, in this order: radius, then the n centre coordinates; a draw that touches an
 // excluded ball, or comes within 2 r_a of an obstacle already placed (Assumption 4 holds at
-// t = 0; later, as they move, the tube generator merges the ones that come closer), is redrawn (radius and centre again), at most 10000 times per obstacle. Once
-// placed, its velocity is drawn: direction (2-D: one angle; 3-D: z and azimuth, uniform on the
-// sphere), then speed.
+// t = 0; later, as they move, the tube generator merges the ones that come closer), is redrawn
+// (radius and centre again), at most 10000 times per obstacle. Once placed, its velocity is drawn:
+// direction (2-D: one angle; 3-D: z and azimuth, uniform on the sphere), then speed.
 
 #include <algorithm>
 #include <cmath>

@@ -12,8 +12,8 @@ namespace stt {
 namespace {
 
 // Error flags (as opposed to the informative outside-tube/outside-funnel ones).
-constexpr std::uint32_t kErrorFlags = kControlNonFiniteState | kControlNonFiniteTube |
-                                      kControlDimensionMismatch | kControlStaleInput;
+constexpr std::uint32_t kErrorFlags =
+    kControlNonFiniteState | kControlNonFiniteTube | kControlDimensionMismatch | kControlStaleInput;
 
 bool Inside(const Ball& ball, const Vec& x) { return (x - ball.center).norm() <= ball.radius; }
 
@@ -40,7 +40,9 @@ double StandardNormal(std::uint64_t key) {
 
 std::int64_t StepStampNs(std::int64_t k, double dt) { return k * std::llround(dt * 1e9); }
 
-double StepTime(std::int64_t k, double dt) { return static_cast<double>(StepStampNs(k, dt)) * 1e-9; }
+double StepTime(std::int64_t k, double dt) {
+  return static_cast<double>(StepStampNs(k, dt)) * 1e-9;
+}
 
 SummaryAccumulator::SummaryAccumulator(const Scenario& scenario, const FeasibilityReport& report)
     : target_(scenario.target_set), dt_(scenario.sim.dt) {
@@ -151,8 +153,9 @@ std::vector<ObstacleMeasurement> MeasureObstacles(const std::vector<Obstacle>& t
     m.position = o.center;
     if (sigma > 0.0) {
       for (Eigen::Index i = 0; i < o.center.size(); ++i) {
-        const std::uint64_t key = Mix(Mix(Mix(seed) ^ static_cast<std::uint64_t>(k)) ^
-                                      (static_cast<std::uint64_t>(o.id) << 2 | static_cast<std::uint64_t>(i)));
+        const std::uint64_t key =
+            Mix(Mix(Mix(seed) ^ static_cast<std::uint64_t>(k)) ^
+                (static_cast<std::uint64_t>(o.id) << 2 | static_cast<std::uint64_t>(i)));
         m.position[i] += sigma * StandardNormal(key);
       }
     }
@@ -171,7 +174,8 @@ RunSummary RunClosedLoop(const Scenario& scenario, const FeasibilityReport& repo
                          const ClosedLoopCallbacks& callbacks) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double dt = scenario.sim.dt;
-  const std::int64_t last_step = static_cast<std::int64_t>(std::ceil(scenario.sim.duration / dt - 1e-9));
+  const std::int64_t last_step =
+      static_cast<std::int64_t>(std::ceil(scenario.sim.duration / dt - 1e-9));
   const std::int64_t progress_every = std::max<std::int64_t>(1, last_step / 100);
 
   const std::unique_ptr<TubeLaw> tube_law = MakeTubeLaw(scenario);
@@ -190,9 +194,9 @@ RunSummary RunClosedLoop(const Scenario& scenario, const FeasibilityReport& repo
   for (std::int64_t k = 0;; ++k) {
     const double t = StepTime(k, dt);
     const std::vector<Obstacle> truth = TrueObstaclesAt(initial, t);
-    tracks = tracker.update(
-        tracks, MeasureObstacles(truth, t, k, scenario.obstacles.measurement_noise,
-                                 scenario.obstacles.measurement_seed));
+    tracks =
+        tracker.update(tracks, MeasureObstacles(truth, t, k, scenario.obstacles.measurement_noise,
+                                                scenario.obstacles.measurement_seed));
     const TrackerOutput estimates = tracker.estimates(tracks, t);
 
     tube_state.t = t;
@@ -204,7 +208,8 @@ RunSummary RunClosedLoop(const Scenario& scenario, const FeasibilityReport& repo
     record.state.t = t;
     record.control = control_law->compute(record.state, record.tube);
     record.clearance = Clearance(record.state.x, truth);
-    for (std::size_t j = 0; j < truth.size(); ++j) balls[j] = Ball{truth[j].center, truth[j].radius};
+    for (std::size_t j = 0; j < truth.size(); ++j)
+      balls[j] = Ball{truth[j].center, truth[j].radius};
     record.contact = plant->in_contact(balls);
 
     summary.add(record);

@@ -55,15 +55,15 @@ std::FILE* OpenOrThrow(const std::filesystem::path& path) {
 
 }  // namespace
 
-RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension,
-                                 OutputOptions options)
+RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, OutputOptions options)
     : directory_(directory), n_(dimension), options_(options) {
   if (options_.trace_every < 1 || options_.obstacles_every < 1) {
     throw std::invalid_argument("output decimation must be >= 1 step");
   }
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
-  if (ec) throw std::runtime_error("cannot create output folder " + directory_ + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot create output folder " + directory_ + ": " + ec.message());
   const std::filesystem::path dir(directory_);
   trace_ = OpenOrThrow(dir / "trace.csv");
   obstacles_ = OpenOrThrow(dir / "obstacles.csv");

@@ -65,8 +65,8 @@ TEST(InputConstrainedController, MatchesBothStagesOfTheControlLawByHand) {
 
 TEST(InputConstrainedController, CommandsZeroAtTheTubeCentreAtRest) {
   const InputConstrainedController ctl(Paper2D());
-  const ControlOutput out = ctl.compute(PlantState{0.0, V2(1.0, 2.0), V2(0.0, 0.0)},
-                                        Tube(V2(1.0, 2.0), 0.4));
+  const ControlOutput out =
+      ctl.compute(PlantState{0.0, V2(1.0, 2.0), V2(0.0, 0.0)}, Tube(V2(1.0, 2.0), 0.4));
   EXPECT_EQ(out.tau.norm(), 0.0);
 }
 

@@ -170,8 +170,8 @@ TEST(TubeGenerator, BlendsGoalAndAvoidanceTermsInsideTheActingRadius) {
   const double lambda = 0.6;
   const Vec m = V2(-1.0, 0.0);
   const Vec v = V2(0.0, -1.0);  // m rotated +90 degrees
-  const Vec expected = lambda * 0.06 * Gamma(s.center, V2(3.0, 3.0), 0.1) +
-                       (1 - lambda) * (0.03 * m + 0.03 * v);
+  const Vec expected =
+      lambda * 0.06 * Gamma(s.center, V2(3.0, 3.0), 0.1) + (1 - lambda) * (0.03 * m + 0.03 * v);
   EXPECT_NEAR((out.center_rate - expected).norm(), 0.0, 1e-15);
   EXPECT_NEAR(out.nearest_distance, 0.7, 1e-15);
   const RadiusResult r = SmoothMinRadius(0.45, 0.7, 50.0);
@@ -215,8 +215,8 @@ TEST(TubeGenerator, RatesStayWithinLemmaSttBoundForRandomConfigurations) {
     // One unsafe set somewhere with d >= 0 (Theorem 1 (ii) keeps the centre there).
     const double r_o = 0.05 + 0.5 * u(rng);
     const double dist = r_o + p.r_min + 1.5 * p.acting_radius * u(rng);
-    const std::vector<Obstacle> obs = {
-        MakeObstacle(1, s.center + dist * RandomUnit(rng, n), r_o, v_o * u(rng) * RandomUnit(rng, n))};
+    const std::vector<Obstacle> obs = {MakeObstacle(1, s.center + dist * RandomUnit(rng, n), r_o,
+                                                    v_o * u(rng) * RandomUnit(rng, n))};
     const TubeSample out = tube.evaluate(s, obs);
     ASSERT_LE(out.center_rate.norm(), bound.center_rate * (1 + 1e-12));
     ASSERT_LE(std::fabs(out.radius_rate), bound.radius_rate * (1 + 1e-12));
@@ -294,11 +294,12 @@ TEST(TubeGenerator, KeepsTheCentreClearOfAMovingUnsafeSetAndTheRadiusPositive) {
     const TubeGenerator tube(p);
     const Vec on_path = (1.2 + 1.5 * u(rng)) * Vec::Constant(n, 1.0 / std::sqrt(n));
     const Vec heading = (-on_path.normalized() + 0.5 * RandomUnit(rng, n)).normalized();
-    const Obstacle initial = MakeObstacle(0, on_path + 0.2 * RandomUnit(rng, n),
-                                          0.1 + 0.2 * u(rng), v_o * heading);
+    const Obstacle initial =
+        MakeObstacle(0, on_path + 0.2 * RandomUnit(rng, n), 0.1 + 0.2 * u(rng), v_o * heading);
     TubeState s = tube.initial_state();
     const double dt = 0.01;
-    const double tolerance = 2 * dt * (ComputeTubeRateBounds(p.k1, p.k2, p.k3, v_o).center_rate + v_o);
+    const double tolerance =
+        2 * dt * (ComputeTubeRateBounds(p.k1, p.k2, p.k3, v_o).center_rate + v_o);
     for (int k = 0; k < 4000; ++k) {
       Obstacle now = initial;
       now.center += s.t * now.velocity;
@@ -331,8 +332,8 @@ TEST(FindActingUnsafeSet, MergesOnlyTheSetsInsideTheActingRegion) {
   };
   // r_min 0.4, r_a 0.5: a set acts when ||c - o|| - r_o <= 0.9. Sets 5 and 2 both act and
   // overlap, so the nearest (2) absorbs 5; set 1 acts too but stays 1.6 away.
-  const std::vector<Obstacle> obs = {ball(5, 1.0, 0.0, 0.2),  ball(2, 0.9, 0.3, 0.2),
-                                     ball(9, 0.0, 3.0, 0.2),  ball(4, 3.0, 3.0, 0.2),
+  const std::vector<Obstacle> obs = {ball(5, 1.0, 0.0, 0.2), ball(2, 0.9, 0.3, 0.2),
+                                     ball(9, 0.0, 3.0, 0.2), ball(4, 3.0, 3.0, 0.2),
                                      ball(1, -1.0, -0.3, 0.2)};
   const ActingUnsafeSet a = FindActingUnsafeSet(c, obs, 0.4, 0.5);
   ASSERT_TRUE(a.any);

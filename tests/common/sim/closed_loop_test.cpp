@@ -103,7 +103,8 @@ TEST(MeasureObstacles, IsExactWithoutNoiseAndReproducibleWithIt) {
   // The noise has the requested standard deviation.
   double sum2 = 0.0;
   const int draws = 20000;
-  for (int k = 0; k < draws; ++k) sum2 += MeasureObstacles({o}, 0.0, k, 0.1, 9)[0].position.squaredNorm();
+  for (int k = 0; k < draws; ++k)
+    sum2 += MeasureObstacles({o}, 0.0, k, 0.1, 9)[0].position.squaredNorm();
   EXPECT_NEAR(std::sqrt(sum2 / (2.0 * draws)), 0.1, 0.003);
 }
 

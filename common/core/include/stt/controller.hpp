@@ -21,21 +21,21 @@ struct ControllerParameters {
 // Why an output is not the plain control law. Bit flags; 0 means nominal.
 enum ControlFlag : std::uint32_t {
   kControlNominal = 0,
-  kControlNonFiniteState = 1u << 0,  // x or v not finite: tau = 0
-  kControlNonFiniteTube = 1u << 1,   // c, r not finite or r <= 0: bounded brake on v
+  kControlNonFiniteState = 1u << 0,     // x or v not finite: tau = 0
+  kControlNonFiniteTube = 1u << 1,      // c, r not finite or r <= 0: bounded brake on v
   kControlDimensionMismatch = 1u << 2,  // inputs of the wrong dimension: tau = 0
-  kControlOutsideTube = 1u << 3,     // e1 >= 1 (informative; the law still applies)
-  kControlOutsideFunnel = 1u << 4,   // some |eps_v,i| >= 1 (informative)
-  kControlStaleInput = 1u << 5,      // set by the caller when it commands the stale brake
+  kControlOutsideTube = 1u << 3,        // e1 >= 1 (informative; the law still applies)
+  kControlOutsideFunnel = 1u << 4,      // some |eps_v,i| >= 1 (informative)
+  kControlStaleInput = 1u << 5,         // set by the caller when it commands the stale brake
 };
 
 struct ControlOutput {
-  Vec tau;             // commanded generalized force, |tau_i| <= tau_max_i always
-  double e1 = 0.0;     // ||x - c|| / r
-  Vec v_r;             // stage-1 velocity reference
-  Vec e_v;             // v - v_r
-  Vec rho_v;           // funnel half-width rho_v(t)
-  Vec eps_v;           // e_v / rho_v, component-wise
+  Vec tau;          // commanded generalized force, |tau_i| <= tau_max_i always
+  double e1 = 0.0;  // ||x - c|| / r
+  Vec v_r;          // stage-1 velocity reference
+  Vec e_v;          // v - v_r
+  Vec rho_v;        // funnel half-width rho_v(t)
+  Vec eps_v;        // e_v / rho_v, component-wise
   std::uint32_t flags = kControlNominal;
 };
 

@@ -13,11 +13,11 @@ namespace stt {
 
 // What the designer knows about the unknown plant (Assumptions 1-3).
 struct PlantBounds {
-  Vec tau_max;          // \bar tau (N or N m)
-  double m_lower = 0;   // \underline m: M^{-1} \bar tau >= m_lower \bar tau
-  double m_i = 0;       // \underline m_i: |M^{-1} d| <= m_i \bar d
-  Vec d_max;            // \bar d
-  Vec vm_max;           // V_M^max
+  Vec tau_max;         // \bar tau (N or N m)
+  double m_lower = 0;  // \underline m: M^{-1} \bar tau >= m_lower \bar tau
+  double m_i = 0;      // \underline m_i: |M^{-1} d| <= m_i \bar d
+  Vec d_max;           // \bar d
+  Vec vm_max;          // V_M^max
 };
 
 struct DesignInputs {
@@ -57,9 +57,9 @@ struct FeasibilityReport {
   TubeRateBounds rates;
   BoundedTransformConstants psi;
   double reference_acceleration = 0.0;  // a_r
-  double minimum_radius = 0.0;          // -(1/nu) ln(e^{-nu r_max} + e^{-nu r_min}), Theorem 1 (iii)
-  double required_v = 0.0;              // right-hand side of eqn:v_bar_feas
-  Vec required_tau;                     // right-hand side of eqn:tau_bar_feas per axis
+  double minimum_radius = 0.0;  // -(1/nu) ln(e^{-nu r_max} + e^{-nu r_min}), Theorem 1 (iii)
+  double required_v = 0.0;      // right-hand side of eqn:v_bar_feas
+  Vec required_tau;             // right-hand side of eqn:tau_bar_feas per axis
   std::vector<FeasibilityCondition> conditions;
   bool feasible() const;
   // The first failing condition, or nullptr.

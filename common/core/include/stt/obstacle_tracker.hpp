@@ -2,8 +2,8 @@
 // obstacle id. Its estimates feed the tube generator, which then sees inflated, merged balls.
 #pragma once
 
-#include <cstdint>
 #include <Eigen/Core>
+#include <cstdint>
 #include <map>
 #include <vector>
 
@@ -19,11 +19,11 @@ struct ObstacleMeasurement {
 };
 
 struct TrackerParameters {
-  double position_noise = 0.0;    // measurement standard deviation (units); 0 = exact
+  double position_noise = 0.0;      // measurement standard deviation (units); 0 = exact
   double acceleration_noise = 0.0;  // process noise spectral density (units/s^2)
-  double sigma_inflation = 3.0;   // radius grows by this many standard deviations of position
-  double speed_bound = 0.0;       // v_o: radius grows by v_o * (age of the data)
-  double acting_radius = 0.0;     // for merging (Assumption 4); 0 disables merging
+  double sigma_inflation = 3.0;     // radius grows by this many standard deviations of position
+  double speed_bound = 0.0;         // v_o: radius grows by v_o * (age of the data)
+  double acting_radius = 0.0;       // for merging (Assumption 4); 0 disables merging
 };
 
 // State of one filter, explicit. The constant-velocity model, its noise and the measurement are
@@ -31,10 +31,10 @@ struct TrackerParameters {
 // 2x2 covariance of (position, velocity) along an axis.
 struct TrackState {
   std::int32_t id = 0;
-  double t = 0.0;       // s, time of the last update
-  double radius = 0.0;  // reported physical radius (units)
-  Vec position;         // estimated centre at t (units)
-  Vec velocity;         // estimated velocity (units/s)
+  double t = 0.0;                                        // s, time of the last update
+  double radius = 0.0;                                   // reported physical radius (units)
+  Vec position;                                          // estimated centre at t (units)
+  Vec velocity;                                          // estimated velocity (units/s)
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  // per-axis [pos, vel] covariance
 };
 

@@ -21,7 +21,8 @@ class RtSttTubeGenerator final : public TubeLaw {
  public:
   RtSttTubeGenerator(TubeParameters tube, RtSttParameters rt);
   TubeState initial_state() const override;
-  TubeSample evaluate(const TubeState& state, const std::vector<Obstacle>& obstacles) const override;
+  TubeSample evaluate(const TubeState& state,
+                      const std::vector<Obstacle>& obstacles) const override;
 
  private:
   TubeParameters p_;

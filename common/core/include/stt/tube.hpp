@@ -35,11 +35,11 @@ struct TubeState {
 
 // Everything a controller and a logger need about the tube at one instant.
 struct TubeSample {
-  double t = 0.0;              // s
-  Vec center;                  // c(t)
-  Vec center_rate;             // dc/dt (units/s)
-  double radius = 0.0;         // r(t) (units)
-  double radius_rate = 0.0;    // dr/dt (units/s)
+  double t = 0.0;            // s
+  Vec center;                // c(t)
+  Vec center_rate;           // dc/dt (units/s)
+  double radius = 0.0;       // r(t) (units)
+  double radius_rate = 0.0;  // dr/dt (units/s)
   TubeMode mode = TubeMode::kGoal;
   std::int32_t nearest_obstacle = -1;  // id of the unsafe set with the smallest d1, -1 if none
   double nearest_distance = 0.0;       // d1 = ||c - o|| - r_o of that set (units), +inf if none
@@ -53,7 +53,8 @@ class TubeLaw {
   virtual ~TubeLaw() = default;
   virtual TubeState initial_state() const = 0;
   // Tube at state.t given the unsafe sets at that instant. const: no hidden state.
-  virtual TubeSample evaluate(const TubeState& state, const std::vector<Obstacle>& obstacles) const = 0;
+  virtual TubeSample evaluate(const TubeState& state,
+                              const std::vector<Obstacle>& obstacles) const = 0;
   // Explicit Euler step of the centre with the rate in `sample` (the lockstep protocol's order).
   TubeState advance(const TubeState& state, const TubeSample& sample, double dt) const {
     return TubeState{state.t + dt, state.center + dt * sample.center_rate};
@@ -103,10 +104,10 @@ MergeResult MergeCloseObstacles(const std::vector<Obstacle>& obstacles, double a
 //    radius min(.) stays continuous. Acting sets closer than 2 r_a that do not overlap are
 //    counted in `crowded` instead of merged.
 struct ActingUnsafeSet {
-  bool any = false;         // false when there are no unsafe sets
-  Obstacle set;             // the nearest, or the merged ball
+  bool any = false;                                     // false when there are no unsafe sets
+  Obstacle set;                                         // the nearest, or the merged ball
   double d1 = std::numeric_limits<double>::infinity();  // ||c - o|| - r_o of `set`
-  std::int32_t merges = 0;  // how many sets were folded into `set` (0: none)
+  std::int32_t merges = 0;   // how many sets were folded into `set` (0: none)
   std::int32_t crowded = 0;  // acting sets within 2 r_a of `set` but not merged (Assumption 4)
 };
 ActingUnsafeSet FindActingUnsafeSet(const Vec& center, const std::vector<Obstacle>& obstacles,
@@ -119,7 +120,8 @@ class TubeGenerator final : public TubeLaw {
   explicit TubeGenerator(TubeParameters parameters);
   const TubeParameters& parameters() const { return p_; }
   TubeState initial_state() const override;
-  TubeSample evaluate(const TubeState& state, const std::vector<Obstacle>& obstacles) const override;
+  TubeSample evaluate(const TubeState& state,
+                      const std::vector<Obstacle>& obstacles) const override;
 
  private:
   TubeParameters p_;

@@ -20,10 +20,10 @@ struct Ball {
 
 // One unsafe set U^(j)(t) = B(o^(j)(t), r_o^(j)) as seen by the tube generator.
 struct Obstacle {
-  std::int32_t id = 0;  // stable identifier; merged groups take the smallest member id
-  Vec center;           // o^(j), configuration units
-  Vec velocity;         // d o^(j)/dt, configuration units per s
-  double radius = 0.0;  // r_o^(j), configuration units
+  std::int32_t id = 0;       // stable identifier; merged groups take the smallest member id
+  Vec center;                // o^(j), configuration units
+  Vec velocity;              // d o^(j)/dt, configuration units per s
+  double radius = 0.0;       // r_o^(j), configuration units
   std::int32_t members = 1;  // how many original obstacles this ball encloses (1 = not merged)
 };
 

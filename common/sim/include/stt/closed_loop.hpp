@@ -19,9 +19,9 @@ namespace stt {
 // One lockstep step, everything the trace needs.
 struct StepRecord {
   std::int64_t k = 0;
-  PlantState state;       // x_k, v_k
-  TubeSample tube;        // Gamma(t_k)
-  ControlOutput control;  // tau_k
+  PlantState state;        // x_k, v_k
+  TubeSample tube;         // Gamma(t_k)
+  ControlOutput control;   // tau_k
   double clearance = 0.0;  // min_j ||x - o_j|| - r_o_j over the TRUE obstacles (units)
   bool contact = false;    // Bullet contact test against the true obstacles
 };
@@ -96,8 +96,7 @@ std::vector<Obstacle> TrueObstaclesAt(const std::vector<Obstacle>& initial, doub
 // Noisy measurements of them: N(0, sigma^2) per axis from a counter-based stream keyed by
 // (seed, step k, obstacle id), so every process draws the same numbers.
 std::vector<ObstacleMeasurement> MeasureObstacles(const std::vector<Obstacle>& truth, double t,
-                                                  std::int64_t k, double sigma,
-                                                  std::uint64_t seed);
+                                                  std::int64_t k, double sigma, std::uint64_t seed);
 // min_j ||x - o_j|| - r_o_j (+inf when there are none).
 double Clearance(const Vec& x, const std::vector<Obstacle>& truth);
 

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The main job on a fresh Debian machine: install the Debian packages, build, check the default
+# scenario's feasibility, run it through the full distributed stack (four Fast DDS processes on
+# loopback, lockstep) and plot the result.
+#
+#   deploy/run-default.sh [SCENARIO] [OUT_DIR]     (defaults: the paper's 2-D case study, out/)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+scenario=${1:-$root/deploy/scenarios/mobile_robot_2d.yaml}
+out=${2:-$root/out/$(basename "$scenario" .yaml)}
+
+"$root/deploy/install-deps.sh"
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DSTT_BUILD_TESTS=OFF \
+  -DSTT_BUILD_BENCHMARKS=OFF
+cmake --build "$root/build" -j"$(nproc)"
+
+echo "== offline feasibility check (stt-check)"
+"$root/build/bin/stt-check" "$scenario"
+echo "== full stack (deploy/launch.sh): $scenario -> $out"
+rc=0
+STT_BIN_DIR=$root/build/bin "$root/deploy/launch.sh" "$scenario" --out "$out" || rc=$?
+if [[ -f $out/summary.json ]]; then
+  cat "$out/summary.json"
+  /usr/bin/python3 "$root/deploy/plot_run.py" "$out" --out "$out/run.png" &&
+    echo "plot: $out/run.png"
+fi
+exit $rc
