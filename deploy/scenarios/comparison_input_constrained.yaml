@@ -1,6 +1,7 @@
 # The paper's comparison (Section VII-A): a 1 kg point mass (Turtlebot3-like) with
 # tau_bar = [2.5, 2.5] N among moving obstacles, one heading straight at the robot and one
-# sitting in front of the target that moves away later. The paper gives only tau_bar, the mass and
+# sitting in front of the target that moves away later; the robot starts 4.5 cm off the tube
+# centre, within the funnel of the proposed design. The paper gives only tau_bar, the mass and
 # t_c = 200 s for the baseline; everything else is chosen here so that the proposed design passes
 # stt-check (required tau = [2.30, 2.30] N). The same tube and controller parameters drive the
 # Real-Time STT baseline in comparison_rt_stt.yaml.
@@ -11,7 +12,7 @@ plant:
   mass: 1.0
   damping: 0.05
   disturbance: {bound: [0.05, 0.05], seed: 17}
-  x0: [0.0, 0.0]
+  x0: [0.04, -0.02]   # starts 4.5 cm off the tube centre (e.g. a localisation offset)
   v0: [0.0, 0.0]
 bounds:
   tau_max: [2.5, 2.5]

@@ -42,7 +42,7 @@ controller:
   psi_a: 1.0
 obstacles:
   speed_bound: 0.025
-  random: {count: 20, seed: 3, radius: [0.1, 0.25], region: {min: [-1.5, -1.5], max: [5.0, 5.0]}}
+  random: {count: 20, seed: 3, radius: [0.1, 0.25], region: {min: [-1.5, -1.5], max: [5.0, 5.0]}, min_gap: 1.0}
 sim:
   dt: 0.001
   duration: 400.0

@@ -44,7 +44,7 @@ controller:
   psi_a: 1.0
 obstacles:
   speed_bound: 0.1
-  random: {count: 4, seed: 5, radius: [0.2, 0.6], region: {min: [2.5, 2.5, 2.5], max: [6.5, 6.5, 6.5]}}
+  random: {count: 4, seed: 5, radius: [0.2, 0.6], region: {min: [2.5, 2.5, 2.5], max: [6.5, 6.5, 6.5]}, min_gap: 1.2}
 sim:
   dt: 0.001
   duration: 200.0

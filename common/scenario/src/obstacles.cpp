@@ -5,8 +5,8 @@
 // seed gives the same obstacles with every standard library.
 //
 // Per obstacle, in this order: radius, then the n centre coordinates; a draw that touches an
-// excluded ball, or comes within 2 r_a of an obstacle already placed (Assumption 4 holds at
-// t = 0; later, as they move, the tube generator merges the ones that come closer), is redrawn
+// excluded ball, or comes within obstacles.random.min_gap of an obstacle already placed (2 r_a
+// makes Assumption 4 hold at t = 0), is redrawn
 // (radius and centre again), at most 10000 times per obstacle. Once placed, its velocity is drawn:
 // direction (2-D: one angle; 3-D: z and azimuth, uniform on the sphere), then speed.
 
@@ -109,7 +109,7 @@ std::vector<Obstacle> InitialObstacles(const Scenario& scenario) {
   // every unsafe set: an obstacle within r_max + r_min of s or eta would make the task
   // infeasible at t = 0 by construction.
   const double keep_out = scenario.tube.r_max + scenario.tube.r_min;
-  const double separation = 2.0 * scenario.tube.acting_radius;  // Assumption 4
+  const double separation = r.min_gap;
   const Vec& start = scenario.initial_set.center;
   const Vec& target = scenario.target_set.center;
   std::mt19937_64 rng(r.seed);
@@ -125,9 +125,10 @@ std::vector<Obstacle> InitialObstacles(const Scenario& scenario) {
       for (int i = 0; i < n; ++i) o.center(i) = UniformDraw(rng, r.region_min(i), r.region_max(i));
       placed = !Touches(o.center, o.radius, start, keep_out) &&
                !Touches(o.center, o.radius, target, keep_out) &&
-               std::none_of(obstacles.begin(), obstacles.end(), [&](const Obstacle& other) {
-                 return Touches(o.center, o.radius + separation, other.center, other.radius);
-               });
+               (separation <= 0.0 ||
+                std::none_of(obstacles.begin(), obstacles.end(), [&](const Obstacle& other) {
+                  return Touches(o.center, o.radius + separation, other.center, other.radius);
+                }));
     }
     if (!placed) {
       throw ScenarioError("obstacles.random",
@@ -135,7 +136,7 @@ std::vector<Obstacle> InitialObstacles(const Scenario& scenario) {
                               std::to_string(r.count) + " in " +
                               std::to_string(kMaxDrawsPerObstacle) +
                               " draws: every draw touched B(s, r_max + r_min), "
-                              "B(eta, r_max + r_min) or came within 2 r_a of another obstacle; "
+                              "B(eta, r_max + r_min) or came within min_gap of another obstacle; "
                               "enlarge obstacles.random.region or lower the count");
     }
     o.velocity = RandomVelocity(rng, n, config.speed_bound);

@@ -3,6 +3,8 @@
 // The schema is the one in ARCHITECTURE.md ("Scenario file (YAML)"). This loader adds three
 // optional keys of its own:
 //
+//   obstacles.random.min_gap    m, >= 0, default 0: surfaces of the random obstacles are at least
+//                               this far apart at t = 0 (2 r_a makes Assumption 4 hold at t = 0)
 //   obstacles.measurement_noise  m (configuration units), >= 0, default 0: standard deviation of
 //                                the noise the simulator adds to measured obstacle centres.
 //   obstacles.measurement_seed   unsigned 64-bit integer, default 1: seed of that noise.
@@ -538,8 +540,9 @@ ExplicitObstacle Parser::ParseExplicitObstacle(const Field& f, double speed_boun
 }
 
 RandomObstacles Parser::ParseRandomObstacles(const Field& f) const {
-  const MapView map(*this, f, {"count", "seed", "radius", "region"});
+  const MapView map(*this, f, {"count", "seed", "radius", "region", "min_gap"});
   RandomObstacles r;
+  if (const auto gap = map.Optional("min_gap")) r.min_gap = Number(*gap, Sign::kNonNegative);
   r.count = static_cast<int>(Unsigned(map.Required("count"), kMaxRandomCount));
   r.seed = Unsigned(map.Required("seed"), std::numeric_limits<std::uint64_t>::max());
   const Field radius = map.Required("radius");

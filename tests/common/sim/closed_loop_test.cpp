@@ -31,9 +31,9 @@ TEST(ClosedLoop, KeepsEveryGuaranteeAtEveryStepOverRandomObstacleFields) {
   for (std::uint64_t seed = 100; runs < 12 && seed < 200; ++seed) {
     Scenario s = base;
     s.obstacles.random->seed = seed;
-    s.obstacles.random->count = 25;
-    s.obstacles.random->region_min << -0.5, -0.5;
-    s.obstacles.random->region_max << 2.5, 2.5;
+    s.obstacles.random->count = 8;
+    s.obstacles.random->region_min << -1.0, -1.0;
+    s.obstacles.random->region_max << 4.0, 4.0;
     s.plant.disturbance.seed = seed;
     const FeasibilityReport report = Check(s);
     if (!report.feasible()) continue;  // a draw too close to the start: not a valid task

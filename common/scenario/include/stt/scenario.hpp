@@ -49,6 +49,7 @@ struct RandomObstacles {
   double radius_max = 0.0;
   Vec region_min;
   Vec region_max;
+  double min_gap = 0.0;  // m: minimum surface gap between random obstacles at t = 0 (optional)
 };
 
 struct ObstacleConfig {
