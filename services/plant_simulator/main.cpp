@@ -405,9 +405,7 @@ class Plant {
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& log) {
   stt::FeasibilityReport report;
   try {
-    stt::DesignInputs design = stt::DesignFromScenario(scenario);
-    design.initial_obstacles = stt::InitialObstacles(scenario);
-    report = stt::CheckFeasibility(design);
+    report = stt::CheckScenarioFeasibility(scenario);
   } catch (const std::exception& e) {
     log.error("scenario '{}' rejected: {}", o.scenario, e.what());
     return kExitConfig;

@@ -57,9 +57,7 @@ int main(int argc, char** argv) {
   stt::FeasibilityReport report;
   try {
     scenario = stt::LoadScenario(path);
-    stt::DesignInputs design = stt::DesignFromScenario(scenario);
-    design.initial_obstacles = stt::InitialObstacles(scenario);
-    report = stt::CheckFeasibility(design);
+    report = stt::CheckScenarioFeasibility(scenario);
   } catch (const std::exception& e) {
     std::cerr << "stt-sim: " << path << ": " << e.what() << "\n";
     return 2;

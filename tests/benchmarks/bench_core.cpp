@@ -196,6 +196,37 @@ void RunStep(benchmark::State& state, const Tube& tube, const Controller& contro
                             static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
 }
 
+// The controller alone (one compute on a fixed tube sample): separates the constant per-step cost
+// of the two control laws from the obstacle-dependent cost of the tube.
+template <typename Tube, typename Controller>
+void RunControllerOnly(benchmark::State& state, const Tube& tube, const Controller& controller,
+                       const stt::TubeParameters& tp) {
+  const int n = static_cast<int>(state.range(0));
+  const int count = static_cast<int>(state.range(1));
+  const Scene scene = MakeScene(n, count, tp, tube);
+  const stt::TubeSample sample = tube.evaluate(scene.tube_state, scene.obstacles);
+  for (auto _ : state) {
+    stt::ControlOutput out = controller.compute(scene.plant, sample);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ControllerOnlyProposed(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const stt::TubeParameters tp = TubeParams(n);
+  RunControllerOnly(state, stt::TubeGenerator(tp),
+                    stt::InputConstrainedController(ControllerParams(n)), tp);
+}
+
+void BM_ControllerOnlyRtSttBaseline(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const stt::TubeParameters tp = TubeParams(n);
+  RunControllerOnly(state, stt::RtSttTubeGenerator(tp, RtParams()),
+                    stt::RtSttController(ControllerParams(n), RtParams()), tp);
+}
+
 void BM_Proposed(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const stt::TubeParameters tp = TubeParams(n);
@@ -226,6 +257,14 @@ int main(int argc, char** argv) {
           ->ArgNames({"n", "obstacles"})
           ->Args({n, count});
     }
+  }
+  for (int n : {2, 3}) {
+    benchmark::RegisterBenchmark("BM_ControllerOnlyProposed", BM_ControllerOnlyProposed)
+        ->ArgNames({"n", "obstacles"})
+        ->Args({n, 20});
+    benchmark::RegisterBenchmark("BM_ControllerOnlyRtSttBaseline", BM_ControllerOnlyRtSttBaseline)
+        ->ArgNames({"n", "obstacles"})
+        ->Args({n, 20});
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

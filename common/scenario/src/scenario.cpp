@@ -721,4 +721,8 @@ const char* ToString(ClockMode m) {
   return "?";
 }
 
+FeasibilityReport CheckScenarioFeasibility(const Scenario& scenario) {
+  return CheckFeasibility(DesignFromScenario(scenario));
+}
+
 }  // namespace stt

@@ -11,9 +11,7 @@ namespace {
 
 RunSummary RunCase(const std::string& name) {
   const Scenario s = LoadScenario(std::string(STT_SOURCE_DIR) + "/deploy/scenarios/" + name);
-  DesignInputs d = DesignFromScenario(s);
-  d.initial_obstacles = InitialObstacles(s);
-  const FeasibilityReport report = CheckFeasibility(d);
+  const FeasibilityReport report = CheckScenarioFeasibility(s);
   EXPECT_TRUE(report.feasible()) << name << ": " << report.first_failure()->name;
   return RunClosedLoop(s, report, {});
 }

@@ -14,11 +14,7 @@ std::string ScenarioPath(const std::string& name) {
   return std::string(STT_SOURCE_DIR) + "/deploy/scenarios/" + name;
 }
 
-FeasibilityReport Check(const Scenario& s) {
-  DesignInputs d = DesignFromScenario(s);
-  d.initial_obstacles = InitialObstacles(s);
-  return CheckFeasibility(d);
-}
+FeasibilityReport Check(const Scenario& s) { return CheckScenarioFeasibility(s); }
 
 // The guarantees as properties, checked at EVERY step of many short randomized runs of the 2-D
 // case study (random obstacle fields and disturbances): |tau_i| <= tau_max_i, x(t) in Gamma(t),

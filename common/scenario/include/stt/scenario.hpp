@@ -109,6 +109,10 @@ std::vector<Obstacle> InitialObstacles(const Scenario& scenario);
 // (so it throws ScenarioError when the random obstacles cannot be placed).
 DesignInputs DesignFromScenario(const Scenario& scenario);
 
+// The offline feasibility report of the scenario's design (CheckFeasibility of
+// DesignFromScenario, which includes the unsafe sets at t = 0).
+FeasibilityReport CheckScenarioFeasibility(const Scenario& scenario);
+
 const char* ToString(Method m);
 const char* ToString(PlantModel m);
 const char* ToString(ClockMode m);
