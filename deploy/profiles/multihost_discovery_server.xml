@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
-  <!-- Multi-host operation through a Fast DDS Discovery Server (explicitly NOT the default).
+  <!-- Multi-host operation through a Fast DDS Discovery Server (DiscoveryServer protocol,
+       CLIENT role; explicitly NOT the default).
        Start the server on the host with address 192.168.50.1 (edit the address below to your
        server's; every participant of the stack must reach it over UDP):
            fastdds discovery -i 0 -l 192.168.50.1 -p 11811
