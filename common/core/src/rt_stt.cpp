@@ -33,30 +33,12 @@ TubeSample RtSttTubeGenerator::evaluate(const TubeState& state,
                                         const std::vector<Obstacle>& obstacles) const {
   const ActingUnsafeSet acting =
       FindActingUnsafeSet(state.center, obstacles, p_.r_min, p_.acting_radius);
-  TubeSample out;
-  out.t = state.t;
-  out.center = state.center;
-  out.merges = acting.merges;
-  const Obstacle* nearest = acting.any ? &acting.set : nullptr;
-  const double d1 = acting.d1;
-  out.nearest_distance = d1;
-
+  TubeSample out = BeginTubeSample(state, acting);
   // Prescribed-time attraction: gain k1 t_c / (t_c - t), held once t_c - t < 1 ms.
   const double time_gain = rt_.t_c / std::max(rt_.t_c - state.t, 1e-3);
   const Vec goal = p_.k1 * time_gain * (p_.target - state.center);
-  Vec m = Vec::Zero(state.center.size());
-  if (nearest != nullptr) {
-    out.nearest_obstacle = nearest->id;
-    const Vec diff = state.center - nearest->center;
-    const double dist = diff.norm();
-    if (dist > 0.0) {
-      m = diff / dist;
-    } else {
-      m[0] = 1.0;
-    }
-  }
-  const double d = d1 - p_.r_min;
-  if (nearest == nullptr || d > p_.acting_radius) {
+  const double d = acting.d1 - p_.r_min;
+  if (!acting.any || d > p_.acting_radius) {
     out.mode = TubeMode::kGoal;
     out.center_rate = goal;
   } else {
@@ -64,13 +46,10 @@ TubeSample RtSttTubeGenerator::evaluate(const TubeState& state,
     const double lambda = std::clamp(d / p_.acting_radius, 0.0, 1.0);
     // The push grows like r_a / d as the distance shrinks (capped at 100 k2).
     const double push = p_.k2 * p_.acting_radius / std::max(d, 0.01 * p_.acting_radius);
+    const Vec& m = acting.normal;
     out.center_rate = lambda * goal + (1.0 - lambda) * (push * m + p_.k3 * TangentDirection(m));
   }
-  const RadiusResult radius = SmoothMinRadius(p_.r_max, d1, p_.nu);
-  out.radius = radius.radius;
-  if (nearest != nullptr)
-    out.radius_rate = radius.weight * m.dot(out.center_rate - nearest->velocity);
-  out.reached = (state.center - p_.target).norm() + out.radius <= p_.target_radius;
+  FinishTubeSample(p_, acting, out);
   return out;
 }
 

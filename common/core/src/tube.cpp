@@ -140,7 +140,22 @@ TubeGenerator::TubeGenerator(TubeParameters p) : p_(std::move(p)) {
 
 TubeState TubeGenerator::initial_state() const { return TubeState{0.0, p_.start}; }
 
-ActingUnsafeSet FindActingUnsafeSet(const Vec& center, const std::vector<Obstacle>& obstacles,
+namespace {
+
+ActingUnsafeSet WithNormal(const Vec& center, ActingUnsafeSet acting) {
+  if (!acting.any) return acting;
+  const Vec diff = center - acting.set.center;
+  const double dist = diff.norm();
+  acting.normal = Vec::Zero(center.size());
+  if (dist > 0.0) {
+    acting.normal = diff / dist;
+  } else {
+    acting.normal[0] = 1.0;  // centre on the obstacle's centre: any direction is as good
+  }
+  return acting;
+}
+
+ActingUnsafeSet FindNearestAndMerge(const Vec& center, const std::vector<Obstacle>& obstacles,
                                     double r_min, double acting_radius) {
   ActingUnsafeSet out;
   const double separation = 2.0 * acting_radius;
@@ -176,33 +191,40 @@ ActingUnsafeSet FindActingUnsafeSet(const Vec& center, const std::vector<Obstacl
   return out;
 }
 
-TubeSample TubeGenerator::evaluate(const TubeState& state,
-                                   const std::vector<Obstacle>& obstacles) const {
-  const ActingUnsafeSet acting =
-      FindActingUnsafeSet(state.center, obstacles, p_.r_min, p_.acting_radius);
+}  // namespace
+
+ActingUnsafeSet FindActingUnsafeSet(const Vec& center, const std::vector<Obstacle>& obstacles,
+                                    double r_min, double acting_radius) {
+  return WithNormal(center, FindNearestAndMerge(center, obstacles, r_min, acting_radius));
+}
+
+TubeSample BeginTubeSample(const TubeState& state, const ActingUnsafeSet& acting) {
   TubeSample out;
   out.t = state.t;
   out.center = state.center;
   out.merges = acting.merges;
-  const Obstacle* nearest = acting.any ? &acting.set : nullptr;
-  const double d1 = acting.d1;
+  out.nearest_distance = acting.d1;
+  if (acting.any) out.nearest_obstacle = acting.set.id;
+  return out;
+}
 
+void FinishTubeSample(const TubeParameters& p, const ActingUnsafeSet& acting, TubeSample& out) {
+  const RadiusResult radius = SmoothMinRadius(p.r_max, acting.d1, p.nu);
+  out.radius = radius.radius;
+  // dr/dt = weight * dd1/dt with dd1/dt = m . (c_dot - o_dot).
+  if (acting.any)
+    out.radius_rate = radius.weight * acting.normal.dot(out.center_rate - acting.set.velocity);
+  out.reached = (out.center - p.target).norm() + out.radius <= p.target_radius;
+}
+
+TubeSample TubeGenerator::evaluate(const TubeState& state,
+                                   const std::vector<Obstacle>& obstacles) const {
+  const ActingUnsafeSet acting =
+      FindActingUnsafeSet(state.center, obstacles, p_.r_min, p_.acting_radius);
+  TubeSample out = BeginTubeSample(state, acting);
   const Vec goal = Gamma(state.center, p_.target, p_.epsilon);
-  Vec m = Vec::Zero(state.center.size());
-  if (nearest != nullptr) {
-    out.nearest_obstacle = nearest->id;
-    const Vec diff = state.center - nearest->center;
-    const double dist = diff.norm();
-    if (dist > 0.0) {
-      m = diff / dist;
-    } else {
-      m[0] = 1.0;  // centre on the obstacle's centre: any direction is as good
-    }
-  }
-  out.nearest_distance = d1;
-
-  const double d = d1 - p_.r_min;  // d^(j) of eqn:cen_dyn
-  if (nearest == nullptr || d > p_.acting_radius) {
+  const double d = acting.d1 - p_.r_min;  // d^(j) of eqn:cen_dyn
+  if (!acting.any || d > p_.acting_radius) {
     out.mode = TubeMode::kGoal;
     out.center_rate = p_.k1 * goal;
   } else {
@@ -210,17 +232,11 @@ TubeSample TubeGenerator::evaluate(const TubeState& state,
     // lambda = d / r_a lies in [0, 1] in continuous time (Theorem 1 (ii)); a discrete step can
     // dip just below 0, and the clamp keeps ||c_dot|| within Lemma lem:STT_bound's bound.
     const double lambda = std::clamp(d / p_.acting_radius, 0.0, 1.0);
+    const Vec& m = acting.normal;
     out.center_rate =
         lambda * p_.k1 * goal + (1.0 - lambda) * (p_.k2 * m + p_.k3 * TangentDirection(m));
   }
-
-  const RadiusResult radius = SmoothMinRadius(p_.r_max, d1, p_.nu);
-  out.radius = radius.radius;
-  if (nearest != nullptr) {
-    const double d1_rate = m.dot(out.center_rate - nearest->velocity);
-    out.radius_rate = radius.weight * d1_rate;
-  }
-  out.reached = (state.center - p_.target).norm() + out.radius <= p_.target_radius;
+  FinishTubeSample(p_, acting, out);
   return out;
 }
 

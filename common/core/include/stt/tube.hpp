@@ -109,9 +109,16 @@ struct ActingUnsafeSet {
   double d1 = std::numeric_limits<double>::infinity();  // ||c - o|| - r_o of `set`
   std::int32_t merges = 0;   // how many sets were folded into `set` (0: none)
   std::int32_t crowded = 0;  // acting sets within 2 r_a of `set` but not merged (Assumption 4)
+  Vec normal;  // m^(j) = (c - o) / ||c - o|| of `set` (any unit vector when c = o); empty if none
 };
 ActingUnsafeSet FindActingUnsafeSet(const Vec& center, const std::vector<Obstacle>& obstacles,
                                     double r_min, double acting_radius);
+
+// The parts of a tube sample both tube laws share: the acting set's identification before the
+// centre rate is chosen (BeginTubeSample), and the radius eqn:rad_sol, its rate
+// eqn:radius_dynamics and the reached flag after it (FinishTubeSample).
+TubeSample BeginTubeSample(const TubeState& state, const ActingUnsafeSet& acting);
+void FinishTubeSample(const TubeParameters& p, const ActingUnsafeSet& acting, TubeSample& sample);
 
 // The paper's tube (Section III).
 class TubeGenerator final : public TubeLaw {
