@@ -42,18 +42,13 @@ int main(int argc, char** argv) {
   try {
     scenario = stt::LoadScenario(path);
     report = stt::CheckScenarioFeasibility(scenario);
-  } catch (const stt::ScenarioError& e) {
-    std::cerr << "stt-check: " << path << ": " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // ScenarioError names the key, value and range
     std::cerr << "stt-check: " << path << ": " << e.what() << "\n";
     return 2;
   }
   PrintReport(scenario, report);
-  if (const auto* failure = report.first_failure()) {
-    std::cerr << "stt-check: infeasible design: condition " << failure->name << " fails: required "
-              << failure->required << ", available " << failure->available << " (margin "
-              << failure->margin << "); " << failure->description << "\n";
+  if (!report.feasible()) {
+    std::cerr << "stt-check: infeasible design: " << report.failure_message() << "\n";
     return 1;
   }
   return 0;

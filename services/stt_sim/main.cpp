@@ -62,10 +62,8 @@ int main(int argc, char** argv) {
     std::cerr << "stt-sim: " << path << ": " << e.what() << "\n";
     return 2;
   }
-  if (const auto* failure = report.first_failure()) {
-    std::cerr << "stt-sim: infeasible design: condition " << failure->name << " fails: required "
-              << failure->required << ", available " << failure->available << "; "
-              << failure->description << "\n";
+  if (!report.feasible()) {
+    std::cerr << "stt-sim: infeasible design: " << report.failure_message() << "\n";
     if (!allow_infeasible) {
       std::cerr << "stt-sim: refusing to run (use --allow-infeasible to run anyway)\n";
       return 1;

@@ -53,6 +53,15 @@ const FeasibilityCondition* FeasibilityReport::first_failure() const {
   return nullptr;
 }
 
+std::string FeasibilityReport::failure_message() const {
+  const FeasibilityCondition* c = first_failure();
+  if (c == nullptr) return "";
+  std::ostringstream out;
+  out << "condition " << c->name << " fails: required " << c->required << ", available "
+      << c->available << " (margin " << c->margin << "); " << c->description;
+  return out.str();
+}
+
 FeasibilityReport CheckFeasibility(const DesignInputs& design) {
   const TubeParameters& tube = design.tube;
   const ControllerParameters& ctl = design.controller;

@@ -64,6 +64,9 @@ struct FeasibilityReport {
   bool feasible() const;
   // The first failing condition, or nullptr.
   const FeasibilityCondition* first_failure() const;
+  // "condition NAME fails: required R, available A (margin M); DESCRIPTION" for the first
+  // failing condition, "" when feasible: the refusal message of every tool.
+  std::string failure_message() const;
 };
 
 // Evaluates every condition; never throws on an infeasible design (that is a report, not an error).
