@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Ctrl-C on a terminal: SIGINT to launch.sh's whole process group mid-run stops every process of
+# the stack and leaves no process and no new Fast DDS shared-memory file behind.
+#   ctrl_c.sh DOMAIN
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+domain=${1:?domain id}
+sed -E 's/^(  duration:).*/\1 120.0/' "$STT_SOURCE_DIR/deploy/scenarios/mobile_robot_2d.yaml" \
+  > "$WORK/long.yaml"
+# setsid gives the launcher its own process group, as a terminal's foreground job has.
+spawn "$WORK/launch.log" setsid env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
+  "$WORK/long.yaml" --out "$WORK/run" --domain "$domain"
+launcher=$SPAWNED_PID
+for _ in $(seq 1 300); do
+  grep -q "all processes matched" "$WORK/launch.log" 2>/dev/null && break
+  sleep 0.1
+done
+grep -q "all processes matched" "$WORK/launch.log" || { cat "$WORK/launch.log"; fail "stack never matched"; }
+sleep 2  # mid-run
+group=$(ps -o pgid= -p "$launcher" | tr -d ' ')
+[[ -n $group ]] || fail "launcher already gone"
+members=$(ps -o pid= -g "$group" | wc -l)
+(( members >= 5 )) || fail "expected the launcher and 4 processes in group $group, found $members"
+kill -INT -- "-$group"
+rc=0; wait_pid "$launcher" 30 || rc=$?
+(( rc == 124 )) && fail "launch.sh still running 30 s after Ctrl-C"
+sleep 0.5
+left=$(ps -o pid=,cmd= -g "$group" || true)
+[[ -z $left ]] || fail "processes left after Ctrl-C: $left"
+new_shm=$(ls /dev/shm 2>/dev/null | sort | comm -13 "$_shm_before" - | grep fastrtps || true)
+[[ -z $new_shm ]] || fail "shared-memory files left after Ctrl-C: $new_shm"
+echo "OK: Ctrl-C stopped every process of group $group (launcher exit $rc), no /dev/shm files left"
