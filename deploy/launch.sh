@@ -131,10 +131,19 @@ while :; do
 done
 echo "launch.sh: all processes matched"
 
-# Run to the end: the plant simulator decides.
+# Run to the end: the plant simulator decides. Progress every 10 s from the trace's last row.
 plant=${pid_of[stt-plant-sim]}
+duration=$(sed -nE 's/^  duration:[[:space:]]*([0-9.eE+-]+).*/\1/p' "$scenario" | head -n 1)
+started=$SECONDS
+next_report=$((SECONDS + 10))
 while kill -0 "$plant" 2>/dev/null; do
   (( interrupted )) && { echo "launch.sh: interrupted, stopping the stack" >&2; stop_all; exit 130; }
+  if (( SECONDS >= next_report )); then
+    t=$(tail -n 1 "$out/trace.csv" 2>/dev/null | cut -d, -f1)
+    [[ $t =~ ^[0-9] ]] && printf 'launch.sh: t = %.1f s of at most %s s (%d s wall)\n' \
+      "$t" "${duration:-?}" $((SECONDS - started))
+    next_report=$((SECONDS + 10))
+  fi
   sleep 0.1
 done
 wait "$plant"; rc=$?
