@@ -45,3 +45,11 @@ stt_add_stack_test(stt_dds_realtime_2d 63 realtime_run.sh 1000)
 set_tests_properties(stt_dds_realtime_2d PROPERTIES LABELS long)
 stt_add_stack_test(stt_dds_kill_restart 64 kill_restart.sh 1000)
 set_tests_properties(stt_dds_kill_restart PROPERTIES LABELS long)
+# Multi-host profile (Discovery Server) between two network namespaces the test creates inside
+# the guard: server, plant and tracker on "host A" (192.168.50.1), tube generator and controller
+# on "host B" (192.168.50.2); lockstep trace must equal stt-sim's. Exit 77 = no netns support.
+stt_add_stack_test(stt_dds_multihost_discovery_server 69 multihost_namespaces.sh 600)
+set_tests_properties(stt_dds_multihost_discovery_server PROPERTIES SKIP_RETURN_CODE 77)
+
+# Ctrl-C on a terminal (SIGINT to launch.sh's process group) leaves no process, no SHM file.
+stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)

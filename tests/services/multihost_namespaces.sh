@@ -1,0 +1,234 @@
+#!/usr/bin/env bash
+# Multi-host profile (deploy/profiles/multihost_discovery_server.xml) between two network
+# namespaces that this test creates and deletes: "host A" (192.168.50.1, the address the profile
+# names for the server) runs `fastdds discovery -i 0 -l 192.168.50.1 -p 11811`, stt-plant-sim and
+# stt-obstacle-tracker; "host B" (192.168.50.2) runs stt-tube-generator and stt-controller. The
+# two are joined by one veth pair and nothing else (no route out), so the traffic cannot leave
+# them. Lockstep run of a short scenario; the plant must run to the end (exit 0 or 1) and its
+# trace.csv / summary.json must equal stt-sim's; the veth must have carried the per-step traffic.
+# The server gets a generated UDPv4-only profile (-x) so that nothing of the run goes through
+# the host-wide /dev/shm; the four services use the shipped profile unchanged.
+#
+#   multihost_namespaces.sh DOMAIN [SCENARIO]
+#
+# Exit 77 (skipped) when network namespaces cannot be used (no `ip`, not root, no netns support).
+# Cleanup on success, failure, signal and the internal deadline: the PIDs it started (and what
+# is left inside its own namespaces), the namespaces (the veth goes with them) and the Fast DDS
+# shared-memory files created during the run that no live process holds.
+# Optional: STT_MH_SERVER_IP / STT_MH_PEER_IP (default 192.168.50.1 / .2, a /24): another
+# server address is substituted into a copy of the profile in the work folder.
+set -uo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+src=${STT_SOURCE_DIR:-$(cd "$here/../.." && pwd)}
+shipped_profile=$src/deploy/profiles/multihost_discovery_server.xml
+export PROFILE=$shipped_profile
+source "$here/lib.sh"   # WORK, spawn, reap_all, shm_cleanup, wait_pid, fail; traps EXIT/INT/TERM
+
+domain=${1:?domain id}
+scenario=${2:-$STT_SOURCE_DIR/tests/services/data/lockstep_short.yaml}
+server_ip=${STT_MH_SERVER_IP:-192.168.50.1}
+peer_ip=${STT_MH_PEER_IP:-192.168.50.2}
+port=11811
+budget=${STT_MH_BUDGET:-480}   # s; below the ctest TIMEOUT (600) so the traps always run
+ns_a=stt-mh-$$-a
+ns_b=stt-mh-$$-b
+veth_a=sttA$$
+veth_b=sttB$$
+created_ns=()
+ds_pid=""
+
+skip() { echo "SKIP: $*" >&2; exit 77; }
+
+# --- cleanup (replaces lib.sh's EXIT trap; same steps plus the namespaces) -------------------
+mh_finish() {
+  local rc=$? ns pid left
+  trap - EXIT
+  trap '' INT TERM
+  # The discovery server: `fastdds` (python) runs fast-discovery-server as a child; both are in
+  # the process group that setsid gave the PID we started.
+  if [[ -n $ds_pid ]] && [[ $(ps -o pgid= -p "$ds_pid" 2>/dev/null | tr -d ' ') == "$ds_pid" ]]; then
+    kill -TERM -- "-$ds_pid" 2>/dev/null
+  fi
+  reap_all
+  # Whatever still lives in our own namespaces can only have been started by this test.
+  for ns in "${created_ns[@]}"; do
+    left=$(ip netns pids "$ns" 2>/dev/null)
+    if [[ -n $left ]]; then
+      echo "cleanup: killing leftover pids in $ns: $left" >&2
+      for pid in $left; do kill -KILL "$pid" 2>/dev/null; done
+      for _ in $(seq 50); do [[ -z $(ip netns pids "$ns" 2>/dev/null) ]] && break; sleep 0.1; done
+    fi
+  done
+  for ns in "${created_ns[@]}"; do
+    ip netns del "$ns" 2>/dev/null || echo "cleanup: could not delete namespace $ns" >&2
+  done
+  for ns in "${created_ns[@]}"; do
+    [[ -e /run/netns/$ns ]] && echo "cleanup: namespace $ns still present" >&2
+  done
+  ip link show "$veth_a" >/dev/null 2>&1 && ip link del "$veth_a" 2>/dev/null
+  ip link show "$veth_b" >/dev/null 2>&1 && ip link del "$veth_b" 2>/dev/null
+  shm_cleanup
+  if (( rc == 0 || rc == 77 )) && [[ -z ${KEEP_WORK:-} ]]; then rm -rf "$WORK"; else echo "test outputs kept in $WORK" >&2; fi
+  exit $rc
+}
+trap mh_finish EXIT
+trap 'echo "interrupted" >&2; exit 130' INT TERM
+left_s() { echo $(( budget - SECONDS )); }
+
+# --- prerequisites --------------------------------------------------------------------------
+command -v ip >/dev/null || skip "iproute2 'ip' is not installed"
+command -v fastdds >/dev/null || skip "the Fast DDS CLI 'fastdds' is not installed"
+command -v setsid >/dev/null || skip "'setsid' (util-linux) is not installed"
+(( EUID == 0 )) || skip "network namespaces need root (running as uid $EUID)"
+ip netns list >/dev/null 2>&1 || skip "'ip netns' is not usable here"
+for n in stt-sim stt-plant-sim stt-obstacle-tracker stt-tube-generator stt-controller; do
+  [[ -x $STT_BIN_DIR/$n ]] || fail "$STT_BIN_DIR/$n missing"
+done
+[[ -f $scenario ]] || fail "scenario $scenario not found"
+[[ -f $shipped_profile ]] || fail "profile $shipped_profile not found"
+
+# The shipped profile names 192.168.50.1:11811 for the server; another address -> a copy here.
+profile=$shipped_profile
+if [[ $server_ip != 192.168.50.1 ]]; then
+  profile=$WORK/multihost_discovery_server.xml
+  sed "s#<address>192.168.50.1</address>#<address>$server_ip</address>#" "$shipped_profile" >"$profile"
+  grep -q "<address>$server_ip</address>" "$profile" || fail "could not substitute $server_ip into the profile"
+fi
+export FASTRTPS_DEFAULT_PROFILES_FILE=$profile
+# Nothing from the caller's environment may add discovery servers or change the profile.
+unset ROS_DISCOVERY_SERVER FASTDDS_ENVIRONMENT_FILE ROS_SUPER_CLIENT
+
+# --- two "hosts": namespaces joined by a veth pair, nothing else ----------------------------
+if ! err=$(ip netns add "$ns_a" 2>&1); then skip "cannot create a network namespace: $err"; fi
+created_ns+=("$ns_a")
+ip netns add "$ns_b" || fail "cannot create namespace $ns_b"
+created_ns+=("$ns_b")
+ip link add "$veth_a" netns "$ns_a" type veth peer name "$veth_b" netns "$ns_b" ||
+  fail "cannot create the veth pair"
+ip -n "$ns_a" addr add "$server_ip/24" dev "$veth_a" || fail "address $server_ip"
+ip -n "$ns_b" addr add "$peer_ip/24" dev "$veth_b" || fail "address $peer_ip"
+for x in "$ns_a $veth_a" "$ns_b $veth_b"; do
+  set -- $x
+  ip -n "$1" link set lo up && ip -n "$1" link set "$2" up || fail "link up in $1"
+done
+# Fast DDS lists the interfaces when a participant starts: wait until both ends have carrier.
+deadline=$((SECONDS + 10))
+until [[ $(ip -n "$ns_a" -br link show "$veth_a" | awk '{print $2}') == UP &&
+         $(ip -n "$ns_b" -br link show "$veth_b" | awk '{print $2}') == UP ]]; do
+  (( SECONDS > deadline )) && fail "the veth pair did not come up"
+  sleep 0.1
+done
+echo "namespaces: $ns_a ($veth_a $server_ip) <-> $ns_b ($veth_b $peer_ip); profile $profile"
+ip -n "$ns_a" -br addr; ip -n "$ns_b" -br addr
+
+in_a() { ip netns exec "$ns_a" "$@"; }   # short commands only; processes: spawn ... ip netns exec
+counter() { ip netns exec "$1" cat "/sys/class/net/$2/statistics/$3" 2>/dev/null || echo 0; }
+
+# --- reference: the in-process runner ---------------------------------------------------------
+spawn "$WORK/sim.log" "$STT_BIN_DIR/stt-sim" "$scenario" --out "$WORK/sim" --quiet
+rc=0; wait_pid "$SPAWNED_PID" 120 || rc=$?
+(( rc == 124 )) && fail "stt-sim timed out"
+(( rc == 0 || rc == 3 )) || { cat "$WORK/sim.log" >&2; fail "stt-sim exited with $rc"; }
+
+# --- discovery server on host A -------------------------------------------------------------
+# Not the stack profile (a CLIENT profile). Its own profile (-x) keeps it on UDPv4 only: with the
+# built-in transports it would also open shared memory, which is host-wide (/dev/shm), not inside
+# the namespaces. With -x, fastdds 2.9 takes the role from the XML (SIMPLE if absent), so the
+# file says SERVER and the same prefix/locator as -i 0 -l ... -p ... .
+cat >"$WORK/discovery_server.xml" <<XML
+<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor><transport_id>udp_unicast</transport_id><type>UDPv4</type></transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="stt_discovery_server" is_default_profile="true">
+      <rtps>
+        <prefix>44.53.00.5f.45.50.52.4f.53.49.4d.41</prefix>
+        <userTransports><transport_id>udp_unicast</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config><discoveryProtocol>SERVER</discoveryProtocol></discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>$server_ip</address><port>$port</port></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
+XML
+spawn "$WORK/discovery_server.log" setsid ip netns exec "$ns_a" \
+  env -u FASTRTPS_DEFAULT_PROFILES_FILE \
+  fastdds discovery -i 0 -l "$server_ip" -p "$port" -x "$WORK/discovery_server.xml"
+ds_pid=$SPAWNED_PID
+deadline=$((SECONDS + 15))
+# (Fast DDS binds its UDP receivers to any address: look for the port.)
+until in_a ss -Hlun 2>/dev/null | grep -Eq "(\\*|0\\.0\\.0\\.0|$server_ip):$port\\b" &&
+      grep -q 'Participant Type: *SERVER' "$WORK/discovery_server.log"; do
+  kill -0 "$ds_pid" 2>/dev/null || { cat "$WORK/discovery_server.log" >&2; fail "discovery server exited"; }
+  (( SECONDS > deadline )) && { cat "$WORK/discovery_server.log" >&2; fail "no SERVER listening on $server_ip:$port"; }
+  sleep 0.1
+done
+echo "discovery server listening on $server_ip:$port in $ns_a (pid $ds_pid)"
+
+# --- the stack: plant + tracker on host A, tube generator + controller on host B ---------------
+out_a=$WORK/hostA; out_b=$WORK/hostB
+mkdir -p "$out_a" "$out_b"
+tx0=$(counter "$ns_b" "$veth_b" tx_packets); rx0=$(counter "$ns_b" "$veth_b" rx_packets)
+declare -A pid_of=() out_of=()
+start() {  # start NAMESPACE OUT NAME   (ip netns exec execs the binary: the PID is the process's)
+  local ns=$1 out=$2 name=$3
+  spawn "$out/$name.console.log" ip netns exec "$ns" "$STT_BIN_DIR/$name" --scenario "$scenario" \
+    --profile "$profile" --domain "$domain" --out "$out" --timeout 10
+  pid_of[$name]=$SPAWNED_PID; out_of[$name]=$out
+}
+start "$ns_a" "$out_a" stt-obstacle-tracker
+start "$ns_b" "$out_b" stt-tube-generator
+start "$ns_b" "$out_b" stt-controller
+start "$ns_a" "$out_a" stt-plant-sim
+names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
+
+deadline=$((SECONDS + 60))
+while :; do
+  missing=()
+  for n in "${names[@]}"; do [[ -f ${out_of[$n]}/$n.ready ]] || missing+=("$n"); done
+  (( ${#missing[@]} == 0 )) && break
+  for n in "${names[@]}"; do
+    if ! kill -0 "${pid_of[$n]}" 2>/dev/null; then
+      rc=0; wait "${pid_of[$n]}" || rc=$?
+      tail -n 5 "${out_of[$n]}/$n.console.log" >&2
+      fail "$n exited with $rc before the stack was ready"
+    fi
+  done
+  if (( SECONDS > deadline )); then
+    for n in "${missing[@]}"; do tail -n 5 "${out_of[$n]}/$n.console.log" >&2; done
+    fail "not ready after 60 s: ${missing[*]}"
+  fi
+  sleep 0.1
+done
+echo "all four processes matched through the discovery server"
+
+rc=0; wait_pid "${pid_of[stt-plant-sim]}" "$(left_s)" || rc=$?
+(( rc == 124 )) && fail "stt-plant-sim did not finish within the test budget ($budget s)"
+echo "stt-plant-sim exited with $rc"
+if ! (( rc == 0 || rc == 1 )); then
+  for n in "${names[@]}"; do echo "== $n" >&2; tail -n 8 "${out_of[$n]}/$n.console.log" >&2; done
+  fail "stt-plant-sim exited with $rc (2 bad configuration, 3 fault)"
+fi
+for n in stt-obstacle-tracker stt-tube-generator stt-controller; do   # they leave on run-finished
+  src_rc=0; wait_pid "${pid_of[$n]}" 10 || src_rc=$?
+  echo "$n exited with $src_rc"
+done
+tx=$(( $(counter "$ns_b" "$veth_b" tx_packets) - tx0 ))
+rx=$(( $(counter "$ns_b" "$veth_b" rx_packets) - rx0 ))
+echo "veth $veth_b (host B) during the run: $tx packets sent, $rx received"
+
+python3 "$(dirname "${BASH_SOURCE[0]}")/compare_runs.py" "$WORK/sim" "$out_a" || fail "traces differ"
+steps=$(( $(wc -l <"$out_a/trace.csv") - 1 ))
+# Host B answers every lockstep step (tube and command) over the veth: at least one packet per
+# step each way, or the data did not travel between the "hosts".
+(( tx >= steps && rx >= steps )) ||
+  fail "only $tx/$rx packets crossed the veth for $steps steps: the stages did not talk over UDP"
+[[ -f $out_a/obstacles.csv ]] && { cmp -s "$WORK/sim/obstacles.csv" "$out_a/obstacles.csv" || fail "obstacles.csv differ"; }
+echo "PASS multi-host discovery server ($steps steps between $ns_a and $ns_b)"
