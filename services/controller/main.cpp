@@ -2,7 +2,9 @@
 // Lockstep: for each step k (state k and tube k both in), compute and publish with seq k.
 // Realtime: at --rate-hz (>= 1 kHz by default) with the newest state and tube; when either is
 // older than --stale, commands InputConstrainedController::brake(v) (|tau_i| <= tau_max_i) and
-// sets kControlStaleInput; the count is published in health.
+// sets kControlStaleInput; the count is published in health. In both modes the command's header
+// carries the seq and stamp of the plant state it was computed from (the plant simulator matches
+// them to measure the sense-to-act latency).
 #include <chrono>
 #include <map>
 #include <memory>
@@ -184,8 +186,11 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
   }
   report.state = code == kExitOk ? HealthState::kStopping : HealthState::kFault;
   health.update(report, stamp, next_k, true);
-  log.info("published {} commands ({} with the stale brake), dropped {} messages", report.processed,
-           report.stale, drops.total());
+  log.info(
+      "published {} commands ({} with the stale brake), dropped {} messages; requested-deadline "
+      "misses: plant state {}, tube {}",
+      report.processed, report.stale, drops.total(), states.deadline_missed(),
+      tubes.deadline_missed());
   return code;
 }
 

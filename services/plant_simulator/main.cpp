@@ -6,8 +6,12 @@
 // Lockstep: the plant steps only once the command (and the tube) for step k arrived; a stage
 // that does not answer within --timeout is a reported fault (exit 3), not a hang.
 // Realtime: steps at 1/dt on wall time; a missing or stale command is replaced by the bounded
-// brake InputConstrainedController::brake(v).
+// brake InputConstrainedController::brake(v). Sense-to-act latency: the steady_clock time of each
+// state publish is kept by seq (ring buffer); the first arrival of a command carrying that seq
+// (the controller copies the state's seq into the command header) gives one latency sample,
+// reported with the readers' deadline misses in stack_report.json.
 // Exit: 0 task met, 1 task not met, 2 configuration error, 3 fault.
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -18,6 +22,7 @@
 
 #include "stt/closed_loop.hpp"
 #include "stt/controller.hpp"
+#include "stt/dds/latency.hpp"
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
 #include "stt/feasibility.hpp"
@@ -118,10 +123,18 @@ class Plant {
     event_writer_raw_wait();
     log_.info(
         "{}: reached {} at {:.3f} s, max |tau|/tau_max {:.4f}, tube exits {}, collisions {}, "
-        "min clearance {:.4f}, {} steps, {:.2f} s wall; dropped {}, stale commands {}",
+        "min clearance {:.4f}, {} steps, {:.2f} s wall; dropped {}, stale commands {}; deadline "
+        "misses: command {}, tube {}",
         end, summary.reached ? "yes" : "no", summary.reach_time, summary.max_tau_ratio,
         summary.tube_exits, summary.collisions, summary.min_clearance, summary.steps,
-        summary.wall_time, drops_.total(), stale_commands_);
+        summary.wall_time, drops_.total(), stale_commands_, commands_.deadline_missed(),
+        tubes_.deadline_missed());
+    if (rt_) {
+      log_.info(
+          "sense-to-act latency (us): {} samples, mean {:.1f}, p50 {:.1f}, p99 {:.1f}, max {:.1f}",
+          latency_.count(), latency_.mean_us(), latency_.percentile_us(0.5),
+          latency_.percentile_us(0.99), latency_.max_us());
+    }
     report_.state = HealthState::kStopping;
     health_.update(report_, stamp_, k_, true);
     if (code != kExitOk) return code;
@@ -148,6 +161,9 @@ class Plant {
     msg::ObstacleMeasurements mm = ToMsg(batch, meta);
     msg::PlantState sm = ToMsg(state, meta);
     if (!meas_writer_.write(mm)) log_.warn("measurements for step {} not written", k);
+    PublishStamp& slot = published_[static_cast<std::size_t>(k) % published_.size()];
+    slot.seq = k;
+    slot.sent = Clock::now();
     if (!state_writer_.write(sm)) log_.warn("state for step {} not written", k);
     return truth;
   }
@@ -260,6 +276,7 @@ class Plant {
       stt::ControlOutput control;
       bool stale = true;
       if (auto c = commands_.latest()) {
+        note_latency(*c);
         if (Seconds(now - c->arrival) <= o_.stale) {
           if (auto in = FromMsg(c->msg, n_, drops_)) {
             control = in->value.control;
@@ -305,6 +322,22 @@ class Plant {
     }
   }
 
+  // One sense-to-act sample per state seq: the first arrival (DDS listener time) of a command
+  // with that seq minus the time the state was handed to DataWriter::write. Seq 0 is skipped (it
+  // is published repeatedly while the stack starts). Commands overwritten in the mailbox before
+  // the loop looked are not sampled; nothing here allocates or waits.
+  void note_latency(const Latest<msg::Command>& c) {
+    const std::int64_t seq = c.msg.header().seq();
+    if (seq <= last_latency_seq_) return;
+    last_latency_seq_ = seq;
+    const PublishStamp& p = published_[static_cast<std::size_t>(seq) % published_.size()];
+    if (p.seq != seq || c.first_arrival < p.sent) {
+      ++latency_unmatched_;
+      return;
+    }
+    latency_.add(c.first_arrival - p.sent);
+  }
+
   void note_fault(const std::string& what, double t) {
     ++faults_;
     fault_log_.push_back("t = " + std::to_string(t) + " s: " + what);
@@ -331,6 +364,7 @@ class Plant {
       const HealthState before =
           last_health_.count(h->value.node) ? last_health_[h->value.node] : HealthState::kStarting;
       last_health_[h->value.node] = h->value.state;
+      last_deadline_missed_[h->value.node] = h->value.deadline_missed;
       if (h->value.state != before &&
           (h->value.state == HealthState::kDegraded || h->value.state == HealthState::kFault)) {
         log_.warn("health of {}: {} ({}; stale cycles {}, dropped {})", h->value.node,
@@ -365,6 +399,23 @@ class Plant {
     }
     f << "],\n  \"dropped_messages\": " << drops_.total() << ",\n";
     f << "  \"stale_commands\": " << stale_commands_ << ",\n";
+    // Requested-deadline misses: this process's readers now, the other processes as of their
+    // last health message (published once per --health-period, so up to that period old).
+    f << "  \"deadline_missed\": {\"" << kPlantSimNode
+      << "\": {\"command\": " << commands_.deadline_missed()
+      << ", \"tube\": " << tubes_.deadline_missed() << "}, \"last_health\": {";
+    bool first = true;
+    for (const auto& [node, missed] : last_deadline_missed_) {
+      f << (first ? "" : ", ") << "\"" << JsonEscape(node) << "\": " << missed;
+      first = false;
+    }
+    f << "}},\n";
+    if (rt_) {
+      // State publish (steady_clock before DataWriter::write) -> first arrival of the command
+      // for that state seq (listener time), in us.
+      f << "  \"latency_us\": " << latency_.json() << ",\n";
+      f << "  \"latency_unmatched\": " << latency_unmatched_ << ",\n";
+    }
     f << "  \"steps\": " << summary.steps << "\n}\n";
   }
 
@@ -391,6 +442,15 @@ class Plant {
   DropCounter drops_;
   HealthReport report_;
   std::map<std::string, HealthState> last_health_;
+  std::map<std::string, std::uint64_t> last_deadline_missed_;
+  struct PublishStamp {
+    std::int64_t seq = -1;
+    Clock::time_point sent;
+  };
+  std::array<PublishStamp, 4096> published_{};
+  std::int64_t last_latency_seq_ = 0;
+  std::uint64_t latency_unmatched_ = 0;
+  LatencyHistogram latency_;
   stt::TubeSample last_tube_;
   std::int64_t k_ = 0;
   std::int64_t stamp_ = 0;

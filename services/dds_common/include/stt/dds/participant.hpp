@@ -112,6 +112,9 @@ template <class Msg>
 struct Latest {
   Msg msg;
   std::chrono::steady_clock::time_point arrival;
+  // Arrival of the first sample with the same header seq as `msg` (a realtime stage may send
+  // several samples for one seq, e.g. the controller's 1 kHz commands for one plant state).
+  std::chrono::steady_clock::time_point first_arrival;
   std::uint64_t count = 0;  // samples received so far (a new one when it changes)
 };
 
@@ -167,9 +170,11 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&msg, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
+      const auto now = std::chrono::steady_clock::now();
       std::lock_guard<std::mutex> lock(mutex_);
       const std::uint64_t count = latest_ ? latest_->count + 1 : 1;
-      latest_ = Latest<Msg>{msg, std::chrono::steady_clock::now(), count};
+      const bool same_seq = latest_ && latest_->msg.header().seq() == msg.header().seq();
+      latest_ = Latest<Msg>{msg, now, same_seq ? latest_->first_arrival : now, count};
     }
   }
 

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# Realtime sense-to-act latency and deadline misses of the distributed stack, next to a raw
+# Fast DDS ping-pong of the same message types, sizes, transports and QoS, measured in one go.
+#
+# Usage: deploy/bench_latency.sh [BUILD_DIR] [DURATION_S]
+#          BUILD_DIR   default <repo>/build (needs bin/stt-* and bin/stt_dds_pingpong)
+#          DURATION_S  simulated = wall seconds of the realtime stack run, default 30 (600 for
+#                      the 10-minute deadline-miss run)
+#   env STT_BENCH_KEEP=DIR         keep the run folders (stack outputs, logs) in DIR
+#       STT_BENCH_STACK_DOMAIN     DDS domain of the stack run (default 93)
+#       STT_BENCH_PINGPONG_DOMAIN  DDS domain of the ping-pong (default 94)
+#       STT_BENCH_PINGPONG_SAMPLES measured round trips at 1 kHz (default 20000)
+#
+# Method:
+#   (a) deploy/scenarios/mobile_robot_2d.yaml copied with sim.duration = DURATION_S and
+#       sim.settle_time = DURATION_S + 10 (so the run never ends early on settling: it lasts the
+#       full duration), run as `deploy/launch.sh COPY --realtime --domain 93` (loopback profile,
+#       deploy/profiles/loopback.xml). The plant simulator stamps each state publish
+#       (steady_clock before DataWriter::write) by seq and takes, for each seq, the first arrival
+#       (listener time) of a command with that seq; stack_report.json "latency_us" has count,
+#       mean, p50, p99, max (1 us histogram bins) and "deadline_missed" the readers'
+#       requested-deadline misses (the plant's own at the end; the other processes' from their
+#       last health message, <= 1 s old). The controller's final counts are in its log.
+#   (b) build/bin/stt_dds_pingpong on another domain, after the stack has stopped (never
+#       concurrently): PlantState ping from one process, Command pong from a second process,
+#       same profile file, the stack's realtime QoS profiles, 1 kHz.
+#   The stack's sense-to-act path is two DDS hops (state, command) plus the controller's wait for
+#   its next 1 kHz tick and its computation, so the like-for-like raw figure is the ping-pong's
+#   round trip; rtt/2 and the one-way hop are printed beside it.
+#   Single runs on whatever machine this is; run it under /work/shared/tools/no-offhost-traffic
+#   to prove that nothing leaves loopback.
+set -uo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo="$(cd "${here}/.." && pwd)"
+build="$(cd "${1:-${repo}/build}" && pwd)" || exit 2
+duration="${2:-30}"
+stack_domain="${STT_BENCH_STACK_DOMAIN:-93}"
+pp_domain="${STT_BENCH_PINGPONG_DOMAIN:-94}"
+pp_samples="${STT_BENCH_PINGPONG_SAMPLES:-20000}"
+profile="${repo}/deploy/profiles/loopback.xml"
+py=/usr/bin/python3
+[[ -x "${py}" ]] || py=python3
+[[ "${duration}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "bench_latency.sh: DURATION_S must be a number" >&2; exit 2; }
+for b in stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker stt_dds_pingpong; do
+  [[ -x "${build}/bin/${b}" ]] || { echo "bench_latency.sh: ${build}/bin/${b} missing (build it)" >&2; exit 2; }
+done
+
+if [[ -n "${STT_BENCH_KEEP:-}" ]]; then
+  out_root="${STT_BENCH_KEEP}"
+  mkdir -p "${out_root}"
+else
+  out_root="$(mktemp -d -t stt-bench-latency.XXXXXX)"
+  trap 'rm -rf "${out_root}"' EXIT
+fi
+
+scenario="${out_root}/mobile_robot_2d_rt${duration}.yaml"
+settle=$("${py}" -c "print(float('${duration}') + 10.0)")
+sed -e "s/^  duration: .*/  duration: ${duration}\n  settle_time: ${settle}/" \
+  "${repo}/deploy/scenarios/mobile_robot_2d.yaml" >"${scenario}"
+grep -q "^  duration: ${duration}$" "${scenario}" || { echo "bench_latency.sh: could not set the duration" >&2; exit 2; }
+
+echo "== (a) stack, realtime, ${duration} s, domain ${stack_domain}"
+rm -rf "${out_root}/stack"
+t0=$(date +%s%N)
+STT_BIN_DIR="${build}/bin" "${here}/launch.sh" "${scenario}" --realtime --domain "${stack_domain}" \
+  --profile "${profile}" --out "${out_root}/stack" >"${out_root}/launch.log" 2>&1
+stack_rc=$?
+t1=$(date +%s%N)
+echo "launch.sh exit ${stack_rc} (0 task met, 1 not met: expected for runs shorter than ~110 s), wall $(((t1 - t0) / 1000000)) ms"
+report="${out_root}/stack/stack_report.json"
+if [[ ! -f "${report}" ]]; then
+  echo "bench_latency.sh: no stack_report.json; launch.log:" >&2
+  sed 's/^/    /' "${out_root}/launch.log" >&2
+  exit 1
+fi
+grep -h "requested-deadline" "${out_root}/stack/stt-controller.log" 2>/dev/null | sed 's/^/controller log: /'
+
+echo "== (b) stt_dds_pingpong, ${pp_samples} round trips at 1 kHz, domain ${pp_domain}"
+"${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
+  --samples "${pp_samples}" --json "${out_root}/pingpong.json" 2>"${out_root}/pingpong.err"
+pp_rc=$?
+if [[ ${pp_rc} -ne 0 || ! -f "${out_root}/pingpong.json" ]]; then
+  echo "bench_latency.sh: stt_dds_pingpong failed (${pp_rc}):" >&2
+  sed 's/^/    /' "${out_root}/pingpong.err" >&2
+  exit 1
+fi
+
+echo "== side by side (us)"
+"${py}" - "${report}" "${out_root}/pingpong.json" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+p = json.load(open(sys.argv[2]))
+lat = r.get("latency_us", {})
+dm = r.get("deadline_missed", {})
+print("stack: %s samples of %s steps (unmatched %s), overflow %s; stale commands %s, dropped %s,"
+      " faults %s" % (lat.get("count"), r.get("steps"), r.get("latency_unmatched"),
+                      lat.get("overflow"), r.get("stale_commands"), r.get("dropped_messages"),
+                      r.get("faults")))
+print("deadline misses: plant-sim readers %s; last health of each process %s" %
+      (json.dumps(dm.get("stt-plant-sim")), json.dumps(dm.get("last_health"))))
+print("%-6s %14s %14s %10s %12s %14s" % ("stat", "stack s->a", "dds rtt", "ratio", "dds rtt/2",
+                                         "dds one-way"))
+for k in ("mean", "p50", "p99", "max"):
+    s, rt, h, o = lat.get(k), p["rtt"][k], p["rtt/2"][k], p["one-way_ping"][k]
+    ratio = "%.2f" % (s / rt) if s is not None and rt else "-"
+    print("%-6s %14s %14.1f %10s %12.1f %14.1f" % (k, s, rt, ratio, h, o))
+EOF
+exit 0
