@@ -37,7 +37,6 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
   Participant participant(kControllerNode, o.domain);
   using StateReader = Reader<msg::PlantState, msg::PlantStatePubSubType>;
   using TubeReader = Reader<msg::Tube, msg::TubePubSubType>;
-  using EventReader = Reader<msg::SimEvent, msg::SimEventPubSubType>;
   StateReader states(participant, kPlantStateTopic,
                      QosProfileName(kPlantStateTopic, rt, Endpoint::kReader),
                      rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue);
@@ -45,9 +44,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
                    rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue);
   Writer<msg::Command, msg::CommandPubSubType> commands(
       participant, kCommandTopic, QosProfileName(kCommandTopic, rt, Endpoint::kWriter));
-  EventReader events(participant, kSimEventsTopic,
-                     QosProfileName(kSimEventsTopic, rt, Endpoint::kReader),
-                     EventReader::Mode::kQueue);
+  SimEventReader events(participant, kSimEventsTopic,
+                        QosProfileName(kSimEventsTopic, rt, Endpoint::kReader),
+                        SimEventReader::Mode::kQueue);
   HealthPublisher health(participant, kControllerNode, o.health_period);
   DropCounter drops;
   HealthReport report;
@@ -86,17 +85,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
 
   int code = kExitOk;
   while (!StopRequested()) {
-    msg::SimEvent ev;
-    bool finished = false;
-    while (events.take(ev)) {
-      auto e = FromMsg(ev, drops);
-      if (e && (e->value.kind == SimEventKind::kRunFinished ||
-                e->value.kind == SimEventKind::kRunAborted)) {
-        log.info("run ended: {}", e->value.detail);
-        finished = true;
-      }
-    }
-    if (finished) break;
+    if (TakeRunEnded(events, drops, log)) break;
 
     if (!rt) {
       // Wait on the input still missing for step k (the state comes first, the tube after).

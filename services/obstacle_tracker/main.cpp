@@ -31,10 +31,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
   Writer<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType> estimates(
       participant, kObstacleEstimatesTopic,
       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kWriter));
-  using EventReader = Reader<msg::SimEvent, msg::SimEventPubSubType>;
-  EventReader events(participant, kSimEventsTopic,
-                     QosProfileName(kSimEventsTopic, rt, Endpoint::kReader),
-                     EventReader::Mode::kQueue);
+  SimEventReader events(participant, kSimEventsTopic,
+                        QosProfileName(kSimEventsTopic, rt, Endpoint::kReader),
+                        SimEventReader::Mode::kQueue);
   HealthPublisher health(participant, kObstacleTrackerNode, o.health_period);
   DropCounter drops;
   HealthReport report;
@@ -80,19 +79,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
   int code = kExitOk;
   while (!StopRequested()) {
     // Read: end-of-run events first.
-    msg::SimEvent ev;
-    bool finished = false;
-    while (events.take(ev)) {
-      auto e = FromMsg(ev, drops);
-      if (e && (e->value.kind == SimEventKind::kRunFinished ||
-                e->value.kind == SimEventKind::kRunAborted)) {
-        log.info("run ended ({}): {}",
-                 e->value.kind == SimEventKind::kRunFinished ? "finished" : "aborted",
-                 e->value.detail);
-        finished = true;
-      }
-    }
-    if (finished) break;
+    if (TakeRunEnded(events, drops, log)) break;
     // Update + publish.
     if (rt) {
       std::this_thread::sleep_until(next_tick);

@@ -470,9 +470,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
     log.error("scenario '{}' rejected: {}", o.scenario, e.what());
     return kExitConfig;
   }
-  if (const auto* failure = report.first_failure()) {
-    log.error("infeasible design: condition {} fails: required {}, available {}; {}", failure->name,
-              failure->required, failure->available, failure->description);
+  if (!report.feasible()) {
+    log.error("infeasible design: {}", report.failure_message());
     if (!g_allow_infeasible) {
       log.error("refusing to run (use --allow-infeasible to run anyway)");
       return kExitConfig;

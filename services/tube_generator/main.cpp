@@ -37,7 +37,6 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
   Participant participant(kTubeGeneratorNode, o.domain);
   using StateReader = Reader<msg::PlantState, msg::PlantStatePubSubType>;
   using EstReader = Reader<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType>;
-  using EventReader = Reader<msg::SimEvent, msg::SimEventPubSubType>;
   const auto mode = rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue;
   StateReader states(participant, kPlantStateTopic,
                      QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode);
@@ -46,9 +45,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
                       rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue);
   Writer<msg::Tube, msg::TubePubSubType> tubes(participant, kTubeTopic,
                                                QosProfileName(kTubeTopic, rt, Endpoint::kWriter));
-  EventReader events(participant, kSimEventsTopic,
-                     QosProfileName(kSimEventsTopic, rt, Endpoint::kReader),
-                     EventReader::Mode::kQueue);
+  SimEventReader events(participant, kSimEventsTopic,
+                        QosProfileName(kSimEventsTopic, rt, Endpoint::kReader),
+                        SimEventReader::Mode::kQueue);
   HealthPublisher health(participant, kTubeGeneratorNode, o.health_period);
   DropCounter drops;
   HealthReport report;
@@ -89,17 +88,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& 
 
   int code = kExitOk;
   while (!StopRequested()) {
-    msg::SimEvent ev;
-    bool finished = false;
-    while (events.take(ev)) {
-      auto e = FromMsg(ev, drops);
-      if (e && (e->value.kind == SimEventKind::kRunFinished ||
-                e->value.kind == SimEventKind::kRunAborted)) {
-        log.info("run ended: {}", e->value.detail);
-        finished = true;
-      }
-    }
-    if (finished) break;
+    if (TakeRunEnded(events, drops, log)) break;
 
     if (!rt) {
       // Read.

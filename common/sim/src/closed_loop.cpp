@@ -38,12 +38,6 @@ double StandardNormal(std::uint64_t key) {
 
 }  // namespace
 
-std::int64_t StepStampNs(std::int64_t k, double dt) { return k * std::llround(dt * 1e9); }
-
-double StepTime(std::int64_t k, double dt) {
-  return static_cast<double>(StepStampNs(k, dt)) * 1e-9;
-}
-
 SummaryAccumulator::SummaryAccumulator(const Scenario& scenario, const FeasibilityReport& report)
     : target_(scenario.target_set), dt_(scenario.sim.dt) {
   s_.scenario = scenario.name;

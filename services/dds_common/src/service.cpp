@@ -152,9 +152,20 @@ void AnnounceReady(const std::string& node, const std::string& out_dir, const st
   std::cout << "READY " << node << " " << detail << std::endl;
 }
 
-std::int64_t StepStampNs(std::int64_t k, double dt) { return k * std::llround(dt * 1e9); }
-double StepTime(std::int64_t k, double dt) {
-  return static_cast<double>(StepStampNs(k, dt)) * 1e-9;
+bool TakeRunEnded(SimEventReader& events, DropCounter& drops, spdlog::logger& log) {
+  stt_msgs::msg::SimEvent ev;
+  bool ended = false;
+  while (events.take(ev)) {
+    const auto e = FromMsg(ev, drops);
+    if (e && (e->value.kind == SimEventKind::kRunFinished ||
+              e->value.kind == SimEventKind::kRunAborted)) {
+      log.info("run ended ({}): {}",
+               e->value.kind == SimEventKind::kRunFinished ? "finished" : "aborted",
+               e->value.detail);
+      ended = true;
+    }
+  }
+  return ended;
 }
 
 HealthPublisher::HealthPublisher(Participant& participant, std::string node, double period_s)

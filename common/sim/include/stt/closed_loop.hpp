@@ -12,6 +12,7 @@
 #include "stt/feasibility.hpp"
 #include "stt/obstacle_tracker.hpp"
 #include "stt/scenario.hpp"
+#include "stt/step_clock.hpp"
 #include "stt/tube.hpp"
 
 namespace stt {
@@ -85,11 +86,6 @@ class SettleDetector {
 std::unique_ptr<TubeLaw> MakeTubeLaw(const Scenario& scenario);
 std::unique_ptr<ControlLaw> MakeControlLaw(const Scenario& scenario);
 TrackerParameters TrackerParametersFromScenario(const Scenario& scenario);
-
-// Time of lockstep step k: k * dt, with dt rounded to whole nanoseconds so that every process
-// (which exchange integer ns stamps) computes exactly the same double.
-std::int64_t StepStampNs(std::int64_t k, double dt);
-double StepTime(std::int64_t k, double dt);
 
 // True obstacle positions at time t (constant velocity from t = 0).
 std::vector<Obstacle> TrueObstaclesAt(const std::vector<Obstacle>& initial, double t);

@@ -15,7 +15,9 @@
 #include "stt/dds/adapters.hpp"
 #include "stt/dds/participant.hpp"
 #include "stt/scenario.hpp"
+#include "stt/step_clock.hpp"
 #include "stt_msgs/msg/HealthPubSubTypes.h"
+#include "stt_msgs/msg/SimEventsPubSubTypes.h"
 
 namespace stt::dds {
 
@@ -70,10 +72,14 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
 // Writes DIR/<node>.ready (one line) after matching, and prints "READY <node>" on stdout.
 void AnnounceReady(const std::string& node, const std::string& out_dir, const std::string& detail);
 
-// The sim time of step k: k * round(dt in ns) ns, as stt::RunClosedLoop computes it (the same
-// formula as its internal StepTime; see the report on declaring that function in closed_loop.hpp).
-std::int64_t StepStampNs(std::int64_t k, double dt);
-double StepTime(std::int64_t k, double dt);
+using SimEventReader = Reader<stt_msgs::msg::SimEvent, stt_msgs::msg::SimEventPubSubType>;
+// Takes every pending sim event and logs the one that ends the run; true when the run finished
+// or was aborted (every stage leaves its loop then).
+bool TakeRunEnded(SimEventReader& events, DropCounter& drops, spdlog::logger& log);
+
+// The sim time of step k, exactly as stt::RunClosedLoop computes it (stt/step_clock.hpp).
+using ::stt::StepStampNs;
+using ::stt::StepTime;
 
 // Publishes a Health message every `period` seconds of wall time.
 class HealthPublisher {
