@@ -7,6 +7,17 @@
 
 namespace stt {
 
+ControlOutput ZeroControlOutput(const ControllerParameters& p) {
+  const Eigen::Index n = p.tau_max.size();
+  ControlOutput out;
+  out.tau = Vec::Zero(n);
+  out.v_r = Vec::Zero(n);
+  out.e_v = Vec::Zero(n);
+  out.eps_v = Vec::Zero(n);
+  out.rho_v = p.p_v;
+  return out;
+}
+
 Vec FunnelWidth(double t, double mu_v, const Vec& p_v, const Vec& q_v) {
   return std::exp(-mu_v * t) * (p_v - q_v) + q_v;
 }
@@ -38,12 +49,7 @@ Vec InputConstrainedController::brake(const Vec& v) const {
 ControlOutput InputConstrainedController::compute(const PlantState& state,
                                                   const TubeSample& tube) const {
   const Eigen::Index n = p_.tau_max.size();
-  ControlOutput out;
-  out.tau = Vec::Zero(n);
-  out.v_r = Vec::Zero(n);
-  out.e_v = Vec::Zero(n);
-  out.eps_v = Vec::Zero(n);
-  out.rho_v = p_.p_v;
+  ControlOutput out = ZeroControlOutput(p_);
 
   if (state.x.size() != n || state.v.size() != n) {
     out.flags |= kControlDimensionMismatch;

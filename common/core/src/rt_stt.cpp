@@ -61,12 +61,7 @@ RtSttController::RtSttController(ControllerParameters parameters, RtSttParameter
 
 ControlOutput RtSttController::compute(const PlantState& state, const TubeSample& tube) const {
   const Eigen::Index n = p_.tau_max.size();
-  ControlOutput out;
-  out.tau = Vec::Zero(n);
-  out.v_r = Vec::Zero(n);
-  out.e_v = Vec::Zero(n);
-  out.eps_v = Vec::Zero(n);
-  out.rho_v = p_.p_v;
+  ControlOutput out = ZeroControlOutput(p_);
   if (state.x.size() != n || state.v.size() != n) {
     out.flags |= kControlDimensionMismatch;
     return out;

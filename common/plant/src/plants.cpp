@@ -39,19 +39,6 @@ std::string Number(double value) {
   return out.str();
 }
 
-// Own names rather than stt::ToString: this library uses stt_scenario for its structs only.
-const char* ModelName(PlantModel model) {
-  switch (model) {
-    case PlantModel::kPlanarBody:
-      return "planar_body";
-    case PlantModel::kQuadrotor:
-      return "quadrotor";
-    case PlantModel::kSpacecraft:
-      return "spacecraft";
-  }
-  return "unknown";
-}
-
 [[noreturn]] void Fail(const std::string& message) { throw std::invalid_argument(message); }
 
 void RequireVector(const Vec& v, int n, const char* name) {
@@ -351,7 +338,7 @@ class Spacecraft final : public BulletPlant {
 }  // namespace
 
 std::unique_ptr<Plant> MakePlant(const PlantConfig& config, int dimension) {
-  const char* name = ModelName(config.model);
+  const char* name = ToString(config.model);
   int expected = 0;
   switch (config.model) {
     case PlantModel::kPlanarBody:

@@ -46,6 +46,10 @@ class ControlLaw {
   virtual ControlOutput compute(const PlantState& state, const TubeSample& tube) const = 0;
 };
 
+// The defined safe output both control laws start from and return on unusable inputs: tau = 0
+// and zero diagnostics of the parameters' dimension, rho_v = p_v, no flags.
+ControlOutput ZeroControlOutput(const ControllerParameters& p);
+
 // rho_v(t) = e^{-mu_v t} (p_v - q_v) + q_v.
 Vec FunnelWidth(double t, double mu_v, const Vec& p_v, const Vec& q_v);
 
