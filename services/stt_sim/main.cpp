@@ -1,17 +1,18 @@
 // stt-sim SCENARIO --out DIR: the in-process closed loop, in the lockstep order of the
-// distributed stack, writing summary.json, trace.csv and obstacles.csv.
-// Exit 0 task met, 1 infeasible design refused, 2 malformed scenario or options, 3 run finished
-// without meeting the task (not reached, tube exit, collision, or |tau_i| > tau_max_i).
+// distributed stack, writing summary.json, trace.csv and obstacles.csv (docs/RUN.md).
+// Exit codes: stt::RunOutcome (0 task met, 1 infeasible design refused, 2 malformed scenario or
+// options, 3 run finished without meeting the task, 4 fault: an output write failed).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "stt/closed_loop.hpp"
 #include "stt/feasibility.hpp"
-#include "stt/run_outputs.hpp"
+#include "stt/run.hpp"
 #include "stt/scenario.hpp"
 
 namespace {
@@ -25,14 +26,21 @@ void DrawProgress(double fraction, const stt::StepRecord& r) {
   std::fflush(stderr);
 }
 
-bool TaskMet(const stt::RunSummary& s) {
-  return s.reached && s.tube_exits == 0 && s.collisions == 0 && s.max_tau_ratio <= 1.0;
+std::string ExitCodeHelp() {
+  std::string text = "Exit codes:";
+  for (const stt::RunOutcomeInfo& row : stt::RunOutcomeTable()) {
+    text += "\n  " + std::to_string(stt::ExitCode(row.outcome)) + "  " + row.description;
+  }
+  return text;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  using stt::ExitCode;
+  using stt::RunOutcome;
   CLI::App app{"In-process closed loop of the input-constrained STT method"};
+  app.footer(ExitCodeHelp());
   std::string path;
   std::string out_dir;
   bool allow_infeasible = false;
@@ -50,7 +58,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? ExitCode(RunOutcome::kTaskMet) : ExitCode(RunOutcome::kBadInput);
   }
 
   stt::Scenario scenario;
@@ -60,39 +68,43 @@ int main(int argc, char** argv) {
     report = stt::CheckScenarioFeasibility(scenario);
   } catch (const std::exception& e) {
     std::cerr << "stt-sim: " << path << ": " << e.what() << "\n";
-    return 2;
+    return ExitCode(RunOutcome::kBadInput);
   }
   if (!report.feasible()) {
     std::cerr << "stt-sim: infeasible design: " << report.failure_message() << "\n";
     if (!allow_infeasible) {
       std::cerr << "stt-sim: refusing to run (use --allow-infeasible to run anyway)\n";
-      return 1;
+      return ExitCode(RunOutcome::kInfeasible);
     }
   }
 
+  std::unique_ptr<stt::RunRecorder> recorder;
+  try {  // an output folder that cannot be created is a bad option: nothing ran
+    recorder = std::make_unique<stt::RunRecorder>(scenario, report, out_dir, outputs);
+  } catch (const std::exception& e) {
+    std::cerr << "stt-sim: --out " << out_dir << ": " << e.what() << "\n";
+    return ExitCode(RunOutcome::kBadInput);
+  }
   try {
-    stt::RunOutputWriter writer(out_dir, scenario.dimension, outputs);
     stt::ClosedLoopCallbacks callbacks;
-    callbacks.on_step = [&writer](const stt::StepRecord& r,
-                                  const std::vector<stt::Obstacle>& truth) {
-      writer.write_step(r, truth);
-    };
     const bool progress = !quiet && isatty(STDERR_FILENO);
     if (progress) callbacks.on_progress = DrawProgress;
-    const stt::RunSummary summary = stt::RunClosedLoop(scenario, report, callbacks);
+    const stt::RunSummary summary = stt::RunClosedLoop(scenario, *recorder, callbacks);
     if (progress) std::fprintf(stderr, "\n");
-    writer.write_summary(summary);
     std::printf(
-        "%s: reached %s at %.3f s, max |tau|/tau_max %.4f, tube exits %lld, "
+        "%s: %s; reached %s at %.3f s, max |tau|/tau_max %.4f, tube exits %lld, "
         "collisions %lld, min clearance %.4f, %lld steps in %.2f s wall (%.1fx real time)\n",
-        scenario.name.c_str(), summary.reached ? "yes" : "no", summary.reach_time,
-        summary.max_tau_ratio, static_cast<long long>(summary.tube_exits),
+        scenario.name.c_str(), stt::ToString(summary.outcome), summary.reached ? "yes" : "no",
+        summary.reach_time, summary.max_tau_ratio, static_cast<long long>(summary.tube_exits),
         static_cast<long long>(summary.collisions), summary.min_clearance,
         static_cast<long long>(summary.steps), summary.wall_time,
         summary.sim_time / std::max(summary.wall_time, 1e-9));
-    return TaskMet(summary) ? 0 : 3;
+    return ExitCode(summary.outcome);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "stt-sim: " << path << ": " << e.what() << "\n";
+    return ExitCode(RunOutcome::kBadInput);
   } catch (const std::exception& e) {
-    std::cerr << "stt-sim: " << e.what() << "\n";
-    return 2;
+    std::cerr << "stt-sim: fault: " << e.what() << "\n";
+    return ExitCode(RunOutcome::kFault);
   }
 }

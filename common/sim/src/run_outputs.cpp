@@ -1,10 +1,8 @@
 #include "stt/run_outputs.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -18,55 +16,84 @@ void AppendNumber(std::string& out, double value) {
   out.append(buffer, result.ptr);
 }
 
-std::string JsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";  // JSON has no inf/NaN (e.g. no obstacles at all)
-  std::string out;
-  AppendNumber(out, value);
-  return out;
+nlohmann::ordered_json JsonNumber(double value) {
+  if (!std::isfinite(value)) return nullptr;  // JSON has no inf/NaN (e.g. no obstacles at all)
+  return value;
 }
 
-std::string JsonVec(const Vec& v) {
-  std::string out = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (i) out += ", ";
-    out += JsonNumber(v[i]);
+std::filesystem::path CreatedFolder(const std::string& directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) {
+    throw std::runtime_error("cannot create output folder " + directory + ": " + ec.message());
   }
-  return out + "]";
-}
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) continue;
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::FILE* OpenOrThrow(const std::filesystem::path& path) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) {
-    throw std::runtime_error("cannot open " + path.string() + " for writing: " +
-                             std::error_code(errno, std::generic_category()).message());
-  }
-  return f;
+  return std::filesystem::path(directory);
 }
 
 }  // namespace
 
+OutputFile::OutputFile(std::filesystem::path path) : path_(std::move(path)) {
+  file_ = std::fopen(path_.c_str(), "w");
+  if (file_ == nullptr) fail("cannot open", errno);
+}
+
+OutputFile::~OutputFile() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void OutputFile::fail(const char* what, int error) const {
+  throw std::runtime_error(std::string(what) + " " + path_.string() + ": " +
+                           std::error_code(error, std::generic_category()).message());
+}
+
+void OutputFile::write(std::string_view bytes) {
+  if (file_ == nullptr) fail("write to closed file", EBADF);
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    fail("cannot write", errno);
+  }
+}
+
+void OutputFile::flush() {
+  if (file_ != nullptr && std::fflush(file_) != 0) fail("cannot write", errno);
+}
+
+void OutputFile::close() {
+  if (file_ == nullptr) return;
+  const bool flushed = std::fflush(file_) == 0;
+  const int flush_error = errno;
+  std::FILE* f = file_;
+  file_ = nullptr;
+  if (std::fclose(f) != 0 || !flushed) fail("cannot write", flushed ? errno : flush_error);
+}
+
+void WriteFileWhole(const std::filesystem::path& path, std::string_view text) {
+  std::filesystem::path partial = path;
+  partial += ".partial";
+  {
+    OutputFile out(partial);
+    out.write(text);
+    out.close();
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial, path, ec);
+  if (ec) throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
+}
+
+nlohmann::ordered_json JsonVec(const Vec& v) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(JsonNumber(v[i]));
+  return out;
+}
+
 RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, OutputOptions options)
-    : directory_(directory), n_(dimension), options_(options) {
+    : directory_(directory),
+      n_(dimension),
+      options_(options),
+      trace_(CreatedFolder(directory) / "trace.csv"),
+      obstacles_(std::filesystem::path(directory) / "obstacles.csv") {
   if (options_.trace_every < 1 || options_.obstacles_every < 1) {
     throw std::invalid_argument("output decimation must be >= 1 step");
   }
-  std::error_code ec;
-  std::filesystem::create_directories(directory_, ec);
-  if (ec)
-    throw std::runtime_error("cannot create output folder " + directory_ + ": " + ec.message());
-  const std::filesystem::path dir(directory_);
-  trace_ = OpenOrThrow(dir / "trace.csv");
-  obstacles_ = OpenOrThrow(dir / "obstacles.csv");
   std::string header = "t";
   for (const char* prefix : {"x", "v", "c"}) {
     for (int i = 0; i < n_; ++i) header += "," + std::string(prefix) + std::to_string(i);
@@ -74,97 +101,92 @@ RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, Ou
   header += ",r";
   for (int i = 0; i < n_; ++i) header += ",tau" + std::to_string(i);
   header += ",e1,clearance\n";
-  std::fputs(header.c_str(), trace_);
+  trace_.write(header);
   std::string obstacle_header = "t,id";
   for (int i = 0; i < n_; ++i) obstacle_header += ",o" + std::to_string(i);
   obstacle_header += ",radius\n";
-  std::fputs(obstacle_header.c_str(), obstacles_);
-}
-
-RunOutputWriter::~RunOutputWriter() {
-  if (trace_) std::fclose(trace_);
-  if (obstacles_) std::fclose(obstacles_);
+  obstacles_.write(obstacle_header);
+  line_.reserve(256);
 }
 
 void RunOutputWriter::write_step(const StepRecord& r, const std::vector<Obstacle>& truth) {
   const double t = r.state.t;
   if (r.k % options_.trace_every == 0) {
-    std::string line;
-    line.reserve(256);
-    AppendNumber(line, t);
+    line_.clear();
+    AppendNumber(line_, t);
     for (const Vec* v : {&r.state.x, &r.state.v, &r.tube.center}) {
       for (Eigen::Index i = 0; i < v->size(); ++i) {
-        line += ',';
-        AppendNumber(line, (*v)[i]);
+        line_ += ',';
+        AppendNumber(line_, (*v)[i]);
       }
     }
-    line += ',';
-    AppendNumber(line, r.tube.radius);
+    line_ += ',';
+    AppendNumber(line_, r.tube.radius);
     for (Eigen::Index i = 0; i < r.control.tau.size(); ++i) {
-      line += ',';
-      AppendNumber(line, r.control.tau[i]);
+      line_ += ',';
+      AppendNumber(line_, r.control.tau[i]);
     }
-    line += ',';
-    AppendNumber(line, r.control.e1);
-    line += ',';
-    AppendNumber(line, r.clearance);
-    line += '\n';
-    std::fwrite(line.data(), 1, line.size(), trace_);
+    line_ += ',';
+    AppendNumber(line_, r.control.e1);
+    line_ += ',';
+    AppendNumber(line_, r.clearance);
+    line_ += '\n';
+    trace_.write(line_);
   }
   if (r.k % options_.obstacles_every == 0) {
-    std::string lines;
+    line_.clear();
     for (const Obstacle& o : truth) {
-      AppendNumber(lines, t);
-      lines += ',' + std::to_string(o.id);
+      AppendNumber(line_, t);
+      line_ += ',' + std::to_string(o.id);
       for (Eigen::Index i = 0; i < o.center.size(); ++i) {
-        lines += ',';
-        AppendNumber(lines, o.center[i]);
+        line_ += ',';
+        AppendNumber(line_, o.center[i]);
       }
-      lines += ',';
-      AppendNumber(lines, o.radius);
-      lines += '\n';
+      line_ += ',';
+      AppendNumber(line_, o.radius);
+      line_ += '\n';
     }
-    std::fwrite(lines.data(), 1, lines.size(), obstacles_);
+    obstacles_.write(line_);
   }
 }
 
-std::string SummaryToJson(const RunSummary& s, const OutputOptions& options) {
-  std::ostringstream j;
-  j << "{\n"
-    << "  \"scenario\": " << JsonString(s.scenario) << ",\n"
-    << "  \"feasible\": " << (s.feasible ? "true" : "false") << ",\n"
-    << "  \"required_v\": " << JsonNumber(s.required_v) << ",\n"
-    << "  \"v_max\": " << JsonNumber(s.v_max) << ",\n"
-    << "  \"required_tau\": " << JsonVec(s.required_tau) << ",\n"
-    << "  \"tau_max\": " << JsonVec(s.tau_max) << ",\n"
-    << "  \"reached\": " << (s.reached ? "true" : "false") << ",\n"
-    << "  \"reach_time\": " << (s.reached ? JsonNumber(s.reach_time) : "null") << ",\n"
-    << "  \"max_tau_ratio\": " << JsonNumber(s.max_tau_ratio) << ",\n"
-    << "  \"tube_exits\": " << s.tube_exits << ",\n"
-    << "  \"min_clearance\": " << JsonNumber(s.min_clearance) << ",\n"
-    << "  \"collisions\": " << s.collisions << ",\n"
-    << "  \"max_funnel_ratio\": " << JsonNumber(s.max_funnel_ratio) << ",\n"
-    << "  \"steps\": " << s.steps << ",\n"
-    << "  \"sim_time\": " << JsonNumber(s.sim_time) << ",\n"
-    << "  \"wall_time\": " << JsonNumber(s.wall_time) << ",\n"
-    << "  \"method\": " << JsonString(s.method) << ",\n"
-    << "  \"obstacle_merges\": " << s.obstacle_merges << ",\n"
-    << "  \"flagged_commands\": " << s.flagged_commands << ",\n"
-    << "  \"contact_steps\": " << s.contact_steps << ",\n"
-    << "  \"min_radius\": " << JsonNumber(s.min_radius) << ",\n"
-    << "  \"trace_decimation\": " << options.trace_every << ",\n"
-    << "  \"obstacles_decimation\": " << options.obstacles_every << "\n"
-    << "}\n";
-  return j.str();
+nlohmann::ordered_json SummaryToJson(const RunSummary& s, const OutputOptions& options) {
+  nlohmann::ordered_json j;
+  j["scenario"] = s.scenario;
+  j["feasible"] = s.feasible;
+  j["required_v"] = JsonNumber(s.required_v);
+  j["v_max"] = JsonNumber(s.v_max);
+  j["required_tau"] = JsonVec(s.required_tau);
+  j["tau_max"] = JsonVec(s.tau_max);
+  j["reached"] = s.reached;
+  j["reach_time"] = s.reached ? JsonNumber(s.reach_time) : nullptr;
+  j["max_tau_ratio"] = JsonNumber(s.max_tau_ratio);
+  j["tube_exits"] = s.tube_exits;
+  j["min_clearance"] = JsonNumber(s.min_clearance);
+  j["collisions"] = s.collisions;
+  j["max_funnel_ratio"] = JsonNumber(s.max_funnel_ratio);
+  j["steps"] = s.steps;
+  j["sim_time"] = JsonNumber(s.sim_time);
+  j["wall_time"] = JsonNumber(s.wall_time);
+  j["method"] = s.method;
+  j["obstacle_merges"] = s.obstacle_merges;
+  j["flagged_commands"] = s.flagged_commands;
+  j["contact_steps"] = s.contact_steps;
+  j["min_radius"] = JsonNumber(s.min_radius);
+  j["trace_decimation"] = options.trace_every;
+  j["obstacles_decimation"] = options.obstacles_every;
+  j["task_met"] = s.outcome == RunOutcome::kTaskMet;
+  j["outcome"] = ToString(s.outcome);
+  j["exit_code"] = ExitCode(s.outcome);
+  j["unmet"] = s.unmet;
+  return j;
 }
 
 void RunOutputWriter::write_summary(const RunSummary& summary) {
-  std::fflush(trace_);
-  std::fflush(obstacles_);
-  const std::filesystem::path path = std::filesystem::path(directory_) / "summary.json";
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot open " + path.string() + " for writing");
-  out << SummaryToJson(summary, options_);
+  trace_.flush();
+  obstacles_.flush();
+  WriteFileWhole(std::filesystem::path(directory_) / "summary.json",
+                 SummaryToJson(summary, options_).dump(2) + "\n");
 }
 
 }  // namespace stt

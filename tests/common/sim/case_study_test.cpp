@@ -13,7 +13,8 @@ RunSummary RunCase(const std::string& name) {
   const Scenario s = LoadScenario(std::string(STT_SOURCE_DIR) + "/deploy/scenarios/" + name);
   const FeasibilityReport report = CheckScenarioFeasibility(s);
   EXPECT_TRUE(report.feasible()) << name << ": " << report.first_failure()->name;
-  return RunClosedLoop(s, report, {});
+  RunRecorder recorder(s, report, "");
+  return RunClosedLoop(s, recorder);
 }
 
 void ExpectTaskMet(const RunSummary& s) {

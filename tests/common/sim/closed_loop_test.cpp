@@ -48,7 +48,8 @@ TEST(ClosedLoop, KeepsEveryGuaranteeAtEveryStepOverRandomObstacleFields) {
       ASSERT_FALSE(r.contact) << "seed " << seed << " t " << r.state.t;
       ASSERT_LT(r.control.eps_v.cwiseAbs().maxCoeff(), 1.0) << "seed " << seed;
     };
-    const RunSummary summary = RunClosedLoop(s, report, callbacks);
+    RunRecorder recorder(s, report, "");
+    const RunSummary summary = RunClosedLoop(s, recorder, callbacks);
     EXPECT_EQ(summary.steps, steps);
     EXPECT_EQ(summary.tube_exits, 0);
     EXPECT_EQ(summary.collisions, 0);
@@ -71,8 +72,10 @@ TEST(ClosedLoop, IsDeterministicForAScenario) {
   b.on_step = [&](const StepRecord& r, const std::vector<Obstacle>&) {
     second.push_back(r.state.x[0] + r.control.tau[1] + r.tube.radius);
   };
-  RunClosedLoop(s, report, a);
-  RunClosedLoop(s, report, b);
+  RunRecorder first_recorder(s, report, "");
+  RunRecorder second_recorder(s, report, "");
+  RunClosedLoop(s, first_recorder, a);
+  RunClosedLoop(s, second_recorder, b);
   ASSERT_EQ(first.size(), second.size());
   for (std::size_t i = 0; i < first.size(); ++i) ASSERT_EQ(first[i], second[i]) << "step " << i;
 }

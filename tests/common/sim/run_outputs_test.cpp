@@ -44,6 +44,7 @@ TEST(RunOutputWriter, WritesTheContractedColumnsAndSummaryKeys) {
     s.required_tau = Vec::Zero(2);
     s.tau_max = Vec::Constant(2, 13.0);
     s.min_clearance = 1.5;
+    JudgeRun(s, "");
     writer.write_summary(s);
   }
   const std::string trace = Slurp(dir / "trace.csv");
@@ -55,7 +56,8 @@ TEST(RunOutputWriter, WritesTheContractedColumnsAndSummaryKeys) {
   const std::string summary = Slurp(dir / "summary.json");
   for (const char* key : {"scenario", "feasible", "required_v", "v_max", "required_tau", "tau_max",
                           "reached", "reach_time", "max_tau_ratio", "tube_exits", "min_clearance",
-                          "collisions", "max_funnel_ratio", "steps", "sim_time", "wall_time"}) {
+                          "collisions", "max_funnel_ratio", "steps", "sim_time", "wall_time",
+                          "task_met", "outcome", "exit_code", "unmet"}) {
     EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
   }
   std::filesystem::remove_all(dir);

@@ -1,33 +1,57 @@
-// Writers for a run's output folder, ARCHITECTURE.md "Outputs of a run": summary.json, trace.csv
-// (one row per step unless decimated) and obstacles.csv (true obstacles at a stated decimation).
-// Shared by stt-sim and the distributed stack so both write byte-identical formats.
+// The files of a run's output folder (docs/RUN.md): trace.csv (one row per step unless
+// decimated), obstacles.csv (true obstacles at a stated decimation) and summary.json. Shared by
+// stt-sim and the distributed stack so both write byte-identical formats. Every write is checked:
+// a full disk or a vanished folder is an error, never a silently short file.
 #pragma once
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "stt/closed_loop.hpp"
+#include <nlohmann/json.hpp>
+
+#include "stt/run.hpp"
 
 namespace stt {
 
-struct OutputOptions {
-  std::int64_t trace_every = 1;        // write every N-th step to trace.csv (1 = every step)
-  std::int64_t obstacles_every = 100;  // write true obstacles every N-th step to obstacles.csv
+// A file opened for writing, closed by its destructor. write()/close() throw std::runtime_error
+// naming the path and the system's reason when the bytes did not reach the file.
+class OutputFile {
+ public:
+  explicit OutputFile(std::filesystem::path path);
+  ~OutputFile();  // closes without reporting; call close() to learn about a failed flush
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  void write(std::string_view bytes);
+  void flush();
+  void close();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  [[noreturn]] void fail(const char* what, int error) const;
+  std::filesystem::path path_;
+  std::FILE* file_ = nullptr;
 };
+
+// Writes `text` to `path` whole or not at all (a temporary file renamed over it), so a killed
+// process never leaves a truncated document. Throws std::runtime_error naming the path.
+void WriteFileWhole(const std::filesystem::path& path, std::string_view text);
+
+// JSON helpers: numbers as JSON numbers (non-finite as null), vectors as arrays.
+nlohmann::ordered_json JsonVec(const Vec& v);
 
 class RunOutputWriter {
  public:
   // Creates the folder if needed and opens both CSV files; throws std::runtime_error naming the
   // path when it cannot.
   RunOutputWriter(const std::string& directory, int dimension, OutputOptions options);
-  ~RunOutputWriter();
-  RunOutputWriter(const RunOutputWriter&) = delete;
-  RunOutputWriter& operator=(const RunOutputWriter&) = delete;
 
   void write_step(const StepRecord& record, const std::vector<Obstacle>& truth);
-  // Writes summary.json (and flushes the CSV files).
+  // Flushes the CSV files and writes summary.json.
   void write_summary(const RunSummary& summary);
   const std::string& directory() const { return directory_; }
 
@@ -35,11 +59,12 @@ class RunOutputWriter {
   std::string directory_;
   int n_;
   OutputOptions options_;
-  std::FILE* trace_ = nullptr;
-  std::FILE* obstacles_ = nullptr;
+  OutputFile trace_;
+  OutputFile obstacles_;
+  std::string line_;  // reused row buffer
 };
 
-// summary.json text (keys of the contract first, then the extras).
-std::string SummaryToJson(const RunSummary& summary, const OutputOptions& options);
+// summary.json as a document (keys of the contract first, then the extras, then the verdict).
+nlohmann::ordered_json SummaryToJson(const RunSummary& summary, const OutputOptions& options);
 
 }  // namespace stt

@@ -1,0 +1,149 @@
+// What a run is, defined once for the in-process runner (stt-sim) and the distributed stack
+// (stt-plant-sim): the step record, the aggregates of summary.json, the termination rule, the
+// task verdict and the exit-code table. docs/RUN.md describes the contract.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stt/controller.hpp"
+#include "stt/feasibility.hpp"
+#include "stt/scenario.hpp"
+#include "stt/tube.hpp"
+
+namespace stt {
+
+// How a run ended, and the process exit code of every tool that runs one (stt-sim,
+// stt-plant-sim and therefore deploy/launch.sh). One table: RunOutcomeTable().
+enum class RunOutcome : int {
+  kTaskMet = 0,      // reached T, never left the tube, no collision, |tau_i| <= tau_max_i
+  kInfeasible = 1,   // the feasibility check refused the design; nothing ran
+  kBadInput = 2,     // malformed scenario, option or DDS profile; nothing ran
+  kTaskNotMet = 3,   // the run finished without meeting the task
+  kFault = 4,        // the run was aborted: a stage stopped answering, DDS or I/O error, signal
+};
+
+struct RunOutcomeInfo {
+  RunOutcome outcome;
+  const char* name;         // the "outcome" value in summary.json
+  const char* description;  // one line for --help texts and docs
+};
+const std::vector<RunOutcomeInfo>& RunOutcomeTable();
+const char* ToString(RunOutcome outcome);
+constexpr int ExitCode(RunOutcome outcome) { return static_cast<int>(outcome); }
+
+// One lockstep step, everything the trace needs.
+struct StepRecord {
+  std::int64_t k = 0;
+  PlantState state;        // x_k, v_k
+  TubeSample tube;         // Gamma(t_k)
+  ControlOutput control;   // tau_k
+  double clearance = 0.0;  // min_j ||x - o_j|| - r_o_j over the TRUE obstacles (units)
+  bool contact = false;    // Bullet contact test against the true obstacles
+};
+
+// The aggregates of summary.json (docs/RUN.md), the verdict included.
+struct RunSummary {
+  std::string scenario;
+  bool feasible = false;
+  double required_v = 0.0;
+  double v_max = 0.0;
+  Vec required_tau;
+  Vec tau_max;
+  bool reached = false;
+  double reach_time = -1.0;  // s; -1 when not reached
+  double max_tau_ratio = 0.0;
+  std::int64_t tube_exits = 0;
+  double min_clearance = 0.0;
+  std::int64_t collisions = 0;
+  double max_funnel_ratio = 0.0;
+  std::int64_t steps = 0;
+  double sim_time = 0.0;
+  double wall_time = 0.0;
+  // Beyond the contract (extra keys are allowed):
+  std::int64_t obstacle_merges = 0;
+  std::int64_t flagged_commands = 0;
+  std::int64_t contact_steps = 0;  // steps in Bullet contact
+  double min_radius = 0.0;
+  std::string method;
+  // The verdict (JudgeRun):
+  RunOutcome outcome = RunOutcome::kTaskNotMet;
+  std::vector<std::string> unmet;  // the task criteria the run missed, or the fault
+};
+
+// The task criteria of a finished run: "not reached", "left the tube", "collision",
+// "|tau| > tau_max". Empty when the task was met.
+std::vector<std::string> UnmetCriteria(const RunSummary& summary);
+// Sets summary.outcome and summary.unmet: kFault with the fault when `fault` is not empty,
+// otherwise kTaskMet or kTaskNotMet from UnmetCriteria.
+void JudgeRun(RunSummary& summary, const std::string& fault);
+
+// The index of the last step: ceil(duration / dt).
+std::int64_t LastStep(const Scenario& scenario);
+
+// Accumulates the summary from step records.
+class SummaryAccumulator {
+ public:
+  SummaryAccumulator(const Scenario& scenario, const FeasibilityReport& report);
+  void add(const StepRecord& record);
+  // The aggregates so far, not yet judged.
+  RunSummary finish(double wall_time_s) const;
+
+ private:
+  RunSummary s_;
+  Ball target_;
+  bool in_target_ = false;
+  double entered_target_at_ = -1.0;
+};
+
+// Termination rule: true once the state has stayed in T, with the tube inside T, for
+// scenario.sim.settle_time seconds.
+class SettleDetector {
+ public:
+  explicit SettleDetector(const Scenario& scenario);
+  bool update(const StepRecord& record);
+
+ private:
+  Ball target_;
+  double settle_time_;
+  double since_ = -1.0;
+};
+
+struct OutputOptions {
+  std::int64_t trace_every = 1;        // write every N-th step to trace.csv (1 = every step)
+  std::int64_t obstacles_every = 100;  // write true obstacles every N-th step to obstacles.csv
+};
+
+class RunOutputWriter;
+
+// The one recorder of a run: aggregates every step, decides when the run ends, writes
+// trace.csv / obstacles.csv as it goes and summary.json with the verdict at the end.
+class RunRecorder {
+ public:
+  // `out_dir` empty: no files. Throws std::runtime_error naming the path when the output files
+  // cannot be created.
+  RunRecorder(const Scenario& scenario, const FeasibilityReport& report,
+              const std::string& out_dir, OutputOptions options = {});
+  ~RunRecorder();
+  RunRecorder(const RunRecorder&) = delete;
+  RunRecorder& operator=(const RunRecorder&) = delete;
+
+  // Records step `record` (with the true obstacles of its instant); true when the run ends after
+  // it (settled, or the last step). Throws std::runtime_error when a write fails.
+  bool Record(const StepRecord& record, const std::vector<Obstacle>& truth);
+  std::int64_t last_step() const { return last_step_; }
+  // The judged summary (JudgeRun with `fault`); writes summary.json when there is an output
+  // folder (whole or not at all). Throws std::runtime_error when a write fails.
+  RunSummary Finish(double wall_time_s, const std::string& fault = "");
+
+ private:
+  SummaryAccumulator summary_;
+  SettleDetector settle_;
+  std::int64_t last_step_;
+  OutputOptions options_;
+  std::unique_ptr<RunOutputWriter> writer_;
+};
+
+}  // namespace stt

@@ -1,0 +1,153 @@
+#include "stt/run.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "stt/run_outputs.hpp"
+
+namespace stt {
+namespace {
+
+// Error flags (as opposed to the informative outside-tube/outside-funnel ones).
+constexpr std::uint32_t kErrorFlags =
+    kControlNonFiniteState | kControlNonFiniteTube | kControlDimensionMismatch | kControlStaleInput;
+
+bool Inside(const Ball& ball, const Vec& x) { return (x - ball.center).norm() <= ball.radius; }
+
+}  // namespace
+
+const std::vector<RunOutcomeInfo>& RunOutcomeTable() {
+  static const std::vector<RunOutcomeInfo> kTable = {
+      {RunOutcome::kTaskMet, "task_met",
+       "task met: reached T, never left the tube, no collision, |tau_i| <= tau_max_i"},
+      {RunOutcome::kInfeasible, "infeasible",
+       "infeasible design refused by the feasibility check (nothing ran)"},
+      {RunOutcome::kBadInput, "bad_input",
+       "malformed scenario, option or DDS profile (nothing ran)"},
+      {RunOutcome::kTaskNotMet, "task_not_met", "the run finished without meeting the task"},
+      {RunOutcome::kFault, "fault",
+       "the run was aborted: a stage stopped answering, a DDS or I/O error, or a signal"},
+  };
+  return kTable;
+}
+
+const char* ToString(RunOutcome outcome) {
+  for (const RunOutcomeInfo& row : RunOutcomeTable()) {
+    if (row.outcome == outcome) return row.name;
+  }
+  return "?";
+}
+
+std::vector<std::string> UnmetCriteria(const RunSummary& s) {
+  std::vector<std::string> unmet;
+  if (!s.reached) unmet.push_back("not reached");
+  if (s.tube_exits > 0) unmet.push_back("left the tube");
+  if (s.collisions > 0) unmet.push_back("collision");
+  // The input bound is part of the task for every method: the baseline's excess fails it too.
+  if (!(s.max_tau_ratio <= 1.0)) unmet.push_back("|tau| > tau_max");
+  return unmet;
+}
+
+void JudgeRun(RunSummary& s, const std::string& fault) {
+  if (!fault.empty()) {
+    s.outcome = RunOutcome::kFault;
+    s.unmet = {fault};
+    return;
+  }
+  s.unmet = UnmetCriteria(s);
+  s.outcome = s.unmet.empty() ? RunOutcome::kTaskMet : RunOutcome::kTaskNotMet;
+}
+
+std::int64_t LastStep(const Scenario& scenario) {
+  return static_cast<std::int64_t>(std::ceil(scenario.sim.duration / scenario.sim.dt - 1e-9));
+}
+
+SummaryAccumulator::SummaryAccumulator(const Scenario& scenario, const FeasibilityReport& report)
+    : target_(scenario.target_set) {
+  s_.scenario = scenario.name;
+  s_.method = ToString(scenario.method);
+  s_.feasible = report.feasible();
+  s_.required_v = report.required_v;
+  s_.v_max = scenario.controller.v_max;
+  s_.required_tau = report.required_tau;
+  s_.tau_max = scenario.controller.tau_max;
+  s_.min_clearance = std::numeric_limits<double>::infinity();
+  s_.min_radius = std::numeric_limits<double>::infinity();
+}
+
+void SummaryAccumulator::add(const StepRecord& r) {
+  const double t = r.state.t;
+  ++s_.steps;
+  s_.sim_time = t;
+  for (Eigen::Index i = 0; i < r.control.tau.size(); ++i) {
+    s_.max_tau_ratio = std::max(s_.max_tau_ratio, std::fabs(r.control.tau[i]) / s_.tau_max[i]);
+  }
+  if (r.control.eps_v.size() > 0) {
+    s_.max_funnel_ratio = std::max(s_.max_funnel_ratio, r.control.eps_v.cwiseAbs().maxCoeff());
+  }
+  if (!(r.tube.center.size() == r.state.x.size() &&
+        (r.state.x - r.tube.center).norm() <= r.tube.radius)) {
+    ++s_.tube_exits;
+  }
+  s_.min_clearance = std::min(s_.min_clearance, r.clearance);
+  if (r.clearance <= 0.0) ++s_.collisions;
+  if (r.contact) ++s_.contact_steps;
+  s_.min_radius = std::min(s_.min_radius, r.tube.radius);
+  s_.obstacle_merges += r.tube.merges;
+  if (r.control.flags & kErrorFlags) ++s_.flagged_commands;
+
+  const bool inside = Inside(target_, r.state.x);
+  if (inside && !in_target_) entered_target_at_ = t;
+  in_target_ = inside;
+}
+
+RunSummary SummaryAccumulator::finish(double wall_time_s) const {
+  RunSummary out = s_;
+  out.wall_time = wall_time_s;
+  out.reached = in_target_;
+  out.reach_time = in_target_ ? entered_target_at_ : -1.0;
+  return out;
+}
+
+SettleDetector::SettleDetector(const Scenario& scenario)
+    : target_(scenario.target_set), settle_time_(scenario.sim.settle_time) {}
+
+bool SettleDetector::update(const StepRecord& r) {
+  const double t = r.state.t;
+  if (Inside(target_, r.state.x) && r.tube.reached) {
+    if (since_ < 0.0) since_ = t;
+    return t - since_ >= settle_time_;
+  }
+  since_ = -1.0;
+  return false;
+}
+
+RunRecorder::RunRecorder(const Scenario& scenario, const FeasibilityReport& report,
+                         const std::string& out_dir, OutputOptions options)
+    : summary_(scenario, report),
+      settle_(scenario),
+      last_step_(LastStep(scenario)),
+      options_(options) {
+  if (!out_dir.empty()) {
+    writer_ = std::make_unique<RunOutputWriter>(out_dir, scenario.dimension, options);
+  }
+}
+
+RunRecorder::~RunRecorder() = default;
+
+bool RunRecorder::Record(const StepRecord& record, const std::vector<Obstacle>& truth) {
+  summary_.add(record);
+  if (writer_) writer_->write_step(record, truth);
+  // The settle detector sees every step (its timer must not skip one).
+  const bool settled = settle_.update(record);
+  return settled || record.k >= last_step_;
+}
+
+RunSummary RunRecorder::Finish(double wall_time_s, const std::string& fault) {
+  RunSummary summary = summary_.finish(wall_time_s);
+  JudgeRun(summary, fault);
+  if (writer_) writer_->write_summary(summary);
+  return summary;
+}
+
+}  // namespace stt
