@@ -7,7 +7,7 @@ add_library(stt_dds
   src/participant.cpp
   src/service.cpp)
 target_include_directories(stt_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(stt_dds PUBLIC stt_msgs stt_core stt_scenario fastrtps spdlog::spdlog
+target_link_libraries(stt_dds PUBLIC stt_msgs stt_core stt_scenario stt_run fastrtps spdlog::spdlog
                                      CLI11::CLI11 Threads::Threads
                               PRIVATE stt_warnings)
 target_compile_definitions(stt_dds PRIVATE

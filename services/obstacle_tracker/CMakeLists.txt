@@ -1,3 +1,3 @@
 add_executable(stt_obstacle_tracker main.cpp)
 set_target_properties(stt_obstacle_tracker PROPERTIES OUTPUT_NAME stt-obstacle-tracker RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(stt_obstacle_tracker PRIVATE stt_dds stt_sim stt_core stt_scenario stt_warnings)
+target_link_libraries(stt_obstacle_tracker PRIVATE stt_dds stt_stages stt_warnings)

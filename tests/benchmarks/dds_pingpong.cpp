@@ -39,6 +39,7 @@
 #include "stt/dds/participant.hpp"
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
+#include "stt/run_outputs.hpp"
 #include "stt_msgs/msg/CommandPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
 
@@ -138,8 +139,7 @@ class Ponger final : public fdds::DataReaderListener {
       pong_.header().seq(ping_.header().seq());
       pong_.header().stamp_ns(now);
       pong_.t(ping_.t());
-      writer_.write(pong_);
-      ++answered_;
+      if (writer_.write(pong_)) ++answered_;  // a refused pong shows as a lost sample
     }
   }
 
@@ -290,7 +290,7 @@ int RunPing(const Options& o) {
         ping.t(static_cast<double>(i) * 1e-3);
         const std::int64_t now = NowNs();
         pinger.mark_sent(i, now);
-        writer.write(ping);
+        static_cast<void>(writer.write(ping));  // best effort: a refused ping shows as lost
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       pinger.detach();
@@ -318,19 +318,21 @@ int RunPing(const Options& o) {
                     s->max);
       }
       if (!o.json.empty()) {
-        std::ofstream f(o.json);
-        f << "{\"domain\": " << o.domain << ", \"samples\": " << o.samples
-          << ", \"rate_hz\": " << o.rate_hz << ", \"ping_bytes\": " << ping_bytes
-          << ", \"pong_bytes\": " << pong_bytes << ", \"answered\": " << rtt.count;
+        nlohmann::ordered_json j;
+        j["domain"] = o.domain;
+        j["samples"] = o.samples;
+        j["rate_hz"] = o.rate_hz;
+        j["ping_bytes"] = ping_bytes;
+        j["pong_bytes"] = pong_bytes;
+        j["answered"] = rtt.count;
         for (const auto& [name, s] : rows) {
-          char buf[256];
-          std::snprintf(buf, sizeof buf,
-                        ", \"%s\": {\"count\": %zu, \"mean\": %.1f, \"p50\": %.1f, \"p99\": %.1f, "
-                        "\"max\": %.1f}",
-                        name, s->count, s->mean, s->p50, s->p99, s->max);
-          f << buf;
+          j[name] = {{"count", s->count},
+                     {"mean", s->mean},
+                     {"p50", s->p50},
+                     {"p99", s->p99},
+                     {"max", s->max}};
         }
-        f << "}\n";
+        stt::WriteFileWhole(o.json, j.dump(2) + "\n");
       }
       if (rtt.count == 0) code = 3;
     }

@@ -22,7 +22,7 @@ spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/
 rc=0; wait_pid "$SPAWNED_PID" 600 || rc=$?
 cat "$WORK/launch.log"
 (( rc == 124 )) && fail "launch.sh timed out"
-(( rc == 0 || rc == 1 )) || { tail -n 20 "$WORK"/dds/*.log >&2; fail "launch.sh exited with $rc"; }
+(( rc == 0 || rc == 3 )) || { tail -n 20 "$WORK"/dds/*.log >&2; fail "launch.sh exited with $rc"; }
 
 python3 "$(dirname "${BASH_SOURCE[0]}")/compare_runs.py" "$WORK/sim" "$WORK/dds" || fail "traces differ"
 [[ -f $WORK/dds/obstacles.csv ]] || fail "no obstacles.csv from the stack"

@@ -38,11 +38,11 @@ RunSummary RunClosedLoop(const Scenario& scenario, RunRecorder& recorder,
   for (std::int64_t k = 0;; ++k) {
     const double t = StepTime(k, dt);
     const std::vector<Obstacle> truth = TrueObstaclesAt(initial, t);
-    TrackerStage::Result tracked = tracker.Step(
-        tracks,
-        MeasureObstacles(truth, t, k, scenario.obstacles.measurement_noise,
-                         scenario.obstacles.measurement_seed),
-        t);
+    TrackerStage::Result tracked =
+        tracker.Step(tracks,
+                     MeasureObstacles(truth, t, k, scenario.obstacles.measurement_noise,
+                                      scenario.obstacles.measurement_seed),
+                     t);
     tracks = std::move(tracked.tracks);
     const TubeSample sample = tube.Evaluate(tube_state, t, tracked.estimates);
     PlantState state = plant->state();
@@ -53,9 +53,9 @@ RunSummary RunClosedLoop(const Scenario& scenario, RunRecorder& recorder,
     const bool done = recorder.Record(record, truth);
     if (callbacks.on_step) callbacks.on_step(record, truth);
     if (callbacks.on_progress && k % progress_every == 0) {
-      callbacks.on_progress(
-          static_cast<double>(k) / static_cast<double>(std::max<std::int64_t>(1, recorder.last_step())),
-          record);
+      callbacks.on_progress(static_cast<double>(k) / static_cast<double>(std::max<std::int64_t>(
+                                                         1, recorder.last_step())),
+                            record);
     }
     if (done) break;
 

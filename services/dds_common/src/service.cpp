@@ -183,7 +183,7 @@ void HealthPublisher::update(const HealthReport& report, std::int64_t stamp_ns, 
   HealthReport r = report;
   r.node = node_;
   stt_msgs::msg::Health msg = ToMsg(r, Meta{stamp_ns, seq, node_});
-  writer_.write(msg);
+  if (!writer_.write(msg)) ++failed_writes_;
 }
 
 }  // namespace stt::dds

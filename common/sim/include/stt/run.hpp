@@ -18,11 +18,11 @@ namespace stt {
 // How a run ended, and the process exit code of every tool that runs one (stt-sim,
 // stt-plant-sim and therefore deploy/launch.sh). One table: RunOutcomeTable().
 enum class RunOutcome : int {
-  kTaskMet = 0,      // reached T, never left the tube, no collision, |tau_i| <= tau_max_i
-  kInfeasible = 1,   // the feasibility check refused the design; nothing ran
-  kBadInput = 2,     // malformed scenario, option or DDS profile; nothing ran
-  kTaskNotMet = 3,   // the run finished without meeting the task
-  kFault = 4,        // the run was aborted: a stage stopped answering, DDS or I/O error, signal
+  kTaskMet = 0,     // reached T, never left the tube, no collision, |tau_i| <= tau_max_i
+  kInfeasible = 1,  // the feasibility check refused the design; nothing ran
+  kBadInput = 2,    // malformed scenario, option or DDS profile; nothing ran
+  kTaskNotMet = 3,  // the run finished without meeting the task
+  kFault = 4,       // the run was aborted: a stage stopped answering, DDS or I/O error, signal
 };
 
 struct RunOutcomeInfo {
@@ -124,8 +124,8 @@ class RunRecorder {
  public:
   // `out_dir` empty: no files. Throws std::runtime_error naming the path when the output files
   // cannot be created.
-  RunRecorder(const Scenario& scenario, const FeasibilityReport& report,
-              const std::string& out_dir, OutputOptions options = {});
+  RunRecorder(const Scenario& scenario, const FeasibilityReport& report, const std::string& out_dir,
+              OutputOptions options = {});
   ~RunRecorder();
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;

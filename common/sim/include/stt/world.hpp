@@ -16,8 +16,7 @@ std::vector<Obstacle> TrueObstaclesAt(const std::vector<Obstacle>& initial, doub
 // Noisy measurements of them: N(0, sigma^2) per axis from a counter-based stream keyed by
 // (seed, step k, obstacle id), so every process draws the same numbers.
 std::vector<ObstacleMeasurement> MeasureObstacles(const std::vector<Obstacle>& truth, double t_s,
-                                                  std::int64_t k, double sigma,
-                                                  std::uint64_t seed);
+                                                  std::int64_t k, double sigma, std::uint64_t seed);
 // min_j ||x - o_j|| - r_o_j (+inf when there are none), configuration units.
 double Clearance(const Vec& x, const std::vector<Obstacle>& truth);
 

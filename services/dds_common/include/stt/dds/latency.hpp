@@ -7,10 +7,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace stt::dds {
 
@@ -58,17 +59,20 @@ class LatencyHistogram {
 
   // {"count": N, "mean": .., "p50": .., "p99": .., "max": .., "min": .., "overflow": N} in us;
   // null for the statistics of an empty histogram.
-  std::string json() const {
-    auto num = [](double v) {
-      if (!std::isfinite(v)) return std::string("null");
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.1f", v);
-      return std::string(buf);
+  nlohmann::ordered_json json() const {
+    auto num = [](double v) -> nlohmann::ordered_json {
+      if (!std::isfinite(v)) return nullptr;
+      return std::round(v * 10.0) / 10.0;  // 0.1 us: below the 1 us bin resolution
     };
-    return "{\"count\": " + std::to_string(count_) + ", \"mean\": " + num(mean_us()) +
-           ", \"p50\": " + num(percentile_us(0.50)) + ", \"p99\": " + num(percentile_us(0.99)) +
-           ", \"max\": " + num(max_us()) + ", \"min\": " + num(min_us()) +
-           ", \"overflow\": " + std::to_string(overflow()) + "}";
+    nlohmann::ordered_json j;
+    j["count"] = count_;
+    j["mean"] = num(mean_us());
+    j["p50"] = num(percentile_us(0.50));
+    j["p99"] = num(percentile_us(0.99));
+    j["max"] = num(max_us());
+    j["min"] = num(min_us());
+    j["overflow"] = overflow();
+    return j;
   }
 
  private:

@@ -26,6 +26,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "stt/dds/realtime_buffer.hpp"
+
 namespace stt::dds {
 
 // A bad profile file or profile name: nothing was created.
@@ -93,7 +95,13 @@ class Writer final : public Matchable {
     writer_ = participant.create_writer(t, profile);
   }
   // False when DDS refused the sample (e.g. a reliable writer blocked beyond max_blocking_time).
-  bool write(Msg& msg) { return writer_->write(&msg); }
+  [[nodiscard]] bool write(Msg& msg) { return writer_->write(&msg); }
+  // Waits until every matched reliable reader acknowledged every sample written so far, at most
+  // `seconds`; false on timeout.
+  [[nodiscard]] bool wait_for_acknowledgments(double seconds) {
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(seconds)) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
   int matched() const override {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
@@ -107,7 +115,7 @@ class Writer final : public Matchable {
 };
 
 // Latest-sample mailbox for the realtime loops: the DDS listener thread stores the newest sample
-// with its arrival time; the loop copies it out without waiting on DDS.
+// with its arrival time in a RealtimeBuffer; the loop reads it without blocking or allocating.
 template <class Msg>
 struct Latest {
   Msg msg;
@@ -122,8 +130,11 @@ template <class Msg, class PubSubType>
 class Reader final : public Matchable, private eprosima::fastdds::dds::DataReaderListener {
  public:
   enum class Mode { kQueue, kMailbox };
+  using Message = Msg;
   Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode)
-      : description_("reader of " + topic + " (profile " + profile + ")"), mode_(mode) {
+      : description_("reader of " + topic + " (profile " + profile + ")"),
+        topic_(topic),
+        mode_(mode) {
     eprosima::fastdds::dds::Topic* t = participant.topic(topic, [] { return new PubSubType(); });
     reader_ = participant.create_reader(t, profile, mode == Mode::kMailbox ? this : nullptr);
   }
@@ -145,12 +156,9 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   bool wait(double seconds) {
     return reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(seconds));
   }
-  // Mailbox mode: the newest sample, if any arrived.
-  std::optional<Latest<Msg>> latest() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!latest_) return std::nullopt;
-    return latest_;
-  }
+  // Mailbox mode, from one thread only: the newest sample that could be had without waiting
+  // (nullptr before the first). Valid until the next latest(); never blocks, never allocates.
+  const Latest<Msg>* latest() { return mailbox_.read(); }
   int matched() const override {
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;
     reader_->get_subscription_matched_status(status);
@@ -162,27 +170,33 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     return static_cast<std::uint64_t>(status.total_count);
   }
   const std::string& description() const override { return description_; }
+  const std::string& topic() const { return topic_; }
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+  // DDS listener thread: takes into its own scratch sample (the listener's allocations never
+  // reach the control thread) and hands it over through the mailbox.
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-    Msg msg;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&msg, &info) == ReturnCode::RETCODE_OK) {
+    while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
       const auto now = std::chrono::steady_clock::now();
-      std::lock_guard<std::mutex> lock(mutex_);
-      const std::uint64_t count = latest_ ? latest_->count + 1 : 1;
-      const bool same_seq = latest_ && latest_->msg.header().seq() == msg.header().seq();
-      latest_ = Latest<Msg>{msg, now, same_seq ? latest_->first_arrival : now, count};
+      const std::int64_t seq = scratch_.msg.header().seq();
+      if (scratch_.count == 0 || seq != scratch_seq_) scratch_.first_arrival = now;
+      scratch_seq_ = seq;
+      scratch_.arrival = now;
+      ++scratch_.count;
+      mailbox_.write(scratch_);
     }
   }
 
   std::string description_;
+  std::string topic_;
   Mode mode_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  mutable std::mutex mutex_;
-  std::optional<Latest<Msg>> latest_;
+  Latest<Msg> scratch_;  // listener thread only
+  std::int64_t scratch_seq_ = 0;
+  RealtimeBuffer<Latest<Msg>> mailbox_;
 };
 
 // One endpoint and how many remote endpoints it must match before the process starts.

@@ -1,5 +1,8 @@
-// What every service shares: command-line options, the checks that run before any DDS entity
-// exists, logging, signal handling, readiness files and the periodic health message.
+// The skeleton every service shares: command-line options, the checks that run before any DDS
+// entity exists, logging, signal handling, readiness files, the periodic health message, and the
+// input plumbing of the two clock modes (LockstepInputs joins two streams by seq; realtime
+// readers hand over their newest sample through a RealtimeBuffer). A service's main.cpp is then
+// one straight loop: read its inputs, call its stage's Step(), write its output.
 #pragma once
 
 #include <atomic>
@@ -7,13 +10,17 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
 #include "stt/dds/adapters.hpp"
 #include "stt/dds/participant.hpp"
+#include "stt/dds/seq_join.hpp"
+#include "stt/run.hpp"
 #include "stt/scenario.hpp"
 #include "stt/step_clock.hpp"
 #include "stt_msgs/msg/HealthPubSubTypes.h"
@@ -36,11 +43,15 @@ struct ServiceOptions {
 // Adds the shared options to `app`.
 void AddServiceOptions(CLI::App& app, ServiceOptions& options);
 
-// Exit codes shared by the services.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitTaskFailed = 1;  // plant simulator: run finished, task not met
-inline constexpr int kExitConfig = 2;      // bad options, scenario or profile: nothing ran
-inline constexpr int kExitFault = 3;  // a stage did not answer / matching timed out / DDS error
+// Exit codes of the services: the run's table (stt/run.hpp). The stages exit kExitOk when the
+// run ended normally; the plant simulator exits with the run's outcome.
+inline constexpr int kExitOk = ExitCode(RunOutcome::kTaskMet);
+inline constexpr int kExitConfig = ExitCode(RunOutcome::kBadInput);  // nothing ran
+inline constexpr int kExitFault = ExitCode(RunOutcome::kFault);  // no answer / no match / DDS error
+
+inline double Seconds(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
 
 // Logger to stderr and, with --out, to DIR/<node>.log. Also registered as spdlog's default.
 std::shared_ptr<spdlog::logger> MakeLogger(const std::string& node, const std::string& out_dir);
@@ -60,10 +71,10 @@ struct ServiceEndpoints {
 // needs); throws ScenarioError / ConfigError. Sets `realtime` when the scenario's clock says so.
 Scenario PrepareService(ServiceOptions& options, const ServiceEndpoints& endpoints);
 
-// The whole main of a service: parses the options (shared ones plus `add_options`), makes the
-// logger, prepares (exit kExitConfig with the error on a bad option, scenario or profile, before
-// any DDS entity exists), installs the stop handlers and calls `run`; a DdsError or any other
-// exception from `run` is logged and gives kExitFault.
+// The whole main of a service: parses the options (shared ones plus `add_options`, which binds
+// the service's own options struct), makes the logger, prepares (exit kExitConfig with the error
+// on a bad option, scenario or profile, before any DDS entity exists), installs the stop handlers
+// and calls `run`; a DdsError or any other exception from `run` is logged and gives kExitFault.
 using ServiceRun = std::function<int(const Scenario&, const ServiceOptions&, spdlog::logger& log)>;
 int RunService(int argc, char** argv, const std::string& node, const std::string& description,
                const ServiceEndpoints& endpoints, const std::function<void(CLI::App&)>& add_options,
@@ -88,12 +99,85 @@ class HealthPublisher {
   // Publishes when the period has passed (or `force`); cheap otherwise.
   void update(const HealthReport& report, std::int64_t stamp_ns, std::int64_t seq,
               bool force = false);
+  // Health messages DDS refused (they are periodic: the next one replaces a lost one).
+  std::uint64_t failed_writes() const { return failed_writes_; }
 
  private:
   Writer<stt_msgs::msg::Health, stt_msgs::msg::HealthPubSubType> writer_;
   std::string node_;
   std::chrono::steady_clock::duration period_;
   std::chrono::steady_clock::time_point next_;
+  std::uint64_t failed_writes_ = 0;
+};
+
+// Lockstep: a stage that has started gives up after `limit_s` of wall time without input (its
+// upstream is gone); before the first input it waits for the run to start.
+class IdleWatchdog {
+ public:
+  explicit IdleWatchdog(double limit_s) : limit_s_(limit_s) {}
+  void fed() {
+    started_ = true;
+    last_ = std::chrono::steady_clock::now();
+  }
+  double idle_s() const { return Seconds(std::chrono::steady_clock::now() - last_); }
+  bool expired() const { return started_ && idle_s() > limit_s_; }
+
+ private:
+  double limit_s_;
+  bool started_ = false;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// Lockstep inputs of a stage: two queue-mode readers whose samples are validated (FromMsg: a
+// malformed one is dropped, counted and logged) and joined by their header seq.
+template <class ReaderA, class ReaderB>
+class LockstepInputs {
+  template <class R>
+  using Converted = typename decltype(FromMsg(std::declval<const typename R::Message&>(), 0,
+                                              std::declval<DropCounter&>()))::value_type;
+
+ public:
+  using First = Converted<ReaderA>;  // Received<core type>
+  using Second = Converted<ReaderB>;
+
+  LockstepInputs(ReaderA& first, ReaderB& second, int dimension, DropCounter& drops,
+                 spdlog::logger& log)
+      : first_(first), second_(second), n_(dimension), drops_(drops), log_(log) {}
+
+  // Waits up to `wait_s` for the input still missing for step `seq` (the first stream's before
+  // the second's), takes whatever arrived, and returns both inputs of step `seq` once complete.
+  std::optional<std::pair<First, Second>> next(std::int64_t seq, double wait_s) {
+    if (!join_.has_first(seq)) {
+      static_cast<void>(first_.wait(wait_s));  // both queues are drained either way
+    } else if (!join_.has_second(seq)) {
+      static_cast<void>(second_.wait(wait_s));
+    }
+    drain(first_, [this](First v) { join_.push_first(v.meta.seq, std::move(v)); });
+    drain(second_, [this](Second v) { join_.push_second(v.meta.seq, std::move(v)); });
+    return join_.take(seq);
+  }
+  bool has_first(std::int64_t seq) const { return join_.has_first(seq); }
+  bool has_second(std::int64_t seq) const { return join_.has_second(seq); }
+
+ private:
+  template <class R, class Push>
+  void drain(R& reader, Push push) {
+    typename R::Message m;
+    while (reader.take(m)) {
+      if (auto v = FromMsg(m, n_, drops_)) {
+        push(std::move(*v));
+      } else {
+        log_.warn("dropped a sample of {}: {}", reader.topic(), drops_.last_reason());
+      }
+    }
+  }
+
+  ReaderA& first_;
+  ReaderB& second_;
+  int n_;
+  DropCounter& drops_;
+  spdlog::logger& log_;
+  SeqJoin<First, Second> join_;
 };
 
 }  // namespace stt::dds

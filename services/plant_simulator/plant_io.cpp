@@ -1,0 +1,74 @@
+#include "plant_io.hpp"
+
+#include <chrono>
+
+#include "stt/dds/topics.hpp"
+
+namespace stt::dds {
+namespace {
+
+std::string Profile(const char* topic, bool realtime, Endpoint endpoint) {
+  return QosProfileName(topic, realtime, endpoint);
+}
+
+}  // namespace
+
+PlantIo::PlantIo(const ServiceOptions& o, spdlog::logger& log)
+    : log_(log),
+      participant_(kPlantSimNode, o.domain),
+      commands(participant_, kCommandTopic, Profile(kCommandTopic, o.realtime, Endpoint::kReader),
+               o.realtime ? CommandReader::Mode::kMailbox : CommandReader::Mode::kQueue),
+      tubes(participant_, kTubeTopic, Profile(kTubeTopic, o.realtime, Endpoint::kReader),
+            o.realtime ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue),
+      state_writer_(participant_, kPlantStateTopic,
+                    Profile(kPlantStateTopic, o.realtime, Endpoint::kWriter)),
+      meas_writer_(participant_, kObstacleMeasurementsTopic,
+                   Profile(kObstacleMeasurementsTopic, o.realtime, Endpoint::kWriter)),
+      event_writer_(participant_, kSimEventsTopic,
+                    Profile(kSimEventsTopic, o.realtime, Endpoint::kWriter)),
+      health_in_(participant_, kHealthTopic, Profile(kHealthTopic, o.realtime, Endpoint::kReader),
+                 HealthMonitor::HealthReader::Mode::kQueue),
+      health_(participant_, kPlantSimNode, o.health_period) {}
+
+std::string PlantIo::wait_for_stack(double timeout_s) {
+  // State: tube generator + controller; events: the three stages.
+  return WaitForMatches(
+      {{&state_writer_, 2}, {&meas_writer_, 1}, {&event_writer_, 3}, {&commands, 1}, {&tubes, 1}},
+      timeout_s, StopFlag());
+}
+
+void PlantIo::publish_step(std::int64_t k, std::int64_t stamp_ns, const PlantState& state,
+                           const MeasurementBatch& measurements) {
+  const Meta meta{stamp_ns, k, kPlantSimNode};
+  stt_msgs::msg::ObstacleMeasurements mm = ToMsg(measurements, meta);
+  stt_msgs::msg::PlantState sm = ToMsg(state, meta);
+  if (!meas_writer_.write(mm)) log_.warn("measurements for step {} not written", k);
+  latency.state_sent(k, std::chrono::steady_clock::now());
+  if (!state_writer_.write(sm)) log_.warn("state for step {} not written", k);
+}
+
+void PlantIo::publish_event(SimEventKind kind, std::int64_t k, double t, double value,
+                            const std::string& detail) {
+  stt_msgs::msg::SimEvent m =
+      ToMsg(SimEvent{t, kind, -1, value, detail}, Meta{TimeToNs(t), k, kPlantSimNode});
+  if (!event_writer_.write(m)) log_.error("sim event '{}' not written", detail);
+}
+
+bool PlantIo::events_acknowledged(double timeout_s) {
+  return event_writer_.wait_for_acknowledgments(timeout_s);
+}
+
+void PlantIo::health_tick(HealthReport& report, std::int64_t stamp_ns, std::int64_t k, bool force) {
+  others.take(health_in_, drops, log_);
+  report.dropped = drops.total();
+  report.deadline_missed = commands.deadline_missed() + tubes.deadline_missed();
+  health_.update(report, stamp_ns, k, force);
+}
+
+void PlantIo::fill(StackReport& report) {
+  report.dropped_messages = drops.total();
+  report.command_deadline_missed = commands.deadline_missed();
+  report.tube_deadline_missed = tubes.deadline_missed();
+}
+
+}  // namespace stt::dds

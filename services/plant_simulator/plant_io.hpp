@@ -1,0 +1,58 @@
+// Every Fast DDS entity of the plant simulator and what it does with them besides the loop:
+// publishing a step's state and measurements, sim events, health (its own and the other
+// processes'), the latency probe. main.cpp's loops read, step and write through this.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <spdlog/spdlog.h>
+
+#include "stack_report.hpp"
+#include "stt/dds/service.hpp"
+#include "stt_msgs/msg/ObstacleMeasurementsPubSubTypes.h"
+#include "stt_msgs/msg/PlantStatePubSubTypes.h"
+#include "stt_msgs/msg/TubePubSubTypes.h"
+
+namespace stt::dds {
+
+class PlantIo {
+  // First: everything below is created in (and deleted with) this participant.
+  spdlog::logger& log_;
+  Participant participant_;
+
+ public:
+  using CommandReader = Reader<stt_msgs::msg::Command, stt_msgs::msg::CommandPubSubType>;
+  using TubeReader = Reader<stt_msgs::msg::Tube, stt_msgs::msg::TubePubSubType>;
+
+  PlantIo(const ServiceOptions& options, spdlog::logger& log);
+  // Waits until the tracker, the tube generator and the controller matched; "" or what did not.
+  std::string wait_for_stack(double timeout_s);
+  // Write: the measurements, then the state of step k (header: stamp of k, seq k).
+  void publish_step(std::int64_t k, std::int64_t stamp_ns, const PlantState& state,
+                    const MeasurementBatch& measurements);
+  void publish_event(SimEventKind kind, std::int64_t k, double t, double value,
+                     const std::string& detail);
+  // Waits (at most `timeout_s`) until every stage acknowledged the events written so far.
+  bool events_acknowledged(double timeout_s);
+  // Takes the other processes' health and publishes this one's when its period has passed.
+  void health_tick(HealthReport& report, std::int64_t stamp_ns, std::int64_t k, bool force = false);
+  // The report's DDS counters as of now.
+  void fill(StackReport& report);
+
+  CommandReader commands;
+  TubeReader tubes;
+  DropCounter drops;
+  LatencyProbe latency;
+  HealthMonitor others;
+
+ private:
+  Writer<stt_msgs::msg::PlantState, stt_msgs::msg::PlantStatePubSubType> state_writer_;
+  Writer<stt_msgs::msg::ObstacleMeasurements, stt_msgs::msg::ObstacleMeasurementsPubSubType>
+      meas_writer_;
+  Writer<stt_msgs::msg::SimEvent, stt_msgs::msg::SimEventPubSubType> event_writer_;
+  HealthMonitor::HealthReader health_in_;
+  HealthPublisher health_;
+};
+
+}  // namespace stt::dds

@@ -1,0 +1,72 @@
+#include "stack_report.hpp"
+
+#include "stt/dds/topics.hpp"
+#include "stt/run_outputs.hpp"
+
+namespace stt::dds {
+
+void LatencyProbe::state_sent(std::int64_t seq, Clock::time_point sent) {
+  Sent& slot = sent_[static_cast<std::size_t>(seq) % sent_.size()];
+  slot.seq = seq;
+  slot.at = sent;
+}
+
+void LatencyProbe::command_seen(const Latest<stt_msgs::msg::Command>& c) {
+  const std::int64_t seq = c.msg.header().seq();
+  if (seq <= last_seq_) return;
+  last_seq_ = seq;
+  const Sent& p = sent_[static_cast<std::size_t>(seq) % sent_.size()];
+  if (p.seq != seq || c.first_arrival < p.at) {
+    ++unmatched_;
+    return;
+  }
+  latency_.add(c.first_arrival - p.at);
+}
+
+void HealthMonitor::take(HealthReader& reader, DropCounter& drops, spdlog::logger& log) {
+  stt_msgs::msg::Health m;
+  while (reader.take(m)) {
+    const auto h = FromMsg(m, drops);
+    if (!h) continue;
+    const auto before = state_.find(h->value.node);
+    const HealthState was = before == state_.end() ? HealthState::kStarting : before->second;
+    state_[h->value.node] = h->value.state;
+    deadline_missed_[h->value.node] = h->value.deadline_missed;
+    if (h->value.state != was &&
+        (h->value.state == HealthState::kDegraded || h->value.state == HealthState::kFault)) {
+      log.warn("health of {}: {} ({}; stale cycles {}, dropped {})", h->value.node,
+               ToString(h->value.state), h->value.detail, h->value.stale, h->value.dropped);
+    }
+  }
+}
+
+void WriteStackReport(const std::string& path, const StackReport& r, const RunSummary& summary,
+                      const HealthMonitor& health, const LatencyProbe& latency) {
+  nlohmann::ordered_json j;
+  j["clock"] = r.realtime ? "realtime" : "lockstep";
+  j["exit_code"] = ExitCode(summary.outcome);
+  j["outcome"] = ToString(summary.outcome);
+  j["task_met"] = summary.outcome == RunOutcome::kTaskMet;
+  j["faults"] = r.fault_log.size();
+  j["fault_log"] = r.fault_log;
+  j["dropped_messages"] = r.dropped_messages;
+  j["stale_commands"] = r.stale_commands;
+  // Requested-deadline misses: this process's readers now, the other processes as of their last
+  // health message (published once per --health-period, so up to that period old).
+  nlohmann::ordered_json missed;
+  missed[kPlantSimNode] = {{"command", r.command_deadline_missed},
+                           {"tube", r.tube_deadline_missed}};
+  missed["last_health"] = nlohmann::ordered_json::object();
+  for (const auto& [node, count] : health.deadline_missed()) missed["last_health"][node] = count;
+  j["deadline_missed"] = missed;
+  if (r.realtime) {
+    // State publish (steady_clock before DataWriter::write) -> first arrival of the command for
+    // that state seq (listener time), in us.
+    j["latency_us"] = latency.histogram().json();
+    j["latency_unmatched"] = latency.unmatched();
+  }
+  j["steps"] = summary.steps;
+  WriteFileWhole(path, j.dump(2) + "\n");
+}
+
+}  // namespace stt::dds
