@@ -20,10 +20,7 @@ using namespace stt::dds;
 namespace msg = stt_msgs::msg;
 using Clock = std::chrono::steady_clock;
 
-struct ControllerOptions {
-  double rate_hz = 1000.0;       // realtime control rate
-  double idle_timeout_s = 60.0;  // lockstep: no input this long after the start is a fault
-};
+using ControllerOptions = StageOptions;
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const ControllerOptions& opt,
         spdlog::logger& log) {
@@ -135,8 +132,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
     report.detail = was_stale ? "stale input: bounded brake" : "";
     health.update(report, stamp, next_k);
   }
-  report.state = code == kExitOk ? HealthState::kStopping : HealthState::kFault;
-  health.update(report, stamp, next_k, true);
+  health.finish(report, code, stamp, next_k);
   log.info(
       "published {} commands ({} with the stale brake), dropped {} messages; requested-deadline "
       "misses: plant state {}, tube {}",
@@ -148,21 +144,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
 }  // namespace
 
 int main(int argc, char** argv) {
-  ControllerOptions options;
-  return RunService(
+  return RunService<ControllerOptions>(
       argc, argv, kControllerNode, "Input-constrained controller of the STT stack (Fast DDS)",
       ServiceEndpoints{{kCommandTopic, kHealthTopic},
                        {kPlantStateTopic, kTubeTopic, kSimEventsTopic}},
-      [&options](CLI::App& app) {
-        app.add_option("--rate-hz", options.rate_hz, "realtime: control rate")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
-        app.add_option("--idle-timeout", options.idle_timeout_s,
-                       "lockstep: s without input after the start before giving up")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
+      [](CLI::App& app, ControllerOptions& o) {
+        AddStageOptions(app, o, "realtime: control rate");
       },
-      [&options](const stt::Scenario& s, const ServiceOptions& o, spdlog::logger& log) {
-        return Run(s, o, options, log);
-      });
+      Run);
 }

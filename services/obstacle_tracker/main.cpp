@@ -15,10 +15,7 @@ namespace {
 using namespace stt::dds;
 namespace msg = stt_msgs::msg;
 
-struct TrackerOptions {
-  double rate_hz = 1000.0;       // realtime polling rate of the measurements
-  double idle_timeout_s = 60.0;  // lockstep: no measurement this long after the start is a fault
-};
+using TrackerOptions = StageOptions;
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOptions& opt,
         spdlog::logger& log) {
@@ -103,8 +100,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
     report.detail = "tracks " + std::to_string(tracks.tracks.size());
     health.update(report, stamp, seq);
   }
-  report.state = code == kExitOk ? HealthState::kStopping : HealthState::kFault;
-  health.update(report, stamp, seq, true);
+  health.finish(report, code, stamp, seq);
   log.info("processed {} batches, dropped {}", report.processed, drops.total());
   return code;
 }
@@ -112,21 +108,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
 }  // namespace
 
 int main(int argc, char** argv) {
-  TrackerOptions options;
-  return RunService(
+  return RunService<TrackerOptions>(
       argc, argv, kObstacleTrackerNode, "Obstacle tracker of the STT stack (Fast DDS)",
       ServiceEndpoints{{kObstacleEstimatesTopic, kHealthTopic},
                        {kObstacleMeasurementsTopic, kSimEventsTopic}},
-      [&options](CLI::App& app) {
-        app.add_option("--rate-hz", options.rate_hz, "realtime: polling rate of the measurements")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
-        app.add_option("--idle-timeout", options.idle_timeout_s,
-                       "lockstep: s without measurements after the start before giving up")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
+      [](CLI::App& app, TrackerOptions& o) {
+        AddStageOptions(app, o, "realtime: polling rate of the measurements");
       },
-      [&options](const stt::Scenario& s, const ServiceOptions& o, spdlog::logger& log) {
-        return Run(s, o, options, log);
-      });
+      Run);
 }

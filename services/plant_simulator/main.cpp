@@ -49,19 +49,11 @@ class PlantSimulator {
     AnnounceReady(kPlantSimNode, o_.out, "matched");
     io_.publish_event(SimEventKind::kRunStarted, 0, 0.0, 0.0, "run started");
     const auto wall_start = Clock::now();
-    if (o_.realtime)
-      run_realtime();
-    else
-      run_lockstep();
+    o_.realtime ? run_realtime() : run_lockstep();
     const stt::RunSummary summary = recorder_.Finish(Seconds(Clock::now() - wall_start), fault_);
-    io_.fill(stack_);
-    if (!o_.out.empty()) {
-      WriteStackReport(o_.out + "/stack_report.json", stack_, summary, io_.others, io_.latency);
+    if (!io_.end_run(summary, stack_, o_.out, k_, 2.0)) {
+      log_.warn("the end of the run was not acknowledged by every stage within 2 s");
     }
-    const bool aborted = summary.outcome == stt::RunOutcome::kFault;
-    io_.publish_event(aborted ? SimEventKind::kRunAborted : SimEventKind::kRunFinished, k_,
-                      summary.sim_time, 0.0, stt::ToString(summary.outcome));
-    if (!io_.events_acknowledged(2.0)) log_.warn("end of run not acknowledged by every stage");
     log_.info(
         "{}: reached {} at {:.3f} s, max |tau|/tau_max {:.4f}, tube exits {}, collisions {}, "
         "min clearance {:.4f}, {} steps, {:.2f} s wall; dropped {}, stale commands {}",
@@ -149,24 +141,15 @@ class PlantSimulator {
       stt::PlantState state;
       const std::vector<stt::Obstacle> truth = sense(state);
       // Read the newest command and tube (zero-order hold; never blocks).
-      const auto now = Clock::now();
-      std::optional<stt::ControlOutput> control;
-      if (const Latest<stt_msgs::msg::Command>* c = io_.commands.latest()) {
-        io_.latency.command_seen(*c);
-        if (Seconds(now - c->arrival) <= o_.stale) {
-          if (auto in = FromMsg(c->msg, s_.dimension, io_.drops)) control = in->value.control;
-        }
-      }
+      std::optional<stt::ControlOutput> control = io_.fresh_command(o_.stale, s_.dimension);
       note_staleness(command_stale_, !control, "command", "plant applies the bounded brake",
                      state.t);
       if (!control) {
         control = brake_.BrakeOutput(state.v);
         ++stack_.stale_commands;
       }
-      if (const Latest<stt_msgs::msg::Tube>* t = io_.tubes.latest()) {
-        if (auto in = FromMsg(t->msg, s_.dimension, io_.drops)) last_tube_ = in->value;
-        note_staleness(tube_stale_, Seconds(now - t->arrival) > o_.stale, "tube",
-                       "tube generator not answering", state.t);
+      if (const auto stale = io_.tube_stale(o_.stale, s_.dimension, last_tube_)) {
+        note_staleness(tube_stale_, *stale, "tube", "tube generator not answering", state.t);
       }
       health_.stale = stack_.stale_commands;
       health_.state =
@@ -228,24 +211,20 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const PlantOptio
 }  // namespace
 
 int main(int argc, char** argv) {
-  PlantOptions options;
-  return RunService(
+  return RunService<PlantOptions>(
       argc, argv, kPlantSimNode,
       "Plant simulator (Bullet) of the STT stack (Fast DDS); writes the run outputs",
       ServiceEndpoints{
           {kPlantStateTopic, kObstacleMeasurementsTopic, kSimEventsTopic, kHealthTopic},
           {kCommandTopic, kTubeTopic, kHealthTopic}},
-      [&options](CLI::App& app) {
-        app.add_flag("--allow-infeasible", options.allow_infeasible,
+      [](CLI::App& app, PlantOptions& o) {
+        app.add_flag("--allow-infeasible", o.allow_infeasible,
                      "run even when the feasibility check fails");
-        app.add_option("--trace-every", options.outputs.trace_every,
-                       "write every N-th step to trace.csv")
+        app.add_option("--trace-every", o.outputs.trace_every, "write every N-th step to trace.csv")
             ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
-        app.add_option("--obstacles-every", options.outputs.obstacles_every,
+        app.add_option("--obstacles-every", o.outputs.obstacles_every,
                        "write the true obstacles every N-th step to obstacles.csv")
             ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
       },
-      [&options](const stt::Scenario& s, const ServiceOptions& o, spdlog::logger& log) {
-        return Run(s, o, options, log);
-      });
+      Run);
 }

@@ -54,10 +54,6 @@ void PlantIo::publish_event(SimEventKind kind, std::int64_t k, double t, double 
   if (!event_writer_.write(m)) log_.error("sim event '{}' not written", detail);
 }
 
-bool PlantIo::events_acknowledged(double timeout_s) {
-  return event_writer_.wait_for_acknowledgments(timeout_s);
-}
-
 void PlantIo::health_tick(HealthReport& report, std::int64_t stamp_ns, std::int64_t k, bool force) {
   others.take(health_in_, drops, log_);
   report.dropped = drops.total();
@@ -65,10 +61,35 @@ void PlantIo::health_tick(HealthReport& report, std::int64_t stamp_ns, std::int6
   health_.update(report, stamp_ns, k, force);
 }
 
-void PlantIo::fill(StackReport& report) {
+std::optional<ControlOutput> PlantIo::fresh_command(double stale_s, int dimension) {
+  const Latest<stt_msgs::msg::Command>* c = commands.latest();
+  if (c == nullptr) return std::nullopt;
+  latency.command_seen(*c);
+  if (Seconds(std::chrono::steady_clock::now() - c->arrival) > stale_s) return std::nullopt;
+  auto in = FromMsg(c->msg, dimension, drops);
+  if (!in) return std::nullopt;
+  return in->value.control;
+}
+
+std::optional<bool> PlantIo::tube_stale(double stale_s, int dimension, TubeSample& tube) {
+  const Latest<stt_msgs::msg::Tube>* t = tubes.latest();
+  if (t == nullptr) return std::nullopt;
+  if (auto in = FromMsg(t->msg, dimension, drops)) tube = in->value;
+  return Seconds(std::chrono::steady_clock::now() - t->arrival) > stale_s;
+}
+
+bool PlantIo::end_run(const RunSummary& summary, StackReport& report, const std::string& out_dir,
+                      std::int64_t k, double ack_timeout_s) {
   report.dropped_messages = drops.total();
   report.command_deadline_missed = commands.deadline_missed();
   report.tube_deadline_missed = tubes.deadline_missed();
+  if (!out_dir.empty()) {
+    WriteStackReport(out_dir + "/stack_report.json", report, summary, others, latency);
+  }
+  const bool aborted = summary.outcome == RunOutcome::kFault;
+  publish_event(aborted ? SimEventKind::kRunAborted : SimEventKind::kRunFinished, k,
+                summary.sim_time, 0.0, ToString(summary.outcome));
+  return event_writer_.wait_for_acknowledgments(ack_timeout_s);
 }
 
 }  // namespace stt::dds

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <spdlog/spdlog.h>
@@ -33,12 +34,18 @@ class PlantIo {
                     const MeasurementBatch& measurements);
   void publish_event(SimEventKind kind, std::int64_t k, double t, double value,
                      const std::string& detail);
-  // Waits (at most `timeout_s`) until every stage acknowledged the events written so far.
-  bool events_acknowledged(double timeout_s);
   // Takes the other processes' health and publishes this one's when its period has passed.
   void health_tick(HealthReport& report, std::int64_t stamp_ns, std::int64_t k, bool force = false);
-  // The report's DDS counters as of now.
-  void fill(StackReport& report);
+  // Realtime read (never blocks): the newest command when it is at most `stale_s` old and
+  // valid; samples the sense-to-act latency.
+  std::optional<ControlOutput> fresh_command(double stale_s, int dimension);
+  // Realtime read: updates `tube` to the newest valid sample; whether the newest one is older
+  // than `stale_s` (nullopt before the first).
+  std::optional<bool> tube_stale(double stale_s, int dimension, TubeSample& tube);
+  // The end of a run: stack_report.json into `out_dir` (unless empty), then the end event, which
+  // every stage must acknowledge within `ack_timeout_s`; false when one did not.
+  bool end_run(const RunSummary& summary, StackReport& report, const std::string& out_dir,
+               std::int64_t k, double ack_timeout_s);
 
   CommandReader commands;
   TubeReader tubes;

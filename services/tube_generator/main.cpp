@@ -20,10 +20,8 @@ using namespace stt::dds;
 namespace msg = stt_msgs::msg;
 using Clock = std::chrono::steady_clock;
 
-struct TubeGeneratorOptions {
-  double rate_hz = 1000.0;       // realtime tube update rate
-  double idle_timeout_s = 60.0;  // lockstep: no input this long after the start is a fault
-  double resume_after_s = 0.1;   // realtime: a first state later than this is a restart
+struct TubeGeneratorOptions : StageOptions {
+  double resume_after_s = 0.1;  // realtime: a first state later than this (s) is a restart
 };
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGeneratorOptions& opt,
@@ -132,8 +130,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
     report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
     health.update(report, stamp, next_k);
   }
-  report.state = code == kExitOk ? HealthState::kStopping : HealthState::kFault;
-  health.update(report, stamp, next_k, true);
+  health.finish(report, code, stamp, next_k);
   log.info("published {} tube samples, dropped {} messages", report.processed, drops.total());
   return code;
 }
@@ -141,26 +138,17 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
 }  // namespace
 
 int main(int argc, char** argv) {
-  TubeGeneratorOptions options;
-  return RunService(
+  return RunService<TubeGeneratorOptions>(
       argc, argv, kTubeGeneratorNode, "Spatiotemporal tube generator of the STT stack (Fast DDS)",
       ServiceEndpoints{{kTubeTopic, kHealthTopic},
                        {kPlantStateTopic, kObstacleEstimatesTopic, kSimEventsTopic}},
-      [&options](CLI::App& app) {
-        app.add_option("--rate-hz", options.rate_hz, "realtime: tube update rate")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
-        app.add_option("--idle-timeout", options.idle_timeout_s,
-                       "lockstep: s without input after the start before giving up")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
-        app.add_option("--resume-after", options.resume_after_s,
+      [](CLI::App& app, TubeGeneratorOptions& o) {
+        AddStageOptions(app, o, "realtime: tube update rate");
+        app.add_option("--resume-after", o.resume_after_s,
                        "realtime: a first plant state later than this (s) means a restart in a "
                        "running run; the tube then resumes on the plant's configuration")
             ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
       },
-      [&options](const stt::Scenario& s, const ServiceOptions& o, spdlog::logger& log) {
-        return Run(s, o, options, log);
-      });
+      Run);
 }

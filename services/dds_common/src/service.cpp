@@ -59,6 +59,16 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
       ->capture_default_str();
 }
 
+void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_help) {
+  app.add_option("--rate-hz", o.rate_hz, rate_help)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--idle-timeout", o.idle_timeout_s,
+                 "lockstep: s without input after the start before giving up")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
 std::shared_ptr<spdlog::logger> MakeLogger(const std::string& node, const std::string& out_dir) {
   std::vector<spdlog::sink_ptr> sinks;
   sinks.push_back(std::make_shared<spdlog::sinks::stderr_color_sink_mt>());

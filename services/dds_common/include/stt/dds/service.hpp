@@ -80,6 +80,30 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
                const ServiceEndpoints& endpoints, const std::function<void(CLI::App&)>& add_options,
                const ServiceRun& run);
 
+// The same with the service's own options struct: `add_options` binds it to the command line,
+// `run` receives it (no globals).
+template <class Options>
+int RunService(int argc, char** argv, const std::string& node, const std::string& description,
+               const ServiceEndpoints& endpoints, void (*add_options)(CLI::App&, Options&),
+               int (*run)(const Scenario&, const ServiceOptions&, const Options&,
+                          spdlog::logger&)) {
+  Options options;
+  return RunService(
+      argc, argv, node, description, endpoints,
+      [&options, add_options](CLI::App& app) { add_options(app, options); },
+      [&options, run](const Scenario& s, const ServiceOptions& o, spdlog::logger& log) {
+        return run(s, o, options, log);
+      });
+}
+
+// Options of the three computing stages (tracker, tube generator, controller).
+struct StageOptions {
+  double rate_hz = 1000.0;       // realtime loop rate
+  double idle_timeout_s = 60.0;  // lockstep: no input this long after the start is a fault
+};
+// --rate-hz (described by `rate_help`) and --idle-timeout.
+void AddStageOptions(CLI::App& app, StageOptions& options, const std::string& rate_help);
+
 // Writes DIR/<node>.ready (one line) after matching, and prints "READY <node>" on stdout.
 void AnnounceReady(const std::string& node, const std::string& out_dir, const std::string& detail);
 
@@ -99,6 +123,11 @@ class HealthPublisher {
   // Publishes when the period has passed (or `force`); cheap otherwise.
   void update(const HealthReport& report, std::int64_t stamp_ns, std::int64_t seq,
               bool force = false);
+  // The last message of a stage: stopping after a normal end, fault otherwise (forced).
+  void finish(HealthReport& report, int exit_code, std::int64_t stamp_ns, std::int64_t seq) {
+    report.state = exit_code == kExitOk ? HealthState::kStopping : HealthState::kFault;
+    update(report, stamp_ns, seq, true);
+  }
   // Health messages DDS refused (they are periodic: the next one replaces a lost one).
   std::uint64_t failed_writes() const { return failed_writes_; }
 
