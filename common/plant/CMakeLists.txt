@@ -1,3 +1,8 @@
+# The plant configuration (plain structs, no Bullet): shared by the scenario loader and the plants.
+add_library(stt_plant_config INTERFACE)
+target_include_directories(stt_plant_config INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(stt_plant_config INTERFACE stt_core)
+
 # The simulated "unknown" plants (Bullet, double precision). Only simulators link this.
 find_package(Bullet REQUIRED CONFIGS BulletConfig-float64.cmake)
 # Only the three libraries used, found one by one: BULLET_LIBRARIES also lists
@@ -15,5 +20,5 @@ add_library(stt_plant
 target_include_directories(stt_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(stt_plant SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_compile_definitions(stt_plant PRIVATE BT_USE_DOUBLE_PRECISION)
-target_link_libraries(stt_plant PUBLIC stt_core stt_scenario PRIVATE ${STT_BULLET_LIBRARIES} stt_warnings)
+target_link_libraries(stt_plant PUBLIC stt_core stt_plant_config PRIVATE ${STT_BULLET_LIBRARIES} stt_warnings)
 set_target_properties(stt_plant PROPERTIES POSITION_INDEPENDENT_CODE ON)

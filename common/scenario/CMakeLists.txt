@@ -3,5 +3,5 @@ add_library(stt_scenario
   src/scenario.cpp
   src/obstacles.cpp)
 target_include_directories(stt_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(stt_scenario PUBLIC stt_core PRIVATE yaml-cpp stt_warnings)
+target_link_libraries(stt_scenario PUBLIC stt_core stt_plant_config PRIVATE yaml-cpp stt_warnings)
 set_target_properties(stt_scenario PROPERTIES POSITION_INDEPENDENT_CODE ON)

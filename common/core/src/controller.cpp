@@ -22,21 +22,28 @@ Vec FunnelWidth(double t, double mu_v, const Vec& p_v, const Vec& q_v) {
   return std::exp(-mu_v * t) * (p_v - q_v) + q_v;
 }
 
-InputConstrainedController::InputConstrainedController(ControllerParameters p)
-    : p_(std::move(p)), psi_(p_.psi_a) {
+namespace {
+
+// Checked before the transformation is built from psi_a, so that a bad exponent is reported under
+// its scenario key.
+ControllerParameters Checked(ControllerParameters p) {
   using namespace detail;
-  const Eigen::Index n = p_.tau_max.size();
-  if (n != 2 && n != 3)
-    Fail("controller.tau_max", FormatVec(p_.tau_max), "must have 2 or 3 entries");
-  RequirePositiveEntries("bounds.tau_max", p_.tau_max, n);
-  RequirePositive("controller.v_max", p_.v_max);
-  RequirePositive("controller.mu_v", p_.mu_v);
-  RequirePositiveEntries("controller.p_v", p_.p_v, n);
-  RequirePositiveEntries("controller.q_v", p_.q_v, n);
-  if ((p_.q_v.array() >= p_.p_v.array()).any()) {
-    Fail("controller.q_v", FormatVec(p_.q_v), "must be < controller.p_v = " + FormatVec(p_.p_v));
+  const Eigen::Index n = RequireDimensionVector("bounds.tau_max", p.tau_max);
+  Require("controller.v_max", p.v_max);
+  Require("controller.mu_v", p.mu_v);
+  RequireVector("controller.p_v", p.p_v, n);
+  RequireVector("controller.q_v", p.q_v, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    RequireRelation("controller.q_v", p.q_v[i], p.p_v[i], static_cast<int>(i));
   }
+  Require("controller.psi_a", p.psi_a);
+  return p;
 }
+
+}  // namespace
+
+InputConstrainedController::InputConstrainedController(ControllerParameters p)
+    : p_(Checked(std::move(p))), psi_(p_.psi_a) {}
 
 Vec InputConstrainedController::brake(const Vec& v) const {
   const Eigen::Index n = p_.tau_max.size();

@@ -34,11 +34,12 @@ ObstacleTracker::ObstacleTracker(int dimension, TrackerParameters parameters)
   if (n_ != 2 && n_ != 3) {
     detail::Fail("tracker.dimension", std::to_string(n_), "must be 2 or 3");
   }
-  detail::RequireNonNegative("obstacles.measurement_noise", p_.position_noise);
+  detail::Require("obstacles.measurement_noise", p_.position_noise);
   detail::RequireNonNegative("tracker.acceleration_noise", p_.acceleration_noise);
   detail::RequireNonNegative("tracker.sigma_inflation", p_.sigma_inflation);
-  detail::RequireNonNegative("obstacles.speed_bound", p_.speed_bound);
-  detail::RequireNonNegative("tube.acting_radius", p_.acting_radius);
+  detail::Require("obstacles.speed_bound", p_.speed_bound);
+  // 0 is the tracker's own "no merging"; any other value is the scenario's r_a.
+  if (p_.acting_radius != 0.0) detail::Require("tube.acting_radius", p_.acting_radius);
 }
 
 TrackerState ObstacleTracker::update(const TrackerState& state,

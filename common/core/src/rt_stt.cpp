@@ -23,8 +23,8 @@ RtSttTubeGenerator::RtSttTubeGenerator(TubeParameters tube, RtSttParameters rt)
     : p_(std::move(tube)), rt_(rt) {
   // Reuse the paper tube's parameter validation: the parameters mean the same things.
   TubeGenerator validate(p_);
-  detail::RequirePositive("rt_stt.t_c", rt_.t_c);
-  detail::RequirePositive("rt_stt.gain", rt_.gain);
+  detail::Require("rt_stt.t_c", rt_.t_c);
+  detail::Require("rt_stt.gain", rt_.gain);
 }
 
 TubeState RtSttTubeGenerator::initial_state() const { return TubeState{0.0, p_.start}; }
@@ -56,7 +56,7 @@ TubeSample RtSttTubeGenerator::evaluate(const TubeState& state,
 RtSttController::RtSttController(ControllerParameters parameters, RtSttParameters rt)
     : p_(std::move(parameters)), rt_(rt) {
   InputConstrainedController validate(p_);
-  detail::RequirePositive("rt_stt.gain", rt_.gain);
+  detail::Require("rt_stt.gain", rt_.gain);
 }
 
 ControlOutput RtSttController::compute(const PlantState& state, const TubeSample& tube) const {

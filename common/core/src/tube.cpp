@@ -122,20 +122,22 @@ MergeResult MergeCloseObstacles(const std::vector<Obstacle>& obstacles, double a
 }
 
 TubeGenerator::TubeGenerator(TubeParameters p) : p_(std::move(p)) {
+  // Named by their scenario keys: start, target and target_radius are task.initial.center,
+  // task.target.center and task.target.radius (docs/SCENARIO.md).
   using namespace detail;
-  const Eigen::Index n = p_.start.size();
-  if (n != 2 && n != 3) Fail("tube.start", FormatVec(p_.start), "must have 2 or 3 entries");
-  RequireDimension("tube.start", p_.start, n);
-  RequireDimension("tube.target", p_.target, n);
-  RequireNonNegative("tube.target_radius", p_.target_radius);
-  RequirePositive("tube.k1", p_.k1);
-  RequirePositive("tube.k2", p_.k2);
-  RequireNonNegative("tube.k3", p_.k3);
-  RequirePositive("tube.epsilon", p_.epsilon);
-  RequirePositive("tube.acting_radius", p_.acting_radius);
-  RequirePositive("tube.r_max", p_.r_max);
-  RequirePositive("tube.r_min", p_.r_min);
-  RequirePositive("tube.nu", p_.nu);
+  const Eigen::Index n = RequireDimensionVector("task.initial.center", p_.start);
+  RequireVector("task.target.center", p_.target, n);
+  Require("task.target.radius", p_.target_radius);
+  Require("tube.k1", p_.k1);
+  Require("tube.k2", p_.k2);
+  Require("tube.k3", p_.k3);
+  Require("tube.epsilon", p_.epsilon);
+  Require("tube.acting_radius", p_.acting_radius);
+  Require("tube.r_max", p_.r_max);
+  Require("tube.r_min", p_.r_min);
+  RequireRelation("tube.r_min", p_.r_min, p_.r_max);
+  Require("tube.nu", p_.nu);
+  RequireRelation("tube.nu", p_.nu, p_.r_min);
 }
 
 TubeState TubeGenerator::initial_state() const { return TubeState{0.0, p_.start}; }

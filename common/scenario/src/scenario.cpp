@@ -1,30 +1,10 @@
 // Scenario loader: YAML text -> validated Scenario.
 //
-// The schema is the one in ARCHITECTURE.md ("Scenario file (YAML)"). This loader adds three
-// optional keys of its own:
-//
-//   obstacles.random.min_gap    m, >= 0, default 0: surfaces of the random obstacles are at least
-//                               this far apart at t = 0 (2 r_a makes Assumption 4 hold at t = 0)
-//   obstacles.measurement_noise  m (configuration units), >= 0, default 0: standard deviation of
-//                                the noise the simulator adds to measured obstacle centres.
-//   obstacles.measurement_seed   unsigned 64-bit integer, default 1: seed of that noise.
-//   sim.settle_time              s, > 0, default 5: how long the state must stay in T (with the
-//                                tube inside T) before a run may end early.
-//
-// Rules that are not spelled out in ARCHITECTURE.md:
-//   * The dimension n is the length of task.initial.center and must be 2 or 3; every other vector
-//     has n entries, except plant.inertia (always 3, spacecraft only; spacecraft needs n = 3).
-//   * A vector written as a scalar is a shape error (no broadcasting), a quoted number ('1.0') is a
-//     string, an empty value is never a default, and duplicate keys are errors.
-//   * tube.start / tube.target / tube.target_radius are not keys: they are task.initial.center,
-//     task.target.center and task.target.radius.
-//   * Only what makes the file meaningless is rejected. The paper's feasibility conditions
-//     (k2 >= v_o, r_max <= r_a, x0 in Gamma(0), eqn:v_bar_feas, ...) are the feasibility report's
-//     business, so an infeasible but well-formed design loads. The one paper-derived check kept is
-//     nu > ln(2) / r_min (remark after Theorem 1): below it the tube radius can reach zero, so
-//     the tube itself is undefined.
-//   * An obstacle velocity may exceed speed_bound by a relative 1e-9 so that a diagonal velocity
-//     written with a few decimals (0.0177, 0.0177 for v_o = 0.025) is not refused for rounding.
+// Every key, its type, shape, range, default and unit is declared once in the parameter table
+// (stt/parameters.hpp); docs/SCENARIO.md is generated from it and states the schema's rules
+// (dimension from task.initial.center, no broadcasting, no quoted numbers, ...). This file reads
+// YAML against that table: the known keys of each map, the vector lengths, the ranges, the
+// cross-key rules and their messages all come from there.
 //
 // Every error is a ScenarioError whose key is the full dotted path of the offending entry
 // (controller.p_v[1], obstacles.list[2].radius) and whose message holds the value as written,
@@ -47,25 +27,14 @@
 #include <system_error>
 #include <utility>
 
+#include "stt/parameters.hpp"
 #include "stt/scenario.hpp"
 
 namespace stt {
 namespace {
 
-constexpr double kLn2 = 0.69314718055994530942;
-constexpr double kMaxTimeStep = 0.1;  // s: coarser steps make the Euler-integrated tube meaningless
-constexpr std::uint64_t kMaxRandomCount = 100000;
-// Relative slack on |velocity| <= v_o for explicit obstacles (see the comment block above).
-constexpr double kSpeedBoundSlack = 1e-9;
-
-// Four significant digits, locale-independent: enough to recognise a bound in a message.
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out.imbue(std::locale::classic());
-  out.precision(4);
-  out << value;
-  return out.str();
-}
+using params::FormatNumber;
+using params::Parameter;
 
 // Optimal string alignment distance: insertions, deletions, substitutions and adjacent
 // transpositions each cost 1, so "mas" -> "mass" and "k21" -> "k12" are both distance 1.
@@ -140,10 +109,13 @@ std::string Brief(const YAML::Node& node) {
   return (node.IsSequence() ? "the list " : "the map ") + text;
 }
 
-// A YAML node with the dotted path that names it in errors and where it sits in the file.
+// A YAML node with the dotted path that names it in errors, its key in the parameter table and
+// where it sits in the file.
 struct Field {
   YAML::Node node;
-  std::string path;  // "" for the document root
+  std::string path;    // "" for the document root
+  std::string schema;  // table key: "obstacles.list[].radius" for obstacles.list[2].radius; a
+                       // vector's entries share the vector's key
   YAML::Mark mark;
 };
 
@@ -164,14 +136,13 @@ const char* HintFor(const std::string& path) {
   return it == kHints.end() ? nullptr : it->second;
 }
 
-enum class Sign { kAny, kPositive, kNonNegative };
-
 class Parser;
 
-// The entries of one YAML map, checked on construction for shape, duplicate and unknown keys.
+// The entries of one YAML map, checked on construction for shape, duplicate and unknown keys; the
+// known keys are the table's children of the map's schema key, in table order.
 class MapView {
  public:
-  MapView(const Parser& parser, Field field, std::vector<std::string> known);
+  MapView(const Parser& parser, Field field);
   const Field& field() const { return field_; }
   bool Has(const std::string& key) const { return children_.count(key) != 0; }
   std::optional<Field> Optional(const std::string& key) const;
@@ -202,16 +173,18 @@ class Parser {
   }
 
  private:
-  // --- scalars ---
-  double Number(const Field& f, Sign sign = Sign::kAny) const;
-  std::uint64_t Unsigned(const Field& f, std::uint64_t max) const;
+  // --- scalars (shape and range from the field's table entry) ---
+  double Number(const Field& f) const;
+  std::uint64_t Unsigned(const Field& f) const;
   std::string String(const Field& f) const;
-  std::size_t Choice(const Field& f, const std::vector<std::string>& names) const;
+  template <typename E, std::size_t N>
+  E Choice(const Field& f, const EnumName<E> (&names)[N]) const;
+  // The table's rule between `f` (holding `value`) and another key's `other_value`.
+  void CheckRelation(const Field& f, double value, double other_value, int index = -1) const;
   // --- vectors ---
   Field Element(const Field& list, std::size_t i) const;
   void RequireList(const Field& f, const std::string& shape) const;
-  Vec Vector(const Field& f, int n, const std::string& why, Sign sign) const;
-  Vec Vector(const Field& f, Sign sign) const { return Vector(f, n_, kDimensionWhy, sign); }
+  Vec Vector(const Field& f) const;
   // --- sections ---
   void ParseTask(const Field& f, Scenario& s);
   void ParsePlant(const Field& f, Scenario& s) const;
@@ -225,13 +198,12 @@ class Parser {
   void ParseSim(const Field& f, Scenario& s) const;
   Ball ParseBall(const Field& f) const;
 
-  static constexpr const char* kDimensionWhy = "the dimension of task.initial.center";
   std::string source_;
   int n_ = 0;
 };
 
-MapView::MapView(const Parser& parser, Field field, std::vector<std::string> known)
-    : parser_(parser), field_(std::move(field)), known_(std::move(known)) {
+MapView::MapView(const Parser& parser, Field field)
+    : parser_(parser), field_(std::move(field)), known_(params::ChildNames(field_.schema)) {
   const YAML::Node& node = field_.node;
   if (!node.IsMap()) {
     parser_.Fail(field_,
@@ -242,13 +214,13 @@ MapView::MapView(const Parser& parser, Field field, std::vector<std::string> kno
     const YAML::Node key_node = it->first;
     const YAML::Node value_node = it->second;
     if (!key_node.IsScalar()) {
-      parser_.Fail(Field{key_node, field_.path, key_node.Mark()},
+      parser_.Fail(Field{key_node, field_.path, field_.schema, key_node.Mark()},
                    "keys must be plain names, got " + Brief(key_node));
     }
     const std::string key = key_node.Scalar();
     // An empty value has no useful mark of its own: point at its key instead.
     const YAML::Mark mark = value_node.IsNull() ? key_node.Mark() : value_node.Mark();
-    Field child{value_node, ChildPath(field_.path, key), mark};
+    Field child{value_node, ChildPath(field_.path, key), ChildPath(field_.schema, key), mark};
     if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
       std::string message = "unknown key '" + key + "'";
       const std::string suggestion = ClosestWithin2(key, known_);
@@ -276,7 +248,8 @@ std::optional<Field> MapView::Optional(const std::string& key) const {
 Field MapView::Required(const std::string& key, const std::string& why) const {
   const auto it = children_.find(key);
   if (it == children_.end()) {
-    Field missing{YAML::Node(), ChildPath(field_.path, key), field_.mark};
+    Field missing{YAML::Node(), ChildPath(field_.path, key), ChildPath(field_.schema, key),
+                  field_.mark};
     std::string message = "missing required key '" + key + "'";
     if (!why.empty()) message += " " + why;
     parser_.Fail(missing, message);
@@ -284,7 +257,8 @@ Field MapView::Required(const std::string& key, const std::string& why) const {
   return it->second;
 }
 
-double Parser::Number(const Field& f, Sign sign) const {
+double Parser::Number(const Field& f) const {
+  const Parameter& p = params::Get(f.schema);
   if (!f.node.IsScalar()) Fail(f, "expected a number, got " + Brief(f.node));
   const std::string& text = f.node.Scalar();
   if (f.node.Tag() == "!") Fail(f, "expected a number, got the quoted string '" + text + "'");
@@ -307,17 +281,13 @@ double Parser::Number(const Field& f, Sign sign) const {
     Fail(f, "expected a number, got '" + text + "'");
   }
   if (!std::isfinite(value)) Fail(f, text + " is not a finite number");
-  if (sign == Sign::kPositive && !(value > 0.0)) {
-    Fail(f, text + " is out of range: must be > 0");
-  }
-  if (sign == Sign::kNonNegative && !(value >= 0.0)) {
-    Fail(f, text + " is out of range: must be >= 0");
-  }
+  if (!params::InRange(p, value)) Fail(f, params::OutOfRangeMessage(p, text));
   return value;
 }
 
-std::uint64_t Parser::Unsigned(const Field& f, std::uint64_t max) const {
-  const std::string range = "must be a whole number in [0, " + std::to_string(max) + "]";
+std::uint64_t Parser::Unsigned(const Field& f) const {
+  const Parameter& p = params::Get(f.schema);
+  const std::string range = params::RangeRequirement(p);
   if (!f.node.IsScalar()) Fail(f, "expected a whole number, got " + Brief(f.node));
   const std::string& text = f.node.Scalar();
   if (f.node.Tag() == "!") {
@@ -335,7 +305,8 @@ std::uint64_t Parser::Unsigned(const Field& f, std::uint64_t max) const {
   std::uint64_t value = 0;
   const auto result = std::from_chars(begin, end, value);
   const bool zero = result.ec == std::errc() && value == 0;
-  if (result.ec == std::errc::result_out_of_range || (negative && !zero) || value > max) {
+  if (result.ec == std::errc::result_out_of_range || (negative && !zero) ||
+      !params::InWholeRange(p, value)) {
     Fail(f, text + " is out of range: " + range);
   }
   return value;
@@ -347,22 +318,43 @@ std::string Parser::String(const Field& f) const {
   return f.node.Scalar();
 }
 
-std::size_t Parser::Choice(const Field& f, const std::vector<std::string>& names) const {
+template <typename E, std::size_t N>
+E Parser::Choice(const Field& f, const EnumName<E> (&table)[N]) const {
+  const std::vector<std::string> names = NamesOf(table);
   if (!f.node.IsScalar()) {
     Fail(f, "expected one of " + JoinNames(names, " | ") + ", got " + Brief(f.node));
   }
   const std::string& text = f.node.Scalar();
-  const auto it = std::find(names.begin(), names.end(), text);
-  if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
+  if (const E* value = ValueOf(table, text)) return *value;
   std::string message = "'" + text + "' is not one of " + JoinNames(names, " | ");
   const std::string suggestion = ClosestWithin2(text, names);
   if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
   Fail(f, message);
 }
 
+// The value an absent optional enum key takes: the table's default, spelled as in `table`.
+template <typename E, std::size_t N>
+E DefaultChoice(const char* key, const EnumName<E> (&table)[N]) {
+  const E* value = ValueOf(table, params::Get(key).default_text);
+  if (value == nullptr) throw std::logic_error(std::string("no default value for ") + key);
+  return *value;
+}
+
+void Parser::CheckRelation(const Field& f, double value, double other_value, int index) const {
+  const Parameter& p = params::Get(f.schema);
+  if (!params::RelationHolds(p, value, other_value)) {
+    Fail(f, f.node.Scalar() +
+                " is out of range: " + params::RelationRequirement(p, other_value, index));
+  }
+}
+
 Field Parser::Element(const Field& list, std::size_t i) const {
   const YAML::Node element = list.node[i];
+  // An entry of a list of maps has the keys "<list>[].*"; an entry of a vector is checked
+  // against the vector's own table entry.
+  const bool of_maps = params::Get(list.schema).type == params::Type::kSectionList;
   return Field{element, list.path + "[" + std::to_string(i) + "]",
+               of_maps ? list.schema + "[]" : list.schema,
                element.IsNull() ? list.mark : element.Mark()};
 }
 
@@ -375,7 +367,14 @@ void Parser::RequireList(const Field& f, const std::string& shape) const {
   Fail(f, "expected " + shape + ", got " + Brief(f.node));
 }
 
-Vec Parser::Vector(const Field& f, int n, const std::string& why, Sign sign) const {
+Vec Parser::Vector(const Field& f) const {
+  const Parameter& p = params::Get(f.schema);
+  int n = n_;
+  std::string why = "the dimension of task.initial.center";
+  if (p.length == params::Length::kTwo || p.length == params::Length::kThree) {
+    n = p.length == params::Length::kTwo ? 2 : 3;
+    why = p.length_note;
+  }
   RequireList(f, "a list of " + std::to_string(n) + " numbers");
   const std::size_t size = f.node.size();
   if (size != static_cast<std::size_t>(n)) {
@@ -383,21 +382,21 @@ Vec Parser::Vector(const Field& f, int n, const std::string& why, Sign sign) con
                 "): " + Brief(f.node));
   }
   Vec v(n);
-  for (int i = 0; i < n; ++i) v(i) = Number(Element(f, static_cast<std::size_t>(i)), sign);
+  for (int i = 0; i < n; ++i) v(i) = Number(Element(f, static_cast<std::size_t>(i)));
   return v;
 }
 
 Ball Parser::ParseBall(const Field& f) const {
-  const MapView map(*this, f, {"center", "radius"});
+  const MapView map(*this, f);
   Ball ball;
-  ball.center = Vector(map.Required("center"), Sign::kAny);
-  ball.radius = Number(map.Required("radius"), Sign::kPositive);
+  ball.center = Vector(map.Required("center"));
+  ball.radius = Number(map.Required("radius"));
   return ball;
 }
 
 void Parser::ParseTask(const Field& f, Scenario& s) {
-  const MapView task(*this, f, {"initial", "target"});
-  const MapView initial(*this, task.Required("initial"), {"center", "radius"});
+  const MapView task(*this, f);
+  const MapView initial(*this, task.Required("initial"));
   const Field center = initial.Required("center");
   RequireList(center, "a list of 2 or 3 numbers");
   const std::size_t size = center.node.size();
@@ -413,10 +412,10 @@ void Parser::ParseTask(const Field& f, Scenario& s) {
 }
 
 void Parser::ParsePlant(const Field& f, Scenario& s) const {
-  const MapView plant(*this, f, {"model", "mass", "inertia", "damping", "disturbance", "x0", "v0"});
+  const MapView plant(*this, f);
   PlantConfig& p = s.plant;
   const Field model = plant.Required("model");
-  p.model = static_cast<PlantModel>(Choice(model, {"planar_body", "quadrotor", "spacecraft"}));
+  p.model = Choice(model, kPlantModelNames);
   const std::string model_name = ToString(p.model);
   if (p.model == PlantModel::kSpacecraft) {
     if (n_ != 3) {
@@ -427,84 +426,71 @@ void Parser::ParsePlant(const Field& f, Scenario& s) const {
       Fail(*mass, Brief(mass->node) + " is not allowed for model spacecraft (it has " +
                       "plant.inertia, not plant.mass)");
     }
-    p.inertia = Vector(plant.Required("inertia", "(model spacecraft)"), 3,
-                       "principal moments of inertia", Sign::kPositive);
+    p.inertia = Vector(plant.Required("inertia", "(model spacecraft)"));
   } else {
     if (const auto inertia = plant.Optional("inertia")) {
       Fail(*inertia, Brief(inertia->node) + " is not allowed for model " + model_name +
                          " (it has plant.mass; plant.inertia is for spacecraft only)");
     }
-    p.mass = Number(plant.Required("mass", "(model " + model_name + ")"), Sign::kPositive);
+    p.mass = Number(plant.Required("mass", "(model " + model_name + ")"));
   }
-  p.damping = Number(plant.Required("damping"), Sign::kNonNegative);
+  p.damping = Number(plant.Required("damping"));
   if (const auto disturbance = plant.Optional("disturbance")) {
-    const MapView d(*this, *disturbance, {"bound", "seed"});
-    p.disturbance.bound = Vector(d.Required("bound"), Sign::kNonNegative);
-    p.disturbance.seed = Unsigned(d.Required("seed"), std::numeric_limits<std::uint64_t>::max());
+    const MapView d(*this, *disturbance);
+    p.disturbance.bound = Vector(d.Required("bound"));
+    p.disturbance.seed = Unsigned(d.Required("seed"));
   }
-  p.x0 = Vector(plant.Required("x0"), Sign::kAny);
+  p.x0 = Vector(plant.Required("x0"));
   if (const auto v0 = plant.Optional("v0")) {
-    p.v0 = Vector(*v0, Sign::kAny);
-  } else {
+    p.v0 = Vector(*v0);
+  } else {  // the table's default: [0, ..., 0]
     p.v0 = Vec::Zero(n_);
   }
 }
 
 void Parser::ParseBounds(const Field& f, Scenario& s) const {
-  const MapView bounds(*this, f, {"tau_max", "m_lower", "m_i", "d_max", "vm_max"});
+  const MapView bounds(*this, f);
   PlantBounds& b = s.bounds;
-  b.tau_max = Vector(bounds.Required("tau_max"), Sign::kPositive);
-  b.m_lower = Number(bounds.Required("m_lower"), Sign::kPositive);
-  b.m_i = Number(bounds.Required("m_i"), Sign::kPositive);
-  b.d_max = Vector(bounds.Required("d_max"), Sign::kNonNegative);
-  b.vm_max = Vector(bounds.Required("vm_max"), Sign::kNonNegative);
+  b.tau_max = Vector(bounds.Required("tau_max"));
+  b.m_lower = Number(bounds.Required("m_lower"));
+  b.m_i = Number(bounds.Required("m_i"));
+  b.d_max = Vector(bounds.Required("d_max"));
+  b.vm_max = Vector(bounds.Required("vm_max"));
 }
 
 void Parser::ParseTube(const Field& f, Scenario& s) const {
-  const MapView tube(*this, f,
-                     {"k1", "k2", "k3", "epsilon", "acting_radius", "r_max", "r_min", "nu"});
+  const MapView tube(*this, f);
   TubeParameters& t = s.tube;
   t.start = s.initial_set.center;
   t.target = s.target_set.center;
   t.target_radius = s.target_set.radius;
-  t.k1 = Number(tube.Required("k1"), Sign::kPositive);
-  t.k2 = Number(tube.Required("k2"), Sign::kPositive);
-  t.k3 = Number(tube.Required("k3"), Sign::kPositive);
-  t.epsilon = Number(tube.Required("epsilon"), Sign::kPositive);
-  t.acting_radius = Number(tube.Required("acting_radius"), Sign::kPositive);
-  t.r_max = Number(tube.Required("r_max"), Sign::kPositive);
+  t.k1 = Number(tube.Required("k1"));
+  t.k2 = Number(tube.Required("k2"));
+  t.k3 = Number(tube.Required("k3"));
+  t.epsilon = Number(tube.Required("epsilon"));
+  t.acting_radius = Number(tube.Required("acting_radius"));
+  t.r_max = Number(tube.Required("r_max"));
   const Field r_min = tube.Required("r_min");
-  t.r_min = Number(r_min, Sign::kPositive);
-  if (t.r_min > t.r_max) {
-    Fail(r_min, r_min.node.Scalar() +
-                    " is out of range: must be <= tube.r_max = " + FormatNumber(t.r_max));
-  }
+  t.r_min = Number(r_min);
+  CheckRelation(r_min, t.r_min, t.r_max);
   const Field nu = tube.Required("nu");
-  t.nu = Number(nu, Sign::kPositive);
-  const double nu_min = kLn2 / t.r_min;
-  if (!(t.nu > nu_min)) {
-    Fail(nu, nu.node.Scalar() + " is out of range: must be > ln(2)/r_min = " +
-                 FormatNumber(nu_min) + " (Theorem 1 remark: otherwise the radius can reach 0)");
-  }
+  t.nu = Number(nu);
+  CheckRelation(nu, t.nu, t.r_min);
 }
 
 void Parser::ParseController(const Field& f, Scenario& s) const {
-  const MapView controller(*this, f, {"v_max", "mu_v", "p_v", "q_v", "psi_a"});
+  const MapView controller(*this, f);
   ControllerParameters& c = s.controller;
   c.tau_max = s.bounds.tau_max;
-  c.v_max = Number(controller.Required("v_max"), Sign::kPositive);
-  c.mu_v = Number(controller.Required("mu_v"), Sign::kPositive);
-  c.p_v = Vector(controller.Required("p_v"), Sign::kPositive);
+  c.v_max = Number(controller.Required("v_max"));
+  c.mu_v = Number(controller.Required("mu_v"));
+  c.p_v = Vector(controller.Required("p_v"));
   const Field q_v = controller.Required("q_v");
-  c.q_v = Vector(q_v, Sign::kPositive);
+  c.q_v = Vector(q_v);
   for (int i = 0; i < n_; ++i) {
-    if (!(c.q_v(i) < c.p_v(i))) {
-      const Field qi = Element(q_v, static_cast<std::size_t>(i));
-      Fail(qi, qi.node.Scalar() + " is out of range: must be < controller.p_v[" +
-                   std::to_string(i) + "] = " + FormatNumber(c.p_v(i)) + " (0 < q_v < p_v)");
-    }
+    CheckRelation(Element(q_v, static_cast<std::size_t>(i)), c.q_v(i), c.p_v(i), i);
   }
-  c.psi_a = Number(controller.Required("psi_a"), Sign::kPositive);
+  c.psi_a = Number(controller.Required("psi_a"));
 }
 
 void Parser::ParseRtStt(const MapView& top, Scenario& s) const {
@@ -516,63 +502,58 @@ void Parser::ParseRtStt(const MapView& top, Scenario& s) const {
     }
     return;
   }
-  const MapView map(*this, top.Required("rt_stt", "(method is rt_stt)"), {"t_c", "gain"});
+  const MapView map(*this, top.Required("rt_stt", "(method is rt_stt)"));
   RtSttParameters p;
-  p.t_c = Number(map.Required("t_c"), Sign::kPositive);
-  p.gain = Number(map.Required("gain"), Sign::kPositive);
+  p.t_c = Number(map.Required("t_c"));
+  p.gain = Number(map.Required("gain"));
   s.rt_stt = p;
 }
 
 ExplicitObstacle Parser::ParseExplicitObstacle(const Field& f, double speed_bound) const {
-  const MapView map(*this, f, {"center", "radius", "velocity"});
+  const MapView map(*this, f);
   ExplicitObstacle o;
-  o.center = Vector(map.Required("center"), Sign::kAny);
-  o.radius = Number(map.Required("radius"), Sign::kPositive);
+  o.center = Vector(map.Required("center"));
+  o.radius = Number(map.Required("radius"));
   const Field velocity = map.Required("velocity");
-  o.velocity = Vector(velocity, Sign::kAny);
+  o.velocity = Vector(velocity);
   const double speed = o.velocity.norm();
-  if (speed > speed_bound * (1.0 + kSpeedBoundSlack)) {
-    Fail(velocity,
-         Brief(velocity.node) + " has speed " + FormatNumber(speed) +
-             ", out of range: must be <= obstacles.speed_bound = " + FormatNumber(speed_bound));
+  const Parameter& rule = params::Get(velocity.schema);  // the norm <= speed_bound
+  if (!params::RelationHolds(rule, speed, speed_bound)) {
+    Fail(velocity, Brief(velocity.node) + " has speed " + FormatNumber(speed) +
+                       ", out of range: " + params::RelationRequirement(rule, speed_bound));
   }
   return o;
 }
 
 RandomObstacles Parser::ParseRandomObstacles(const Field& f) const {
-  const MapView map(*this, f, {"count", "seed", "radius", "region", "min_gap"});
+  const MapView map(*this, f);
   RandomObstacles r;
-  if (const auto gap = map.Optional("min_gap")) r.min_gap = Number(*gap, Sign::kNonNegative);
-  r.count = static_cast<int>(Unsigned(map.Required("count"), kMaxRandomCount));
-  r.seed = Unsigned(map.Required("seed"), std::numeric_limits<std::uint64_t>::max());
+  if (const auto gap = map.Optional("min_gap")) {
+    r.min_gap = Number(*gap);
+  } else {
+    r.min_gap = params::Get("obstacles.random.min_gap").default_value;
+  }
+  r.count = static_cast<int>(Unsigned(map.Required("count")));
+  r.seed = Unsigned(map.Required("seed"));
   const Field radius = map.Required("radius");
-  const Vec range = Vector(radius, 2, "[min, max]", Sign::kPositive);
+  const Vec range = Vector(radius);
   r.radius_min = range(0);
   r.radius_max = range(1);
-  if (r.radius_min > r.radius_max) {
-    const Field upper = Element(radius, 1);
-    Fail(upper, upper.node.Scalar() + " is out of range: must be >= " + radius.path +
-                    "[0] = " + FormatNumber(r.radius_min));
-  }
-  const MapView region(*this, map.Required("region"), {"min", "max"});
-  r.region_min = Vector(region.Required("min"), Sign::kAny);
+  CheckRelation(Element(radius, 1), r.radius_max, r.radius_min);
+  const MapView region(*this, map.Required("region"));
+  r.region_min = Vector(region.Required("min"));
   const Field max = region.Required("max");
-  r.region_max = Vector(max, Sign::kAny);
+  r.region_max = Vector(max);
   for (int i = 0; i < n_; ++i) {
-    if (!(r.region_min(i) < r.region_max(i))) {
-      const Field upper = Element(max, static_cast<std::size_t>(i));
-      Fail(upper, upper.node.Scalar() + " is out of range: must be > " + region.field().path +
-                      ".min[" + std::to_string(i) + "] = " + FormatNumber(r.region_min(i)));
-    }
+    CheckRelation(Element(max, static_cast<std::size_t>(i)), r.region_max(i), r.region_min(i), i);
   }
   return r;
 }
 
 void Parser::ParseObstacles(const Field& f, Scenario& s) const {
-  const MapView obstacles(
-      *this, f, {"speed_bound", "list", "random", "measurement_noise", "measurement_seed"});
+  const MapView obstacles(*this, f);
   ObstacleConfig& o = s.obstacles;
-  o.speed_bound = Number(obstacles.Required("speed_bound"), Sign::kNonNegative);
+  o.speed_bound = Number(obstacles.Required("speed_bound"));
   if (const auto list = obstacles.Optional("list")) {
     RequireList(*list, "a list of obstacles ({center, radius, velocity} maps)");
     for (std::size_t i = 0; i < list->node.size(); ++i) {
@@ -583,41 +564,39 @@ void Parser::ParseObstacles(const Field& f, Scenario& s) const {
     o.random = ParseRandomObstacles(*random);
   }
   if (const auto noise = obstacles.Optional("measurement_noise")) {
-    o.measurement_noise = Number(*noise, Sign::kNonNegative);
+    o.measurement_noise = Number(*noise);
+  } else {
+    o.measurement_noise = params::Get("obstacles.measurement_noise").default_value;
   }
   if (const auto seed = obstacles.Optional("measurement_seed")) {
-    o.measurement_seed = Unsigned(*seed, std::numeric_limits<std::uint64_t>::max());
+    o.measurement_seed = Unsigned(*seed);
+  } else {
+    o.measurement_seed =
+        static_cast<std::uint64_t>(params::Get("obstacles.measurement_seed").default_value);
   }
 }
 
 void Parser::ParseSim(const Field& f, Scenario& s) const {
-  const MapView sim(*this, f, {"dt", "duration", "clock", "settle_time"});
+  const MapView sim(*this, f);
   SimConfig& c = s.sim;
-  const Field dt = sim.Required("dt");
-  c.dt = Number(dt, Sign::kPositive);
-  if (c.dt > kMaxTimeStep) {
-    Fail(dt, dt.node.Scalar() + " is out of range: must be in (0, " + FormatNumber(kMaxTimeStep) +
-                 "] s");
-  }
-  c.duration = Number(sim.Required("duration"), Sign::kPositive);
-  if (const auto clock = sim.Optional("clock")) {
-    c.clock = static_cast<ClockMode>(Choice(*clock, {"lockstep", "realtime"}));
-  }
+  c.dt = Number(sim.Required("dt"));
+  c.duration = Number(sim.Required("duration"));
+  const auto clock = sim.Optional("clock");
+  c.clock = clock ? Choice(*clock, kClockModeNames) : DefaultChoice("sim.clock", kClockModeNames);
   if (const auto settle = sim.Optional("settle_time")) {
-    c.settle_time = Number(*settle, Sign::kPositive);
+    c.settle_time = Number(*settle);
+  } else {
+    c.settle_time = params::Get("sim.settle_time").default_value;
   }
 }
 
 Scenario Parser::Parse(const YAML::Node& root) {
-  const Field root_field{root, "", root.Mark()};
-  const MapView top(*this, root_field,
-                    {"name", "method", "plant", "bounds", "task", "tube", "controller", "rt_stt",
-                     "obstacles", "sim"});
+  const Field root_field{root, "", "", root.Mark()};
+  const MapView top(*this, root_field);
   Scenario s;
   s.name = String(top.Required("name"));
-  if (const auto method = top.Optional("method")) {
-    s.method = static_cast<Method>(Choice(*method, {"input_constrained", "rt_stt"}));
-  }
+  const auto method = top.Optional("method");
+  s.method = method ? Choice(*method, kMethodNames) : DefaultChoice("method", kMethodNames);
   // The task comes first: the length of task.initial.center fixes n for every other vector.
   ParseTask(top.Required("task"), s);
   ParsePlant(top.Required("plant"), s);
@@ -689,37 +668,9 @@ DesignInputs DesignFromScenario(const Scenario& scenario) {
   return d;
 }
 
-const char* ToString(Method m) {
-  switch (m) {
-    case Method::kInputConstrained:
-      return "input_constrained";
-    case Method::kRtStt:
-      return "rt_stt";
-  }
-  return "?";
-}
+const char* ToString(Method m) { return NameOf(kMethodNames, m); }
 
-const char* ToString(PlantModel m) {
-  switch (m) {
-    case PlantModel::kPlanarBody:
-      return "planar_body";
-    case PlantModel::kQuadrotor:
-      return "quadrotor";
-    case PlantModel::kSpacecraft:
-      return "spacecraft";
-  }
-  return "?";
-}
-
-const char* ToString(ClockMode m) {
-  switch (m) {
-    case ClockMode::kLockstep:
-      return "lockstep";
-    case ClockMode::kRealtime:
-      return "realtime";
-  }
-  return "?";
-}
+const char* ToString(ClockMode m) { return NameOf(kClockModeNames, m); }
 
 FeasibilityReport CheckScenarioFeasibility(const Scenario& scenario) {
   return CheckFeasibility(DesignFromScenario(scenario));

@@ -1,4 +1,4 @@
-// A scenario file (YAML, schema in ARCHITECTURE.md) as plain structs, and its loader.
+// A scenario file (YAML, schema in docs/SCENARIO.md) as plain structs, and its loader.
 #pragma once
 
 #include <cstdint>
@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "stt/controller.hpp"
+#include "stt/enum_names.hpp"
 #include "stt/feasibility.hpp"
 #include "stt/obstacle_tracker.hpp"
+#include "stt/plant/plant_config.hpp"
 #include "stt/rt_stt.hpp"
 #include "stt/tube.hpp"
 #include "stt/types.hpp"
@@ -17,23 +19,16 @@
 namespace stt {
 
 enum class Method { kInputConstrained, kRtStt };
-enum class PlantModel { kPlanarBody, kQuadrotor, kSpacecraft };
 enum class ClockMode { kLockstep, kRealtime };
 
-struct DisturbanceConfig {
-  Vec bound;  // |d_i(t)| <= bound_i (N or N m); empty = no disturbance
-  std::uint64_t seed = 0;
+// method and sim.clock: the YAML spelling of each value (PlantModel's is kPlantModelNames).
+inline constexpr EnumName<Method> kMethodNames[] = {
+    {Method::kInputConstrained, "input_constrained"},
+    {Method::kRtStt, "rt_stt"},
 };
-
-// The "unknown" plant: read by the simulator only, never by the controller.
-struct PlantConfig {
-  PlantModel model = PlantModel::kPlanarBody;
-  double mass = 0.0;     // kg (planar_body, quadrotor)
-  Vec inertia;           // kg m^2, principal moments (spacecraft)
-  double damping = 0.0;  // N s/m or N m s/rad, viscous
-  DisturbanceConfig disturbance;
-  Vec x0;  // configuration at t = 0
-  Vec v0;  // velocity at t = 0
+inline constexpr EnumName<ClockMode> kClockModeNames[] = {
+    {ClockMode::kLockstep, "lockstep"},
+    {ClockMode::kRealtime, "realtime"},
 };
 
 struct ExplicitObstacle {
@@ -113,8 +108,8 @@ DesignInputs DesignFromScenario(const Scenario& scenario);
 // DesignFromScenario, which includes the unsafe sets at t = 0).
 FeasibilityReport CheckScenarioFeasibility(const Scenario& scenario);
 
+// The YAML spelling (ToString(PlantModel) is in stt/plant/plant_config.hpp).
 const char* ToString(Method m);
-const char* ToString(PlantModel m);
 const char* ToString(ClockMode m);
 
 }  // namespace stt

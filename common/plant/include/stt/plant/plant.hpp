@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "stt/scenario.hpp"
+#include "stt/plant/plant_config.hpp"
 #include "stt/types.hpp"
 
 namespace stt::plant {
