@@ -6,3 +6,13 @@ stt_add_test(core_tests
   rt_stt_test.cpp
   obstacle_tracker_test.cpp)
 target_link_libraries(core_tests PRIVATE stt_core)
+
+# docs/SCENARIO.md is generated from the parameter table and checked in; this test keeps it so.
+add_executable(stt_scenario_doc scenario_doc/main.cpp)
+set_target_properties(stt_scenario_doc PROPERTIES OUTPUT_NAME stt-scenario-doc
+                                                  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(stt_scenario_doc PRIVATE stt_core stt_warnings)
+add_test(NAME scenario_doc_is_current
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:stt_scenario_doc>
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/SCENARIO.md -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenario_doc/check_doc.cmake)
