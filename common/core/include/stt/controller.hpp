@@ -55,7 +55,8 @@ Vec FunnelWidth(double t, double mu_v, const Vec& p_v, const Vec& q_v);
 
 class InputConstrainedController final : public ControlLaw {
  public:
-  // Throws std::invalid_argument naming the parameter when one is out of range.
+  // Throws std::invalid_argument naming the scenario key (bounds.tau_max for tau_max, ...) when
+  // a parameter breaks its rule in the parameter table (docs/SCENARIO.md).
   explicit InputConstrainedController(ControllerParameters parameters);
   const ControllerParameters& parameters() const { return p_; }
   const BoundedTransform& psi() const { return psi_; }

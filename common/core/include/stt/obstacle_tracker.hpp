@@ -50,6 +50,8 @@ struct TrackerOutput {
 
 class ObstacleTracker {
  public:
+  // Throws std::invalid_argument naming the scenario key (obstacles.measurement_noise,
+  // obstacles.speed_bound, tube.acting_radius unless 0) or tracker.* for the filter tuning.
   ObstacleTracker(int dimension, TrackerParameters parameters);
   int dimension() const { return n_; }
   // Predict each track to the measurement time and fuse it; new ids start a track.

@@ -19,6 +19,7 @@ struct RtSttParameters {
 // the target term is used as is afterwards.
 class RtSttTubeGenerator final : public TubeLaw {
  public:
+  // Throws std::invalid_argument naming the scenario key, as TubeGenerator and for rt_stt.*.
   RtSttTubeGenerator(TubeParameters tube, RtSttParameters rt);
   TubeState initial_state() const override;
   TubeSample evaluate(const TubeState& state,
@@ -36,6 +37,7 @@ class RtSttTubeGenerator final : public TubeLaw {
 // are evaluated at 1 - 1e-12 so the output stays finite.
 class RtSttController final : public ControlLaw {
  public:
+  // Throws std::invalid_argument naming the scenario key, as InputConstrainedController.
   RtSttController(ControllerParameters parameters, RtSttParameters rt);
   ControlOutput compute(const PlantState& state, const TubeSample& tube) const override;
 

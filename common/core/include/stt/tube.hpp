@@ -123,7 +123,8 @@ void FinishTubeSample(const TubeParameters& p, const ActingUnsafeSet& acting, Tu
 // The paper's tube (Section III).
 class TubeGenerator final : public TubeLaw {
  public:
-  // Throws std::invalid_argument naming the parameter when a parameter is out of range.
+  // Throws std::invalid_argument naming the scenario key (task.initial.center for start, ...)
+  // when a parameter breaks its rule in the parameter table (docs/SCENARIO.md).
   explicit TubeGenerator(TubeParameters parameters);
   const TubeParameters& parameters() const { return p_; }
   TubeState initial_state() const override;
