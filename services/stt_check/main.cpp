@@ -1,21 +1,50 @@
-// stt-check SCENARIO: the offline feasibility report of the paper (Section IV-B) as a table.
+// stt-check SCENARIO [--bound sound|paper]: the offline feasibility report of the paper
+// (Section IV-B) as a table, with Lemma lemm:a_r's bound as derived (sound, the default) and as
+// the paper states it side by side (docs/CERTIFICATE.md).
 // Exit 0 feasible, 1 infeasible (the failing condition and its numbers on stderr), 2 malformed.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <string>
 
 #include "stt/feasibility.hpp"
 #include "stt/scenario.hpp"
 
 namespace {
 
+const char* Verdict(bool feasible) { return feasible ? "FEASIBLE" : "INFEASIBLE"; }
+
+// a_r and required tau with both bounds, so a reader sees where the paper's verdict differs.
+void PrintBounds(const stt::FeasibilityReport& r, const stt::Vec& tau_max) {
+  const stt::AccelerationBoundFigures& s = r.sound;
+  const stt::AccelerationBoundFigures& p = r.paper;
+  std::printf("Lemma 3 (a_r)            %14s %14s %14s\n", "sound", "paper", "available");
+  std::printf("%-24s %14.6g %14.6g %14s\n", "r(t) >= (divides a_r)", s.radius, p.radius, "");
+  std::printf("%-24s %14.6g %14.6g %14s\n", "a_r (units/s^2)", s.reference_acceleration,
+              p.reference_acceleration, "");
+  for (Eigen::Index i = 0; i < tau_max.size(); ++i) {
+    const std::string name = "required tau[" + std::to_string(i) + "]";
+    std::printf("%-24s %14.6g %14.6g %14.6g\n", name.c_str(), s.required_tau[i], p.required_tau[i],
+                tau_max[i]);
+  }
+  std::printf("%-24s %14s %14s\n", "verdict", Verdict(s.feasible), Verdict(p.feasible));
+  if (s.feasible != p.feasible) {
+    std::printf("the two bounds disagree: the paper's statement of Lemma 3 %s this design\n",
+                p.feasible ? "would certify" : "would refuse");
+  }
+  std::printf("this report uses: %s (--bound %s)\n\n", stt::ToString(r.bound),
+              stt::ToString(r.bound));
+}
+
 void PrintReport(const stt::Scenario& scenario, const stt::FeasibilityReport& r) {
   std::printf("scenario   %s (%s, n = %d, method %s)\n", scenario.name.c_str(),
               scenario.source_path.c_str(), scenario.dimension, stt::ToString(scenario.method));
   std::printf("Psi (a = %g): alpha = %.4f  beta = %.4f  theta = %.4f\n", scenario.controller.psi_a,
               r.psi.alpha, r.psi.beta, r.psi.theta);
-  std::printf("Lemma 2: c_bar = %.6g  r_bar = %.6g   Lemma 3: a_r = %.6g   r(t) >= %.6g\n\n",
-              r.rates.center_rate, r.rates.radius_rate, r.reference_acceleration, r.minimum_radius);
+  std::printf("Lemma 2: c_bar = %.6g  r_bar = %.6g   Theorem 1 (iii): r(t) >= %.6g   r(0) = %.6g\n",
+              r.rates.center_rate, r.rates.radius_rate, r.minimum_radius, r.initial_radius);
+  PrintBounds(r, scenario.controller.tau_max);
   std::printf("%-18s %14s %14s %14s  %-6s %s\n", "condition", "required", "available", "margin",
               "holds", "source");
   for (const auto& c : r.conditions) {
@@ -31,7 +60,14 @@ void PrintReport(const stt::Scenario& scenario, const stt::FeasibilityReport& r)
 int main(int argc, char** argv) {
   CLI::App app{"Offline feasibility check of an input-constrained STT design"};
   std::string path;
+  stt::AccelerationBound bound = stt::AccelerationBound::kSound;
+  const std::map<std::string, stt::AccelerationBound> bounds = {
+      {"sound", stt::AccelerationBound::kSound}, {"paper", stt::AccelerationBound::kPaper}};
   app.add_option("scenario", path, "scenario YAML file")->required();
+  app.add_option("--bound", bound,
+                 "bound on the reference acceleration in eqn:tau_bar_feas: sound (Lemma 3 as "
+                 "derived, default) or paper (as stated; for comparison only)")
+      ->transform(CLI::CheckedTransformer(bounds, CLI::ignore_case));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -41,14 +77,15 @@ int main(int argc, char** argv) {
   stt::FeasibilityReport report;
   try {
     scenario = stt::LoadScenario(path);
-    report = stt::CheckScenarioFeasibility(scenario);
+    report = stt::CheckFeasibility(stt::DesignFromScenario(scenario), bound);
   } catch (const std::exception& e) {  // ScenarioError names the key, value and range
     std::cerr << "stt-check: " << path << ": " << e.what() << "\n";
     return 2;
   }
   PrintReport(scenario, report);
   if (!report.feasible()) {
-    std::cerr << "stt-check: infeasible design: " << report.failure_message() << "\n";
+    std::cerr << "stt-check: infeasible design (" << stt::ToString(report.bound)
+              << " bound): " << report.failure_message() << "\n";
     return 1;
   }
   return 0;

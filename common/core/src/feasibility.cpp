@@ -1,13 +1,18 @@
 #include "stt/feasibility.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "stt/bounded_transform.hpp"
 
 namespace stt {
 namespace {
+
+constexpr const char* kTauDescription =
+    "eqn:tau_bar_feas: tau_bar >= (V_M^max + m_i d_bar + mu_v (p_v - q_v) + a_r) / m";
 
 std::string Indexed(const char* name, Eigen::Index i) {
   std::ostringstream out;
@@ -15,8 +20,8 @@ std::string Indexed(const char* name, Eigen::Index i) {
   return out.str();
 }
 
-void Add(FeasibilityReport& report, std::string name, std::string description, double required,
-         double available, bool strict) {
+FeasibilityCondition MakeCondition(std::string name, std::string description, double required,
+                                   double available, bool strict) {
   FeasibilityCondition c;
   c.name = std::move(name);
   c.description = std::move(description);
@@ -25,10 +30,90 @@ void Add(FeasibilityReport& report, std::string name, std::string description, d
   c.margin = available - required;
   // NaN anywhere makes a condition fail rather than pass silently.
   c.holds = strict ? (available > required) : (available >= required);
-  report.conditions.push_back(std::move(c));
+  return c;
+}
+
+void Add(FeasibilityReport& report, std::string name, std::string description, double required,
+         double available, bool strict) {
+  report.conditions.push_back(
+      MakeCondition(std::move(name), std::move(description), required, available, strict));
+}
+
+AccelerationBoundFigures Figures(AccelerationBound bound, double radius, double a_r,
+                                 const DesignInputs& design) {
+  const ControllerParameters& ctl = design.controller;
+  const PlantBounds& b = design.bounds;
+  const Eigen::Index n = ctl.tau_max.size();
+  AccelerationBoundFigures f;
+  f.bound = bound;
+  f.radius = radius;
+  f.reference_acceleration = a_r;
+  f.required_tau = Vec::Zero(n);
+  f.tau_holds = true;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    f.required_tau[i] =
+        (b.vm_max[i] + b.m_i * b.d_max[i] + ctl.mu_v * (ctl.p_v[i] - ctl.q_v[i]) + a_r) / b.m_lower;
+    f.tau_holds = f.tau_holds && ctl.tau_max[i] >= f.required_tau[i];
+  }
+  return f;
+}
+
+// The start the run will have: the tube at t = 0 computed by the tube law the run uses (from the
+// true unsafe sets at t = 0), and the controller's funnel coordinates on it. e_v(0) depends on
+// the radius only through Psi(e1) v_bar e1_hat, monotone in r, so its extremes over any start
+// radius in [r_lo, r(0)] (an obstacle estimate inflated by the tracker gives a smaller r(0)) are
+// reached at the two ends: both are checked.
+void AddStartConditions(FeasibilityReport& r, const DesignInputs& design) {
+  const TubeParameters& tube = design.tube;
+  const ControllerParameters& ctl = design.controller;
+  const Eigen::Index n = ctl.tau_max.size();
+  const Vec& x0 = design.initial_state.x;
+  const PlantState start{0.0, x0, design.initial_state.v};
+  try {
+    const TubeGenerator tube_law(tube);
+    const InputConstrainedController controller(ctl);
+    const TubeSample at_r0 = tube_law.evaluate(tube_law.initial_state(), design.initial_obstacles);
+    r.initial_radius = at_r0.radius;
+    TubeSample at_lo = at_r0;
+    at_lo.radius = std::min(r.minimum_radius, at_r0.radius);
+    const double offset = (x0 - at_r0.center).norm();
+    Add(r, "x(0)_in_Gamma(0)",
+        "Theorem 2: ||x(0) - c(0)|| < min(r(0), guaranteed radius) (eqn:rad_sol at t = 0)", offset,
+        at_lo.radius, true);
+    Add(r, "x(0)_in_S", "Definition 1: x(0) in the initial set S",
+        (x0 - design.initial_set.center).norm(), design.initial_set.radius, false);
+    const ControlOutput u0 = controller.compute(start, at_r0);
+    const ControlOutput u_lo = controller.compute(start, at_lo);
+    // An unusable start (non-finite state, radius <= 0, wrong dimension) yields the safe default
+    // output with e_v = 0: it must fail, not pass.
+    constexpr std::uint32_t kUnusable =
+        kControlNonFiniteState | kControlNonFiniteTube | kControlDimensionMismatch;
+    const bool usable = ((u0.flags | u_lo.flags) & kUnusable) == 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double worst = usable ? std::max(std::fabs(u0.e_v[i]), std::fabs(u_lo.e_v[i]))
+                                  : std::numeric_limits<double>::quiet_NaN();
+      Add(r, Indexed("|e_v(0)|<p_v", i),
+          "eqn:funnel at t = 0: |v(0) - v_r(0)| < rho_v(0) with v_r(0) at r(0) and at r_lo", worst,
+          u0.rho_v[i], true);
+    }
+  } catch (const std::invalid_argument& e) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Add(r, "x(0)_in_Gamma(0)", std::string("cannot build the tube or controller: ") + e.what(), nan,
+        nan, true);
+  }
 }
 
 }  // namespace
+
+const char* ToString(AccelerationBound bound) {
+  switch (bound) {
+    case AccelerationBound::kSound:
+      return "sound";
+    case AccelerationBound::kPaper:
+      return "paper";
+  }
+  return "?";
+}
 
 TubeRateBounds ComputeTubeRateBounds(double k1, double k2, double k3, double speed_bound) {
   TubeRateBounds b;
@@ -37,8 +122,22 @@ TubeRateBounds ComputeTubeRateBounds(double k1, double k2, double k3, double spe
   return b;
 }
 
-double ReferenceAccelerationBound(const BoundedTransformConstants& psi, double v_max,
-                                  double p_v_norm, const TubeRateBounds& rates, double r_min) {
+double GuaranteedTubeRadius(double r_max, double r_min, double nu) {
+  return SmoothMinRadius(r_max, r_min, nu).radius;
+}
+
+double SoundReferenceAccelerationBound(const BoundedTransformConstants& psi, double v_max,
+                                       double p_v_norm, const TubeRateBounds& rates,
+                                       double guaranteed_radius) {
+  if (!(guaranteed_radius > 0.0)) return std::numeric_limits<double>::infinity();
+  // ||x_dot - c_dot|| <= ||x_dot|| + ||c_dot|| <= (v_bar + ||p_v||) + c_bar.
+  const double relative_speed = v_max + p_v_norm + rates.center_rate;
+  return v_max * ((psi.alpha + psi.theta) * relative_speed + psi.beta * rates.radius_rate) /
+         guaranteed_radius;
+}
+
+double PaperReferenceAccelerationBound(const BoundedTransformConstants& psi, double v_max,
+                                       double p_v_norm, const TubeRateBounds& rates, double r_min) {
   const double speed = v_max + p_v_norm + rates.center_rate;
   return psi.alpha * speed / r_min + psi.beta * rates.radius_rate / r_min +
          psi.theta * speed / r_min;
@@ -62,66 +161,60 @@ std::string FeasibilityReport::failure_message() const {
   return out.str();
 }
 
-FeasibilityReport CheckFeasibility(const DesignInputs& design) {
+FeasibilityReport CheckFeasibility(const DesignInputs& design, AccelerationBound bound) {
   const TubeParameters& tube = design.tube;
   const ControllerParameters& ctl = design.controller;
-  const PlantBounds& bounds = design.bounds;
   const Eigen::Index n = ctl.tau_max.size();
 
   FeasibilityReport r;
+  r.bound = bound;
   r.psi = ComputeBoundedTransformConstants(ctl.psi_a);
   r.rates = ComputeTubeRateBounds(tube.k1, tube.k2, tube.k3, design.speed_bound);
   const double p_v_norm = ctl.p_v.norm();
-  r.reference_acceleration =
-      ReferenceAccelerationBound(r.psi, ctl.v_max, p_v_norm, r.rates, tube.r_min);
   r.required_v = p_v_norm + r.rates.center_rate + r.rates.radius_rate;
-  r.minimum_radius =
-      -std::log(std::exp(-tube.nu * tube.r_max) + std::exp(-tube.nu * tube.r_min)) / tube.nu;
+  r.minimum_radius = GuaranteedTubeRadius(tube.r_max, tube.r_min, tube.nu);
+  r.sound = Figures(
+      AccelerationBound::kSound, r.minimum_radius,
+      SoundReferenceAccelerationBound(r.psi, ctl.v_max, p_v_norm, r.rates, r.minimum_radius),
+      design);
+  r.paper = Figures(
+      AccelerationBound::kPaper, tube.r_min,
+      PaperReferenceAccelerationBound(r.psi, ctl.v_max, p_v_norm, r.rates, tube.r_min), design);
+  const AccelerationBoundFigures& chosen = bound == AccelerationBound::kSound ? r.sound : r.paper;
+  r.reference_acceleration = chosen.reference_acceleration;
+  r.required_tau = chosen.required_tau;
 
   Add(r, "v_bar", "eqn:v_bar_feas: v_bar >= ||p_v|| + c_bar + r_bar", r.required_v, ctl.v_max,
       false);
-  r.required_tau = Vec::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    r.required_tau[i] = (bounds.vm_max[i] + bounds.m_i * bounds.d_max[i] +
-                         ctl.mu_v * (ctl.p_v[i] - ctl.q_v[i]) + r.reference_acceleration) /
-                        bounds.m_lower;
     Add(r, Indexed("tau_bar", i),
-        "eqn:tau_bar_feas: tau_bar >= (V_M^max + m_i d_bar + mu_v (p_v - q_v) + a_r) / m",
+        std::string(kTauDescription) + (bound == AccelerationBound::kSound
+                                            ? " (a_r: sound bound)"
+                                            : " (a_r: the paper's statement)"),
         r.required_tau[i], ctl.tau_max[i], false);
   }
-  Add(r, "nu", "Theorem 1 remark: nu > ln 2 / r_min keeps r(t) > 0", std::log(2.0) / tube.r_min,
-      tube.nu, true);
+  // r_lo > 0 needs e^{-nu r_max} + e^{-nu r_min} < 1; nu > ln 2 / min(r_max, r_min) ensures it
+  // (the paper's ln 2 / r_min only when r_max >= r_min).
+  Add(r, "nu", "Theorem 1 (iii): nu > ln 2 / min(r_min, r_max) keeps r(t) > 0",
+      std::log(2.0) / std::min(tube.r_min, tube.r_max), tube.nu, true);
   Add(r, "r_max<=d_S", "eqn:rad_max: r_max <= d_S (radius of the initial set)", tube.r_max,
       design.initial_set.radius, false);
   Add(r, "r_max<=d_T", "eqn:rad_max: r_max <= d_T (radius of the target set)", tube.r_max,
       design.target_set.radius, false);
   Add(r, "r_max<=r_a", "eqn:rad_max: r_max <= r_a (acting radius)", tube.r_max, tube.acting_radius,
       false);
-  Add(r, "k2>=v_o", "Theorem 1 (ii): k2 >= v_o so the centre outruns every unsafe set",
-      design.speed_bound, tube.k2, false);
+  // At the margin d^(j) = 0 the centre moves away at >= k2 - ||o_dot||: strictly positive only
+  // when k2 > v_o (with k2 = v_o, J_dot can be 0 and the centre can slide along the margin).
+  Add(r, "k2>v_o", "Theorem 1 (ii): k2 > v_o so dJ/dt > 0 at the margin of every unsafe set",
+      design.speed_bound, tube.k2, true);
+  // With sets 2 r_a apart (Assumption 4), a set at its margin (d1 = r_min) is the nearest, and so
+  // the one driving eqn:cen_dyn, only if the others are farther: d1' >= 2 r_a - r_min > r_min.
+  Add(r, "r_a>r_min", "Assumption 4 + nearest set drives eqn:cen_dyn: r_a > r_min", tube.r_min,
+      tube.acting_radius, true);
   for (Eigen::Index i = 0; i < n; ++i) {
     Add(r, Indexed("q_v<p_v", i), "eqn:funnel: 0 < q_v < p_v", ctl.q_v[i], ctl.p_v[i], true);
   }
-
-  // x(0) in Gamma(0): checked against the smallest radius the tube can ever have, so it holds
-  // whatever the unsafe sets do (the radius at t = 0 is at least that when d1 >= r_min).
-  const Vec& x0 = design.initial_state.x;
-  const double offset = (x0 - tube.start).norm();
-  Add(r, "x(0)_in_Gamma(0)", "Theorem 2: ||x(0) - c(0)|| < r_min_tube (guaranteed radius)", offset,
-      r.minimum_radius, true);
-  Add(r, "x(0)_in_S", "Definition 1: x(0) in the initial set S", offset, design.initial_set.radius,
-      false);
-  // |e_v(0)| < p_v: the velocity error must start inside the funnel (eqn:funnel at t = 0), with
-  // v_r(0) evaluated at the guaranteed radius (the largest |v_r| the start can produce).
-  const BoundedTransform psi(ctl.psi_a);
-  Vec v_r0 = Vec::Zero(n);
-  if (offset > 0.0)
-    v_r0 = (-ctl.v_max * psi.value(offset / r.minimum_radius) / offset) * (x0 - tube.start);
-  const Vec e_v0 = design.initial_state.v - v_r0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    Add(r, Indexed("|e_v(0)|<p_v", i), "eqn:funnel: the velocity error starts inside the funnel",
-        std::fabs(e_v0[i]), ctl.p_v[i], true);
-  }
+  AddStartConditions(r, design);
   if (!design.initial_obstacles.empty()) {
     double clearance = std::numeric_limits<double>::infinity();
     for (const Obstacle& o : design.initial_obstacles) {
@@ -130,6 +223,14 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design) {
     Add(r, "start_clear", "Theorem 1 (ii): every unsafe set starts >= r_min from c(0)", tube.r_min,
         clearance, false);
   }
+
+  // The verdict each bound gives: its own tau rows and every other condition.
+  bool others_hold = true;
+  for (const FeasibilityCondition& c : r.conditions) {
+    if (c.name.rfind("tau_bar[", 0) != 0) others_hold = others_hold && c.holds;
+  }
+  r.sound.feasible = others_hold && r.sound.tau_holds;
+  r.paper.feasible = others_hold && r.paper.tau_holds;
   return r;
 }
 

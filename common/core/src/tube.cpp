@@ -89,6 +89,10 @@ Vec TangentDirection(const Vec& m) {
 
 RadiusResult SmoothMinRadius(double r_max, double d1, double nu) {
   if (d1 == std::numeric_limits<double>::infinity()) return {r_max, 0.0};
+  if (std::isnan(d1)) {  // std::min / std::max would silently drop it
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan};
+  }
   const double lo = std::min(r_max, d1);
   const double hi = std::max(r_max, d1);
   RadiusResult out;
@@ -171,22 +175,25 @@ ActingUnsafeSet FindNearestAndMerge(const Vec& center, const std::vector<Obstacl
   }
   // The nearest acting set absorbs every other acting set that overlaps it, repeatedly, since each
   // merge enlarges it (see the header for why sets merely closer than 2 r_a are not merged).
+  out.acting_sets = static_cast<std::int32_t>(acting.size());
   if (acting.size() < 2) return out;
   std::vector<bool> absorbed(acting.size(), false);
+  for (std::size_t i = 0; i < acting.size(); ++i) absorbed[i] = acting[i]->id == out.set.id;
   for (bool grew = true; grew;) {
     grew = false;
     for (std::size_t i = 0; i < acting.size(); ++i) {
-      if (absorbed[i] || acting[i]->id == out.set.id) continue;
-      if (SurfaceGap(out.set, *acting[i]) < 0.0) {
-        out.set = EnclosingBall(out.set, *acting[i]);
-        absorbed[i] = true;
-        ++out.merges;
-        grew = true;
-      } else if (SurfaceGap(out.set, *acting[i]) < separation) {
-        ++out.crowded;
-      }
+      if (absorbed[i] || SurfaceGap(out.set, *acting[i]) >= 0.0) continue;
+      out.set = EnclosingBall(out.set, *acting[i]);
+      absorbed[i] = true;
+      ++out.merges;
+      grew = true;
     }
   }
+  // Counted once the merged ball is final (counting inside the loop counted a set once per pass).
+  for (std::size_t i = 0; i < acting.size(); ++i) {
+    if (!absorbed[i] && SurfaceGap(out.set, *acting[i]) < separation) ++out.crowded;
+  }
+  out.acting_sets -= out.merges;
   out.d1 = (center - out.set.center).norm() - out.set.radius;
   return out;
 }
@@ -203,6 +210,8 @@ TubeSample BeginTubeSample(const TubeState& state, const ActingUnsafeSet& acting
   out.t = state.t;
   out.center = state.center;
   out.merges = acting.merges;
+  out.acting_sets = acting.acting_sets;
+  out.crowded = acting.crowded;
   out.nearest_distance = acting.d1;
   if (acting.any) out.nearest_obstacle = acting.set.id;
   return out;
@@ -229,8 +238,10 @@ TubeSample TubeGenerator::evaluate(const TubeState& state,
     out.center_rate = p_.k1 * goal;
   } else {
     out.mode = TubeMode::kAvoid;
-    // lambda = d / r_a lies in [0, 1] in continuous time (Theorem 1 (ii)); a discrete step can
-    // dip just below 0, and the clamp keeps ||c_dot|| within Lemma lem:STT_bound's bound.
+    // lambda = d / r_a lies in [0, 1] in continuous time (Theorem 1 (ii)); the clamp keeps
+    // ||c_dot|| within Lemma lem:STT_bound's bound when it does not (a merge that swallows the
+    // margin, an unsafe set faster than k2), and the sample says so.
+    out.lambda_clamped = d < 0.0;
     const double lambda = std::clamp(d / p_.acting_radius, 0.0, 1.0);
     const Vec& m = acting.normal;
     out.center_rate =

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 
 namespace stt {
 namespace {
@@ -10,6 +12,11 @@ namespace {
 Vec V2(double a, double b) {
   Vec v(2);
   v << a, b;
+  return v;
+}
+Vec V3(double a, double b, double c) {
+  Vec v(3);
+  v << a, b, c;
   return v;
 }
 
@@ -59,35 +66,238 @@ TEST(TubeRateBounds, MatchLemmaSttBound) {
   EXPECT_DOUBLE_EQ(ComputeTubeRateBounds(0.01, 0.03, 0.04, 0.0).center_rate, 0.05);
 }
 
-TEST(ReferenceAccelerationBound, MatchesLemmaArByHand) {
+TEST(ReferenceAccelerationBound, PaperStatementMatchesLemmaArByHand) {
   const BoundedTransformConstants psi{1.5, 1.0, 1.25};
   const TubeRateBounds rates{0.06, 0.085};
   // (alpha + theta) (0.25 + 0.1 + 0.06) / 0.4 + beta 0.085 / 0.4
   const double expected = 2.75 * 0.41 / 0.4 + 0.085 / 0.4;
-  EXPECT_NEAR(ReferenceAccelerationBound(psi, 0.25, 0.1, rates, 0.4), expected, 1e-14);
+  EXPECT_NEAR(PaperReferenceAccelerationBound(psi, 0.25, 0.1, rates, 0.4), expected, 1e-14);
 }
 
-TEST(CheckFeasibility, FindsTheArchitectureExampleFeasibleNeedingAbout11Point8Newtons) {
+TEST(ReferenceAccelerationBound, SoundBoundKeepsTheFactorVbarAndDividesByTheGuaranteedRadius) {
+  const BoundedTransformConstants psi{1.5, 1.0, 1.25};
+  const TubeRateBounds rates{0.06, 0.085};
+  // v_bar ((alpha + theta) (0.25 + 0.1 + 0.06) + beta 0.085) / r_lo
+  const double expected = 0.25 * (2.75 * 0.41 + 0.085) / 0.39;
+  EXPECT_NEAR(SoundReferenceAccelerationBound(psi, 0.25, 0.1, rates, 0.39), expected, 1e-14);
+  EXPECT_EQ(SoundReferenceAccelerationBound(psi, 0.25, 0.1, rates, 0.0),
+            std::numeric_limits<double>::infinity());
+  EXPECT_EQ(SoundReferenceAccelerationBound(psi, 0.25, 0.1, rates, -0.1),
+            std::numeric_limits<double>::infinity());
+}
+
+// v_r(t) = -v_bar Psi(||x - c|| / r) (x - c) / ||x - c|| along the straight motion x + t x_dot,
+// c + t c_dot, r + t r_dot; its rate by central differences, independent of any derivation.
+double ReferenceAccelerationByFiniteDifferences(const BoundedTransform& psi, double v_bar,
+                                                const Vec& x, const Vec& x_dot, const Vec& c,
+                                                const Vec& c_dot, double r, double r_dot) {
+  auto v_r = [&](double t) -> Vec {
+    const Vec z = (x + t * x_dot) - (c + t * c_dot);
+    const double dist = z.norm();
+    return (-v_bar * psi.value(dist / (r + t * r_dot)) / dist) * z;
+  };
+  const double h = 1e-6;
+  return ((v_r(h) - v_r(-h)) / (2.0 * h)).norm();
+}
+
+struct MotionLimits {
+  double v_bar, p_v_norm, c_bar, r_bar, r_lo, r_max;
+};
+
+// The largest ||dv_r/dt|| over random admissible motions (||x_dot|| <= v_bar + ||p_v||,
+// ||c_dot|| <= c_bar, |r_dot| <= r_bar, r in [r_lo, r_max], x inside the tube), plus the
+// aligned worst case: x_dot - c_dot outward along e1_hat at full speed, the tube shrinking at
+// full rate at its smallest radius, e1 where Psi'(e1) (||z_dot|| + e1 r_bar) peaks.
+double LargestReferenceAcceleration(const BoundedTransform& psi, const MotionLimits& m,
+                                    std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  auto unit = [&](int n) {
+    Vec v(n);
+    for (int k = 0; k < n; ++k) v[k] = g(rng);
+    return Vec(v / v.norm());
+  };
+  double largest = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const int n = 2 + i % 2;
+    const double r = m.r_lo + (m.r_max - m.r_lo) * u(rng);
+    const Vec c = unit(n);
+    const Vec x = c + (r * (0.01 + 0.98 * u(rng))) * unit(n);
+    const Vec x_dot = ((m.v_bar + m.p_v_norm) * u(rng)) * unit(n);
+    const Vec c_dot = (m.c_bar * u(rng)) * unit(n);
+    const double r_dot = m.r_bar * (2.0 * u(rng) - 1.0);
+    largest = std::max(largest, ReferenceAccelerationByFiniteDifferences(psi, m.v_bar, x, x_dot, c,
+                                                                         c_dot, r, r_dot));
+  }
+  for (int k = 1; k < 1000; ++k) {
+    const double e1 = k / 1000.0;
+    const Vec e = Vec::Unit(3, 0);
+    const Vec c = Vec::Zero(3);
+    const Vec x = (e1 * m.r_lo) * e;
+    largest = std::max(largest, ReferenceAccelerationByFiniteDifferences(
+                                    psi, m.v_bar, x, (m.v_bar + m.p_v_norm) * e, c, -m.c_bar * e,
+                                    m.r_lo, -m.r_bar));
+  }
+  return largest;
+}
+
+TEST(ReferenceAccelerationBound, SoundBoundDominatesTheReferenceAccelerationOfAdmissibleMotions) {
+  std::mt19937_64 rng(31);
+  const BoundedTransform psi(1.0);
+  // The 2-D case study (v_bar < 1) and the quadrotor with the paper's gains (v_bar > 1).
+  for (const MotionLimits m : {MotionLimits{0.25, 0.0707, 0.06, 0.085, 0.3984, 0.45},
+                               MotionLimits{3.15, 0.1732, 1.4142, 1.5142, 0.4200, 0.54}}) {
+    const TubeRateBounds rates{m.c_bar, m.r_bar};
+    const double bound =
+        SoundReferenceAccelerationBound(psi.constants(), m.v_bar, m.p_v_norm, rates, m.r_lo);
+    const double largest = LargestReferenceAcceleration(psi, m, rng);
+    EXPECT_LE(largest, bound) << "v_bar " << m.v_bar;
+    EXPECT_GT(largest, 0.4 * bound) << "v_bar " << m.v_bar << ": the bound is needlessly loose";
+  }
+}
+
+// Lemma lemm:a_r as stated drops v_bar: for v_bar > 1 a motion the controller allows exceeds it.
+TEST(ReferenceAccelerationBound, PaperStatementIsExceededWhenVbarIsAboveOne) {
+  std::mt19937_64 rng(32);
+  const BoundedTransform psi(1.0);
+  const MotionLimits m{3.15, 0.1732, 1.4142, 1.5142, 0.4200, 0.54};
+  const double stated = PaperReferenceAccelerationBound(psi.constants(), m.v_bar, m.p_v_norm,
+                                                        TubeRateBounds{m.c_bar, m.r_bar}, 0.42);
+  EXPECT_GT(LargestReferenceAcceleration(psi, m, rng), 1.5 * stated);
+}
+
+TEST(CheckFeasibility, FindsTheArchitectureExampleFeasibleNeedingAbout3Point3Newtons) {
   const FeasibilityReport r = CheckFeasibility(Example2D());
   ASSERT_TRUE(r.feasible()) << (r.first_failure() ? r.first_failure()->name : "");
+  EXPECT_EQ(r.bound, AccelerationBound::kSound);
   // By hand with alpha 1.534, beta 0.956, theta 1.256 (a = 1):
-  // c_bar 0.06, r_bar 0.085, ||p_v|| = 0.0707; required v = 0.2157;
-  // a_r = 2.790 * 0.3807 / 0.4 + 0.956 * 0.085 / 0.4 = 2.859; tau = 4 (0.05 + 0.025 + 0.0225 + a_r)
+  // c_bar 0.06, r_bar 0.085, ||p_v|| = 0.0707; required v = 0.2157; r_lo = 0.3984;
+  // sound a_r = 0.25 (2.790 * 0.3807 + 0.956 * 0.085) / 0.3984 = 0.7175;
+  // tau = 4 (0.05 + 0.025 + 0.0225 + a_r) = 3.26. The paper's statement: a_r = 2.859, 11.82 N.
   EXPECT_NEAR(r.required_v, 0.05 * std::sqrt(2.0) + 0.06 + 0.085, 1e-12);
-  EXPECT_NEAR(r.reference_acceleration, 2.859, 2e-3);
-  EXPECT_NEAR(r.required_tau[0], 11.82, 1e-2);
+  EXPECT_NEAR(r.minimum_radius, -std::log(std::exp(-50 * 0.45) + std::exp(-50 * 0.4)) / 50, 1e-15);
+  EXPECT_NEAR(r.reference_acceleration, 0.7175, 2e-4);
+  EXPECT_NEAR(r.required_tau[0], 3.260, 1e-3);
   EXPECT_NEAR(r.required_tau[1], r.required_tau[0], 1e-12);
   EXPECT_NEAR(Find(r, "tau_bar[0]").margin, 13.0 - r.required_tau[0], 1e-12);
+  EXPECT_EQ(r.sound.required_tau, r.required_tau);
+  EXPECT_NEAR(r.paper.reference_acceleration, 2.859, 2e-3);
+  EXPECT_NEAR(r.paper.required_tau[0], 11.82, 1e-2);
+  EXPECT_TRUE(r.sound.feasible);
+  EXPECT_TRUE(r.paper.feasible);
+}
+
+TEST(CheckFeasibility, UsesThePaperStatementOnlyWhenAskedAndReportsBothBounds) {
+  const FeasibilityReport r = CheckFeasibility(Example2D(), AccelerationBound::kPaper);
+  EXPECT_EQ(r.bound, AccelerationBound::kPaper);
+  EXPECT_NEAR(r.reference_acceleration, 2.859, 2e-3);
+  EXPECT_NEAR(Find(r, "tau_bar[0]").required, 11.82, 1e-2);
+  EXPECT_NEAR(r.sound.required_tau[0], 3.260, 1e-3);
+}
+
+// The shipped quadrotor of the paper's gains (v_bar = 3.15 m/s): the paper's statement of
+// Lemma 3 certifies it, the bound its proof derives needs about 23 N per axis against 10 N.
+DesignInputs QuadrotorPaperGains() {
+  DesignInputs d;
+  d.tube.start = V3(1.0, 1.0, 1.0);
+  d.tube.target = V3(8.0, 8.0, 8.0);
+  d.tube.target_radius = 1.0;
+  d.tube.k1 = 0.4;
+  d.tube.k2 = 1.0;
+  d.tube.k3 = 1.0;
+  d.tube.epsilon = 0.3;
+  d.tube.acting_radius = 0.6;
+  d.tube.r_max = 0.54;
+  d.tube.r_min = 0.42;
+  d.tube.nu = 50.0;
+  d.controller.tau_max = V3(10.0, 10.0, 10.0);
+  d.controller.v_max = 3.15;
+  d.controller.mu_v = 0.1;
+  d.controller.p_v = V3(0.1, 0.1, 0.1);
+  d.controller.q_v = V3(0.05, 0.05, 0.05);
+  d.controller.psi_a = 1.0;
+  d.bounds.tau_max = d.controller.tau_max;
+  d.bounds.m_lower = 4.8;
+  d.bounds.m_i = 5.2;
+  d.bounds.d_max = V3(0.05, 0.05, 0.05);
+  d.bounds.vm_max = V3(0.2, 0.2, 10.0);
+  d.speed_bound = 0.1;
+  d.initial_set = Ball{V3(1.0, 1.0, 1.0), 1.0};
+  d.target_set = Ball{V3(8.0, 8.0, 8.0), 1.0};
+  d.initial_state = PlantState{0.0, V3(1.0, 1.0, 1.0), V3(0.0, 0.0, 0.0)};
+  return d;
+}
+
+TEST(CheckFeasibility, RefusesTheQuadrotorWithThePaperGainsThatThePaperStatementCertifies) {
+  const FeasibilityReport r = CheckFeasibility(QuadrotorPaperGains());
+  ASSERT_FALSE(r.feasible());
+  EXPECT_EQ(r.first_failure()->name, "tau_bar[0]");
+  EXPECT_NEAR(r.required_tau[0], 23.01, 1e-2);
+  EXPECT_NEAR(r.required_tau[2], 25.05, 1e-2);
+  EXPECT_FALSE(r.sound.feasible);
+  EXPECT_TRUE(r.paper.feasible);  // the paper's verdict, wrong
+  EXPECT_NEAR(r.paper.required_tau[0], 7.371, 1e-3);
+  EXPECT_TRUE(CheckFeasibility(QuadrotorPaperGains(), AccelerationBound::kPaper).feasible());
+}
+
+// exp(-nu r) underflows to 0 for nu r > ~745: the literal formula gave r_lo = +inf.
+TEST(CheckFeasibility, KeepsTheGuaranteedRadiusFiniteForALargeNuAndRefusesAStartOutsideIt) {
+  DesignInputs d = Example2D();
+  d.tube.nu = 2000.0;
+  d.initial_state.x[0] += 0.44;  // inside S (0.8), outside every tube radius (<= 0.4)
+  const FeasibilityReport r = CheckFeasibility(d);
+  EXPECT_TRUE(std::isfinite(r.minimum_radius));
+  EXPECT_NEAR(r.minimum_radius, 0.4 - std::log1p(std::exp(-2000.0 * 0.05)) / 2000.0, 1e-15);
+  EXPECT_FALSE(Find(r, "x(0)_in_Gamma(0)").holds);
+  EXPECT_TRUE(Find(r, "x(0)_in_S").holds);
+  EXPECT_FALSE(r.feasible());
+  EXPECT_NEAR(GuaranteedTubeRadius(0.45, 0.4, 1e6), 0.4, 1e-15);
+  EXPECT_NEAR(GuaranteedTubeRadius(0.4, 0.45, 1e6), 0.4, 1e-15);
+}
+
+// A start with v(0) != 0 that is inside the funnel when v_r(0) is taken at the guaranteed radius
+// (0.398) but not at the radius the tube actually starts with (r_max = 0.45, no unsafe set):
+// the controller's first step has |eps_v| = 1.43.
+TEST(CheckFeasibility, ChecksTheInitialFunnelAtTheRadiusTheRunStartsFrom) {
+  DesignInputs d = Example2D();
+  d.initial_state.x = d.tube.start + V2(0.3, 0.0);
+  d.initial_state.v = V2(-0.28, 0.0);
+  const FeasibilityReport r = CheckFeasibility(d);
+  EXPECT_DOUBLE_EQ(r.initial_radius, 0.45);
+  EXPECT_TRUE(Find(r, "x(0)_in_Gamma(0)").holds);
+  EXPECT_FALSE(Find(r, "|e_v(0)|<p_v[0]").holds);
+  EXPECT_FALSE(r.feasible());
+  // What the run does at step 0, with the same tube and controller.
+  const TubeGenerator tube(d.tube);
+  const TubeSample s0 = tube.evaluate(tube.initial_state(), {});
+  const ControlOutput u0 = InputConstrainedController(d.controller).compute(d.initial_state, s0);
+  EXPECT_GT(std::fabs(u0.eps_v[0]), 1.0);
+  EXPECT_NEAR(Find(r, "|e_v(0)|<p_v[0]").required, std::fabs(u0.e_v[0]), 1e-15);
+}
+
+// The same start with the tube starting next to an unsafe set: r(0) is then the smooth minimum
+// of r_max and d1(0), as the tube computes it.
+TEST(CheckFeasibility, TakesTheInitialRadiusFromTheTubeAtTheUnsafeSetsOfTimeZero) {
+  DesignInputs d = Example2D();
+  Obstacle o;
+  o.id = 3;
+  o.center = d.tube.start + V2(0.0, 0.65);
+  o.radius = 0.2;
+  o.velocity = V2(0.0, 0.0);
+  d.initial_obstacles = {o};  // d1(0) = 0.45
+  const FeasibilityReport r = CheckFeasibility(d);
+  EXPECT_NEAR(r.initial_radius, SmoothMinRadius(0.45, 0.45, 50.0).radius, 1e-15);
+  EXPECT_TRUE(r.feasible()) << r.failure_message();
 }
 
 TEST(CheckFeasibility, RefusesTooLittleTorqueNamingTheAxisAndTheNumbers) {
   DesignInputs d = Example2D();
-  d.controller.tau_max = V2(13.0, 11.0);
+  d.controller.tau_max = V2(13.0, 3.0);
   const FeasibilityReport r = CheckFeasibility(d);
   ASSERT_FALSE(r.feasible());
   EXPECT_EQ(r.first_failure()->name, "tau_bar[1]");
-  EXPECT_NEAR(r.first_failure()->required, 11.82, 1e-2);
-  EXPECT_DOUBLE_EQ(r.first_failure()->available, 11.0);
+  EXPECT_NEAR(r.first_failure()->required, 3.260, 1e-3);
+  EXPECT_DOUBLE_EQ(r.first_failure()->available, 3.0);
   EXPECT_TRUE(Find(r, "tau_bar[0]").holds);
 }
 
@@ -102,7 +312,14 @@ TEST(CheckFeasibility, RefusesEachSideConditionWhenBroken) {
       {"r_max<=d_S", [](DesignInputs& d) { d.initial_set.radius = 0.4; }},
       {"r_max<=d_T", [](DesignInputs& d) { d.target_set.radius = 0.4; }},
       {"r_max<=r_a", [](DesignInputs& d) { d.tube.acting_radius = 0.44; }},
-      {"k2>=v_o", [](DesignInputs& d) { d.speed_bound = 0.031; }},
+      {"k2>v_o", [](DesignInputs& d) { d.speed_bound = 0.031; }},
+      {"k2>v_o", [](DesignInputs& d) { d.speed_bound = 0.03; }},  // = k2: dJ/dt can be 0
+      {"nu",
+       [](DesignInputs& d) {  // r_max < r_min: ln 2 / r_min = 1.73 is not enough
+         d.tube.r_max = 0.1;
+         d.tube.nu = 2.0;
+       }},
+      {"r_a>r_min", [](DesignInputs& d) { d.tube.r_min = 0.5; }},
       {"q_v<p_v[0]", [](DesignInputs& d) { d.controller.q_v[0] = 0.05; }},
       {"x(0)_in_Gamma(0)", [](DesignInputs& d) { d.initial_state.x[0] += 0.44; }},
       {"|e_v(0)|<p_v[1]", [](DesignInputs& d) { d.initial_state.v[1] = 0.06; }},

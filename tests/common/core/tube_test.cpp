@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "stt/controller.hpp"
 #include "stt/feasibility.hpp"
 
 namespace stt {
@@ -125,6 +126,16 @@ TEST(SmoothMinRadius, MatchesEquationRadSolAtHandPickedValues) {
   const double literal = -std::log(std::exp(-50.0 * 0.45) + std::exp(-50.0 * 0.6)) / 50.0;
   EXPECT_NEAR(SmoothMinRadius(0.45, 0.6, 50.0).radius, literal, 1e-15);
   EXPECT_EQ(SmoothMinRadius(0.45, std::numeric_limits<double>::infinity(), 50.0).radius, 0.45);
+}
+
+// The log-sum-exp form: for nu d1 beyond ~745 the literal e^{-nu d1} underflows to 0 (and ln 0).
+TEST(SmoothMinRadius, NeitherUnderflowsForALargeNuNorHidesANaN) {
+  EXPECT_DOUBLE_EQ(SmoothMinRadius(0.45, 0.4, 2000.0).radius,
+                   0.4 - std::log1p(std::exp(-100.0)) / 2000.0);
+  EXPECT_DOUBLE_EQ(SmoothMinRadius(0.45, 0.4, 1e9).radius, 0.4);
+  EXPECT_DOUBLE_EQ(SmoothMinRadius(0.45, 0.4, 1e9).weight, 1.0);
+  EXPECT_DOUBLE_EQ(SmoothMinRadius(0.45, 0.5, 1e9).weight, 0.0);
+  EXPECT_TRUE(std::isnan(SmoothMinRadius(0.45, std::nan(""), 50.0).radius));
 }
 
 TEST(SmoothMinRadius, StaysBelowMinOfRMaxAndD1AndAboveZeroForRandomInputs) {
@@ -354,12 +365,199 @@ TEST(FindActingUnsafeSet, MergesOnlyTheSetsInsideTheActingRegion) {
   EXPECT_EQ(apart.set.id, 5);
   EXPECT_NEAR(apart.d1, 0.8, 1e-15);
   EXPECT_EQ(apart.crowded, 0);
+  EXPECT_EQ(a.acting_sets, 2);  // the merged pair and set 1
+  EXPECT_EQ(apart.acting_sets, 2);
+  EXPECT_EQ(crowded.acting_sets, 2);
+  // A merge makes the absorbing loop pass twice; the crowded set is still counted once, and the
+  // tube's sample carries the counts.
+  const std::vector<Obstacle> three = {ball(6, 0.0, 0.9, 0.2), ball(3, 0.7, 0.0, 0.2),
+                                       ball(8, 1.0, 0.0, 0.2)};
+  const ActingUnsafeSet once = FindActingUnsafeSet(c, three, 0.4, 0.5);
+  EXPECT_EQ(once.merges, 1);
+  EXPECT_EQ(once.crowded, 1);
+  EXPECT_EQ(once.acting_sets, 2);
+  TubeParameters p = Paper2D();
+  p.start = c;
+  const TubeGenerator tube(p);
+  const TubeSample sample = tube.evaluate(tube.initial_state(), three);
+  EXPECT_EQ(sample.merges, 1);
+  EXPECT_EQ(sample.crowded, 1);
+  EXPECT_EQ(sample.acting_sets, 2);
+  EXPECT_FALSE(sample.lambda_clamped);
   // Nothing acting: the nearest set, unmerged.
   const ActingUnsafeSet far = FindActingUnsafeSet(c, {obs[2], obs[3]}, 0.4, 0.5);
   EXPECT_EQ(far.merges, 0);
   EXPECT_EQ(far.set.id, 9);
   EXPECT_NEAR(far.d1, 2.8, 1e-15);
   EXPECT_FALSE(FindActingUnsafeSet(c, {}, 0.4, 0.5).any);
+  EXPECT_EQ(far.acting_sets, 0);
+  EXPECT_EQ(FindActingUnsafeSet(c, {obs[0]}, 0.4, 0.5).acting_sets, 1);
+}
+
+}  // namespace
+}  // namespace stt
+
+// Assumption 4 in the closed loop: the tube, the controller and a unit-mass double integrator
+// (x_dot = v, v_dot = tau), integrated with the lockstep order of the runners (tube, control,
+// then one semi-implicit Euler step of dt), among static unsafe sets.
+namespace stt {
+namespace {
+
+struct LoopStats {
+  int steps = 0;
+  int two_acting = 0;            // samples with acting_sets >= 2
+  int crowded = 0;               // samples with crowded > 0
+  int merged = 0;                // samples with merges > 0
+  int clamped = 0;               // samples with lambda_clamped
+  int tube_exits = 0;            // samples with ||x - c|| > r
+  double max_eps = 0.0;          // max |eps_v|
+  double max_tau = 0.0;          // max |tau_i| / tau_max_i
+  double min_margin = 1e9;       // min over sets and samples of ||c - o|| - r_o - r_min
+  double max_radius_drop = 0.0;  // largest r(t_k) - r(t_{k+1})
+  bool reached = false;
+};
+
+DesignInputs Assumption4Design() {
+  DesignInputs d;
+  d.tube.start = V2(0.0, 0.0);
+  d.tube.target = V2(4.0, 0.0);
+  d.tube.target_radius = 0.5;
+  d.tube.k1 = 0.2;
+  d.tube.k2 = 0.1;
+  d.tube.k3 = 0.1;
+  d.tube.epsilon = 0.1;
+  d.tube.acting_radius = 0.5;
+  d.tube.r_max = 0.45;
+  d.tube.r_min = 0.4;
+  d.tube.nu = 50.0;
+  d.controller.tau_max = V2(4.0, 4.0);
+  d.controller.v_max = 0.5;
+  d.controller.mu_v = 0.5;
+  d.controller.p_v = V2(0.05, 0.05);
+  d.controller.q_v = V2(0.01, 0.01);
+  d.controller.psi_a = 1.0;
+  d.bounds.tau_max = d.controller.tau_max;
+  d.bounds.m_lower = 1.0;
+  d.bounds.m_i = 1.0;
+  d.bounds.d_max = V2(0.0, 0.0);
+  d.bounds.vm_max = V2(0.0, 0.0);
+  d.speed_bound = 0.0;
+  d.initial_set = Ball{V2(0.0, 0.0), 0.5};
+  d.target_set = Ball{V2(4.0, 0.0), 0.5};
+  d.initial_state = PlantState{0.0, V2(0.0, 0.0), V2(0.0, 0.0)};
+  return d;
+}
+
+LoopStats RunDoubleIntegrator(const DesignInputs& d, const std::vector<Obstacle>& obstacles,
+                              double duration) {
+  const TubeGenerator tube(d.tube);
+  const InputConstrainedController controller(d.controller);
+  const double dt = 1e-3;
+  TubeState s = tube.initial_state();
+  PlantState x = d.initial_state;
+  LoopStats out;
+  double previous_radius = std::numeric_limits<double>::quiet_NaN();
+  for (int k = 0; k * dt <= duration; ++k) {
+    s.t = x.t = k * dt;
+    std::vector<Obstacle> now = obstacles;
+    for (Obstacle& o : now) o.center += s.t * o.velocity;
+    const TubeSample sample = tube.evaluate(s, now);
+    const ControlOutput u = controller.compute(x, sample);
+    ++out.steps;
+    out.two_acting += sample.acting_sets >= 2;
+    out.crowded += sample.crowded > 0;
+    out.merged += sample.merges > 0;
+    out.clamped += sample.lambda_clamped;
+    out.tube_exits += (x.x - sample.center).norm() > sample.radius;
+    out.max_eps = std::max(out.max_eps, u.eps_v.cwiseAbs().maxCoeff());
+    out.max_tau =
+        std::max(out.max_tau, u.tau.cwiseQuotient(d.controller.tau_max).cwiseAbs().maxCoeff());
+    for (const Obstacle& o : now) {
+      out.min_margin =
+          std::min(out.min_margin, (sample.center - o.center).norm() - o.radius - d.tube.r_min);
+    }
+    if (k > 0) out.max_radius_drop = std::max(out.max_radius_drop, previous_radius - sample.radius);
+    previous_radius = sample.radius;
+    out.reached = (x.x - d.target_set.center).norm() <= d.target_set.radius && sample.reached;
+    x.v += dt * u.tau;
+    x.x += dt * x.v;
+    s = tube.advance(s, sample, dt);
+  }
+  return out;
+}
+
+// Lemma lem:STT_bound per step: |r(t_k) - r(t_{k+1})| <= r_bar dt, up to the Euler step's
+// second-order term.
+double RadiusStepBound(const DesignInputs& d) {
+  const TubeRateBounds rates =
+      ComputeTubeRateBounds(d.tube.k1, d.tube.k2, d.tube.k3, d.speed_bound);
+  return rates.radius_rate * 1e-3 * 1.01;
+}
+
+// Two sets 2 r_a apart (Assumption 4 holds) on either side of the path: both act at once (the
+// paper's text excludes it; the nearest one drives the centre, which the certificate covers since
+// r_a > r_min), nothing is crowded, merged or clamped, and the certified loop stays in its tube.
+TEST(TubeClosedLoop, TwoSetsTwoActingRadiiApartActAtOnceAndTheCertifiedLoopStaysInItsTube) {
+  const DesignInputs d = Assumption4Design();
+  ASSERT_TRUE(CheckFeasibility(d).feasible()) << CheckFeasibility(d).failure_message();
+  const Vec z = Vec::Zero(2);
+  const LoopStats s = RunDoubleIntegrator(
+      d, {MakeObstacle(0, V2(2.0, 0.85), 0.3, z), MakeObstacle(1, V2(2.0, -0.85), 0.3, z)}, 40.0);
+  EXPECT_GT(s.two_acting, 1000);
+  EXPECT_EQ(s.crowded, 0);
+  EXPECT_EQ(s.merged, 0);
+  EXPECT_EQ(s.clamped, 0);
+  EXPECT_EQ(s.tube_exits, 0);
+  EXPECT_LT(s.max_eps, 1.0);
+  EXPECT_LE(s.max_tau, 1.0);
+  EXPECT_GE(s.min_margin, 0.0);
+  EXPECT_LE(s.max_radius_drop, RadiusStepBound(d));
+  EXPECT_TRUE(s.reached);
+}
+
+// Surfaces 0.9 apart < 2 r_a = 1.0 (Assumption 4 violated, not overlapping, so not merged): every
+// sample in which both act says so.
+TEST(TubeClosedLoop, SetsCloserThanTwoActingRadiiAreReportedCrowdedWhileBothAct) {
+  const DesignInputs d = Assumption4Design();
+  const Vec z = Vec::Zero(2);
+  const LoopStats s = RunDoubleIntegrator(
+      d, {MakeObstacle(0, V2(2.0, 0.75), 0.3, z), MakeObstacle(1, V2(2.0, -0.75), 0.3, z)}, 40.0);
+  EXPECT_GT(s.crowded, 1000);
+  EXPECT_EQ(s.crowded, s.two_acting);
+  EXPECT_EQ(s.merged, 0);
+}
+
+// Two overlapping sets: the second one's entry into the acting region merges it with the first,
+// the enclosing ball bulges towards the centre, d1 and so r(t) jump: the radius falls faster than
+// Lemma lem:STT_bound allows, which is why a sample with merges > 0 is outside the certificate.
+TEST(TubeClosedLoop, AMergeIsReportedAndMakesTheRadiusFallFasterThanLemma2Allows) {
+  const DesignInputs d = Assumption4Design();
+  const Vec z = Vec::Zero(2);
+  const LoopStats s = RunDoubleIntegrator(
+      d, {MakeObstacle(0, V2(2.0, 0.6), 0.25, z), MakeObstacle(1, V2(2.6, 0.6), 0.4, z)}, 40.0);
+  EXPECT_GT(s.merged, 1000);
+  EXPECT_GT(s.max_radius_drop, 5.0 * RadiusStepBound(d));
+}
+
+// An unsafe set faster than k2 heading at the tube (k2 > v_o fails, stt-check refuses): the
+// centre is pushed inside the r_min margin, lambda is clamped, and the samples say so.
+TEST(TubeClosedLoop, AnUnsafeSetFasterThanK2PushesTheCentreIntoTheMarginAndIsReportedClamped) {
+  DesignInputs d = Assumption4Design();
+  const LoopStats slow =
+      RunDoubleIntegrator(d, {MakeObstacle(0, V2(3.0, 0.05), 0.3, V2(-0.08, 0.0))}, 40.0);
+  EXPECT_EQ(slow.clamped, 0);
+  EXPECT_GE(slow.min_margin, 0.0);
+  const LoopStats fast =
+      RunDoubleIntegrator(d, {MakeObstacle(0, V2(3.0, 0.05), 0.3, V2(-0.15, 0.0))}, 40.0);
+  EXPECT_GT(fast.clamped, 100);
+  EXPECT_LT(fast.min_margin, 0.0);
+  d.speed_bound = 0.15;
+  const FeasibilityReport r = CheckFeasibility(d);
+  EXPECT_FALSE(r.feasible());
+  EXPECT_EQ(r.first_failure()->name, "v_bar");  // r_bar grows with v_o
+  bool k2_refused = false;
+  for (const FeasibilityCondition& c : r.conditions) k2_refused |= c.name == "k2>v_o" && !c.holds;
+  EXPECT_TRUE(k2_refused);
 }
 
 }  // namespace

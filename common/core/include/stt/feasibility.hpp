@@ -1,7 +1,9 @@
 // Offline feasibility check: Lemma lem:STT_bound, Lemma lemm:a_r, eqn:v_bar_feas, eqn:tau_bar_feas
-// and the side conditions the guarantees rest on.
+// and the side conditions the guarantees rest on. docs/CERTIFICATE.md derives every bound used
+// here and lists where it departs from the paper.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,17 @@ struct DesignInputs {
   std::vector<Obstacle> initial_obstacles;
 };
 
+// Which bound on ||d v_r / dt|| (Lemma lemm:a_r) enters eqn:tau_bar_feas.
+enum class AccelerationBound : std::uint8_t {
+  // The bound the proof of Lemma lemm:a_r derives: the factor v_bar of eqn:dot_v_r kept and the
+  // radius bounded below by the guaranteed radius of Theorem 1 (iii). The default.
+  kSound = 0,
+  // The bound as the lemma states it (no v_bar, divided by r_min): not an upper bound when
+  // v_bar > 1 units/s. Kept for comparison only.
+  kPaper = 1,
+};
+const char* ToString(AccelerationBound bound);  // "sound" or "paper"
+
 // Lemma lem:STT_bound.
 struct TubeRateBounds {
   double center_rate = 0.0;  // \bar c = max(k1, sqrt(k2^2 + k3^2))
@@ -39,9 +52,20 @@ struct TubeRateBounds {
 };
 TubeRateBounds ComputeTubeRateBounds(double k1, double k2, double k3, double speed_bound);
 
-// Lemma lemm:a_r: a_r = (alpha + theta) (v_bar + ||p_v|| + c_bar) / r_min + beta r_bar / r_min.
-double ReferenceAccelerationBound(const BoundedTransformConstants& psi, double v_max,
-                                  double p_v_norm, const TubeRateBounds& rates, double r_min);
+// Theorem 1 (iii): r(t) >= -(1/nu) ln(e^{-nu r_max} + e^{-nu r_min}) whenever d1(t) >= r_min,
+// evaluated in log-sum-exp form (SmoothMinRadius), so it neither underflows nor overflows.
+double GuaranteedTubeRadius(double r_max, double r_min, double nu);
+
+// The sound bound on ||d v_r / dt|| (units/s^2), docs/CERTIFICATE.md:
+//   a_r = v_bar ((alpha + theta) (v_bar + ||p_v|| + c_bar) + beta r_bar) / r_lo
+// with r_lo = GuaranteedTubeRadius(...). +inf unless r_lo > 0 (no finite bound exists then).
+double SoundReferenceAccelerationBound(const BoundedTransformConstants& psi, double v_max,
+                                       double p_v_norm, const TubeRateBounds& rates,
+                                       double guaranteed_radius);
+// Lemma lemm:a_r as the paper states it:
+//   a_r = (alpha + theta) (v_bar + ||p_v|| + c_bar) / r_min + beta r_bar / r_min.
+double PaperReferenceAccelerationBound(const BoundedTransformConstants& psi, double v_max,
+                                       double p_v_norm, const TubeRateBounds& rates, double r_min);
 
 // One line of the report: holds when `available` >= `required` (margin = available - required).
 struct FeasibilityCondition {
@@ -53,13 +77,27 @@ struct FeasibilityCondition {
   bool holds = false;
 };
 
+// eqn:tau_bar_feas evaluated with one acceleration bound, for the side-by-side comparison.
+struct AccelerationBoundFigures {
+  AccelerationBound bound = AccelerationBound::kSound;
+  double radius = 0.0;                  // the lower bound on r(t) a_r divides by (units)
+  double reference_acceleration = 0.0;  // a_r (units/s^2)
+  Vec required_tau;                     // right-hand side of eqn:tau_bar_feas per axis
+  bool tau_holds = false;               // tau_bar >= required_tau on every axis
+  bool feasible = false;                // the verdict with this bound: tau_holds and the rest
+};
+
 struct FeasibilityReport {
+  AccelerationBound bound = AccelerationBound::kSound;  // what `conditions` and the verdict use
   TubeRateBounds rates;
   BoundedTransformConstants psi;
-  double reference_acceleration = 0.0;  // a_r
-  double minimum_radius = 0.0;  // -(1/nu) ln(e^{-nu r_max} + e^{-nu r_min}), Theorem 1 (iii)
-  double required_v = 0.0;      // right-hand side of eqn:v_bar_feas
-  Vec required_tau;             // right-hand side of eqn:tau_bar_feas per axis
+  double reference_acceleration = 0.0;  // a_r of `bound`
+  double minimum_radius = 0.0;          // guaranteed radius, Theorem 1 (iii)
+  double initial_radius = 0.0;          // r(0) of the tube at t = 0 (the start the run has)
+  double required_v = 0.0;              // right-hand side of eqn:v_bar_feas
+  Vec required_tau;                     // right-hand side of eqn:tau_bar_feas per axis (`bound`)
+  AccelerationBoundFigures sound;       // both bounds, whichever `bound` is
+  AccelerationBoundFigures paper;
   std::vector<FeasibilityCondition> conditions;
   bool feasible() const;
   // The first failing condition, or nullptr.
@@ -69,7 +107,10 @@ struct FeasibilityReport {
   std::string failure_message() const;
 };
 
-// Evaluates every condition; never throws on an infeasible design (that is a report, not an error).
-FeasibilityReport CheckFeasibility(const DesignInputs& design);
+// Evaluates every condition with the given acceleration bound; never throws on an infeasible
+// design (that is a report, not an error). Parameters the tube or the controller would refuse
+// make the start conditions fail, naming the parameter.
+FeasibilityReport CheckFeasibility(const DesignInputs& design,
+                                   AccelerationBound bound = AccelerationBound::kSound);
 
 }  // namespace stt

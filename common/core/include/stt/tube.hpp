@@ -45,6 +45,14 @@ struct TubeSample {
   double nearest_distance = 0.0;       // d1 = ||c - o|| - r_o of that set (units), +inf if none
   bool reached = false;                // Gamma(t) is inside the target ball
   std::int32_t merges = 0;             // obstacle merges performed for this sample (Assumption 4)
+  // Diagnostics of the certificate's assumptions (docs/CERTIFICATE.md): a sample with
+  // merges > 0, crowded > 0 or lambda_clamped is outside what stt-check certifies.
+  std::int32_t acting_sets = 0;  // unsafe sets in the acting region after merging (informative:
+                                 // several far-apart ones are covered when r_a > r_min)
+  std::int32_t crowded = 0;      // acting sets closer than 2 r_a to the one driving the centre
+                                 // without overlapping it: Assumption 4 violated
+  bool lambda_clamped = false;   // d^(j) < 0: the centre is inside the r_min margin of the set
+                                 // driving it (Theorem 1 (ii) violated); lambda held at 0
 };
 
 // Interface shared by the paper's tube and the Real-Time STT baseline so runners can swap them.
@@ -77,7 +85,9 @@ struct RadiusResult {
   double radius = 0.0;  // r = -(1/nu) ln(e^{-nu r_max} + e^{-nu d1})
   double weight = 0.0;  // e^{-nu d1} / (e^{-nu r_max} + e^{-nu d1}), so dr/dt = weight * dd1/dt
 };
-// eqn:rad_sol evaluated without overflow for any finite d1 (d1 = +inf gives r_max).
+// eqn:rad_sol in log-sum-exp form, min(r_max, d1) - ln(1 + e^{-nu |r_max - d1|}) / nu: no
+// exponential of a large argument is formed, so it neither underflows nor overflows for any nu
+// and d1 (d1 = +inf gives r_max, d1 = NaN gives NaN, which the controller treats as unusable).
 RadiusResult SmoothMinRadius(double r_max, double d1, double nu);
 
 struct MergeResult {
@@ -107,8 +117,9 @@ struct ActingUnsafeSet {
   bool any = false;                                     // false when there are no unsafe sets
   Obstacle set;                                         // the nearest, or the merged ball
   double d1 = std::numeric_limits<double>::infinity();  // ||c - o|| - r_o of `set`
-  std::int32_t merges = 0;   // how many sets were folded into `set` (0: none)
-  std::int32_t crowded = 0;  // acting sets within 2 r_a of `set` but not merged (Assumption 4)
+  std::int32_t merges = 0;       // how many sets were folded into `set` (0: none)
+  std::int32_t acting_sets = 0;  // sets with d1 - r_min <= r_a after merging (`set` counts once)
+  std::int32_t crowded = 0;      // acting sets within 2 r_a of `set` but not merged (Assumption 4)
   Vec normal;  // m^(j) = (c - o) / ||c - o|| of `set` (any unit vector when c = o); empty if none
 };
 ActingUnsafeSet FindActingUnsafeSet(const Vec& center, const std::vector<Obstacle>& obstacles,
