@@ -6,6 +6,8 @@
 #include <limits>
 #include <random>
 
+#include "stt/bounded_transform.hpp"
+
 namespace stt {
 namespace {
 
@@ -273,6 +275,22 @@ TEST(CheckFeasibility, ChecksTheInitialFunnelAtTheRadiusTheRunStartsFrom) {
   const ControlOutput u0 = InputConstrainedController(d.controller).compute(d.initial_state, s0);
   EXPECT_GT(std::fabs(u0.eps_v[0]), 1.0);
   EXPECT_NEAR(Find(r, "|e_v(0)|<p_v[0]").required, std::fabs(u0.e_v[0]), 1e-15);
+}
+
+// The run's tube starts from the tracker's estimates (inflated balls) or from unsafe sets the
+// design does not list, so r(0) can be anything down to the guaranteed radius: a start inside the
+// funnel at r(0) = r_max but outside it at r_lo is refused.
+TEST(CheckFeasibility, ChecksTheInitialFunnelForEveryStartRadiusDownToTheGuaranteedOne) {
+  DesignInputs d = Example2D();
+  d.controller.v_max = 1.0;
+  const BoundedTransform psi(1.0);
+  d.initial_state.x = d.tube.start + V2(0.2, 0.0);
+  d.initial_state.v = V2(-psi.value(0.2 / 0.45), 0.0);  // e_v(0) = 0 at r(0) = r_max
+  const FeasibilityReport r = CheckFeasibility(d);
+  const FeasibilityCondition& funnel = Find(r, "|e_v(0)|<p_v[0]");
+  EXPECT_FALSE(funnel.holds);
+  EXPECT_NEAR(funnel.required, psi.value(0.2 / r.minimum_radius) - psi.value(0.2 / 0.45), 1e-15);
+  EXPECT_GT(funnel.required, 0.06);
 }
 
 // The same start with the tube starting next to an unsafe set: r(0) is then the smooth minimum
