@@ -3,7 +3,8 @@
 # sitting in front of the target that moves away later; the robot starts 4.5 cm off the tube
 # centre, within the funnel of the proposed design. The paper gives only tau_bar, the mass and
 # t_c = 200 s for the baseline; everything else is chosen here so that the proposed design passes
-# stt-check (required tau = [2.30, 2.30] N). The same tube and controller parameters drive the
+# stt-check: sound bound of Lemma 3 (docs/CERTIFICATE.md) required tau = [0.53, 0.53] N; the
+# paper's statement of the lemma gives [2.30, 2.30] N. Nothing changed for the sound certificate. The same tube and controller parameters drive the
 # Real-Time STT baseline in comparison_rt_stt.yaml.
 name: comparison_input_constrained
 method: input_constrained

@@ -3,7 +3,8 @@
 # sitting in front of the target that moves away later; the robot starts 4.5 cm off the tube
 # centre, within the funnel of the proposed design. The paper gives only tau_bar, the mass and
 # t_c = 200 s for the baseline; everything else is chosen here so that the proposed design passes
-# stt-check (required tau = [2.30, 2.30] N). This file runs the Real-Time STT baseline with the
+# stt-check: sound bound of Lemma 3 (docs/CERTIFICATE.md) required tau = [0.53, 0.53] N; the
+# paper's statement of the lemma gives [2.30, 2.30] N. Nothing changed for the sound certificate. This file runs the Real-Time STT baseline with the
 # same parameters plus its prescribed reaching time t_c = 200 s and funnel gain; the baseline
 # enforces no input bound, so its |tau| exceeds tau_bar (the paper's finding).
 name: comparison_rt_stt

@@ -6,7 +6,10 @@
 # epsilon = 0.1, nu = 50 (> ln2 / r_min = 1.73), Psi exponent a = 1, damping 0.2 N s/m, the
 # designer's bounds m = m_i = 1/4 (exact mass), V_M^max = 0.05 (damping/m times a 1 m/s speed
 # bound, well above the |v| <= v_bar + ||p_v|| the controller allows), the random obstacle draw
-# (seed, radii, region). stt-check: required tau = [11.82, 11.82] N < 13 N.
+# (seed, radii, region).
+# stt-check (sound bound of Lemma 3, docs/CERTIFICATE.md): required tau = [3.26, 3.26] N < 13 N.
+# No parameter changed for the sound certificate: with v_bar = 0.25 < 1 the paper's statement of
+# Lemma 3 (a_r = 2.86, 11.82 N) overstates the bound its proof derives (a_r = 0.72).
 name: mobile_robot_2d
 method: input_constrained
 plant:

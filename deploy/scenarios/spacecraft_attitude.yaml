@@ -1,13 +1,24 @@
 # The paper's spacecraft attitude case study (Section VI-C), made feasible.
-# From the paper: J = diag(1.5, 1.2, 1.0) kg m^2, tau_bar = [0.23]*3 N m, q(0) = 0,
+# From the paper: J = diag(1.5, 1.2, 1.0) kg m^2, tau_bar = [0.23]*3 N m (body torque), q(0) = 0,
 # q_d = [2.5, 2.0, 1.5] rad, one static unsafe attitude B([1.8, 1.5, 1.0], 0.4 rad), r_a = 0.6,
 # r_max = 0.54 rad.
 # NOT from the paper: its gains k1 = 0.4, k2 = k3 = 0.2 do not satisfy its own condition
-# eqn:tau_bar_feas with these tau_bar and J: they need about 14 N m (see
-# spacecraft_paper_gains.yaml, which stt-check refuses). The gains below are the largest round
-# ones that pass: k1 = 0.004, k2 = k3 = 0.002 rad/s, v_bar = 0.0105 rad/s, p_v = 0.001,
-# q_v = 0.0002 rad/s, mu_v = 0.5, r_min = 0.5 rad, epsilon = 0.1, nu = 50, a = 1; so the
-# manoeuvre takes ~30 min instead of the paper's 202 s.
+# eqn:tau_bar_feas with these tau_bar and J: they need 15.4 N m per axis with the sound bound of
+# Lemma 3 (17.1 N m with the paper's statement; see spacecraft_paper_gains.yaml, which stt-check
+# refuses). The gains below were chosen as the largest round ones passing the paper's statement:
+# k1 = 0.004, k2 = k3 = 0.002 rad/s, v_bar = 0.0105 rad/s, p_v = 0.001, q_v = 0.0002 rad/s,
+# mu_v = 0.5, r_min = 0.5 rad, epsilon = 0.1, nu = 50, a = 1; so the manoeuvre takes ~30 min
+# instead of the paper's 202 s.
+# CHANGED for the sound certificate: bounds.tau_max = 0.12 N m instead of the paper's 0.23. The
+# paper's 0.23 N m bounds the body torque of Euler's equations; the controller's tau is the
+# generalized command, which the allocator turns into the body torque J T(q) J^-1 tau, up to
+# 1.803 tau_bar over every attitude (docs/CERTIFICATE.md, "Spacecraft body torque"; stt-check
+# prints it). tau_bar = 0.12 keeps the body torque <= 0.216 N m < 0.23 N m for every run.
+# stt-check (sound bound): required tau = [0.0076]*3 N m < 0.12. The paper's statement of
+# Lemma 3 would need [0.202]*3 and refuses it (it divides by r_min without the factor v_bar).
+# Caveat (docs/CERTIFICATE.md): q_d has psi = 1.5, 0.07 rad from the Euler singularity
+# psi = pi/2, and the tube around q_d reaches past it, where V_M is unbounded; V_M^max below holds
+# on the trajectory this scenario produces (|q_ddot - J^-1 tau| <= 5e-4), not on the whole tube.
 # Plant: Euler angles in the sequence R = Rx(phi) Rz(psi) Ry(theta), singular at psi = +-pi/2,
 # which this manoeuvre does not cross; tau is a per-axis command that the torque allocator maps
 # to body torque J T(q) J^-1 tau, so q_ddot = J^-1 tau + V_M (see common/plant/.../plant.hpp).
@@ -24,7 +35,7 @@ plant:
   x0: [0.0, 0.0, 0.0]
   v0: [0.0, 0.0, 0.0]
 bounds:
-  tau_max: [0.23, 0.23, 0.23]
+  tau_max: [0.12, 0.12, 0.12]
   m_lower: 0.5
   m_i: 0.7
   d_max: [0.0005, 0.0005, 0.0005]

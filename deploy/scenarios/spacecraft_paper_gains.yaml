@@ -1,7 +1,9 @@
 # The spacecraft case study with the paper's own gains k1 = 0.4, k2 = k3 = 0.2 rad/s (and
 # v_bar = 0.9 >= ||p_v|| + c_bar + r_bar = 0.887, p_v = 0.05, q_v = 0.005 chosen to satisfy the
-# velocity condition). stt-check refuses it: eqn:tau_bar_feas needs about 17 N m per axis against
-# tau_bar = 0.23 N m. Kept to show the offline check at work; see spacecraft_attitude.yaml.
+# velocity condition). stt-check refuses it: eqn:tau_bar_feas needs 15.4 N m per axis with the
+# sound bound of Lemma 3 (docs/CERTIFICATE.md; 17.1 N m with the paper's statement, which refuses
+# it too) against tau_bar = 0.23 N m. Kept to show the offline check at work; see
+# spacecraft_attitude.yaml.
 name: spacecraft_paper_gains
 method: input_constrained
 plant:

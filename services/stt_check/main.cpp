@@ -3,6 +3,7 @@
 // the paper states it side by side (docs/CERTIFICATE.md).
 // Exit 0 feasible, 1 infeasible (the failing condition and its numbers on stderr), 2 malformed.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -37,6 +38,31 @@ void PrintBounds(const stt::FeasibilityReport& r, const stt::Vec& tau_max) {
               stt::ToString(r.bound));
 }
 
+// The spacecraft's torque allocator applies the body torque J T(q) J^-1 tau (plant.hpp), so
+// |tau_k| <= tau_bar_k bounds the body torque on axis i by sum_k |J_i T_ik(q) / J_k| tau_bar_k.
+// With T = [c_th c_ps, 0, -s_th; -s_ps, 1, 0; s_th c_ps, 0, c_th], its supremum over every
+// attitude is closed-form (docs/CERTIFICATE.md, "Spacecraft body torque"):
+//   axis 0: sqrt(tau_0^2 + (J_0 tau_2 / J_2)^2)   (psi = 0, tan th = J_0 tau_2 / (J_2 tau_0))
+//   axis 1: tau_1 + J_1 tau_0 / J_0               (psi -> +-pi/2, the Euler singularity)
+//   axis 2: sqrt(tau_2^2 + (J_2 tau_0 / J_0)^2)
+stt::Vec SpacecraftBodyTorqueBound(const stt::Vec& inertia, const stt::Vec& tau_max) {
+  stt::Vec out(3);
+  out << std::hypot(tau_max[0], inertia[0] * tau_max[2] / inertia[2]),
+      tau_max[1] + inertia[1] * tau_max[0] / inertia[0],
+      std::hypot(tau_max[2], inertia[2] * tau_max[0] / inertia[0]);
+  return out;
+}
+
+void PrintSpacecraftAllocation(const stt::Scenario& scenario) {
+  if (scenario.plant.model != stt::PlantModel::kSpacecraft) return;
+  const stt::Vec& tau = scenario.controller.tau_max;
+  const stt::Vec body = SpacecraftBodyTorqueBound(scenario.plant.inertia, tau);
+  std::printf(
+      "spacecraft allocation J T(q) J^-1 tau: over every attitude, |tau| <= tau_bar gives "
+      "a body torque of at most [%.4g, %.4g, %.4g] N m (x %.4g of tau_bar)\n\n",
+      body[0], body[1], body[2], body.cwiseQuotient(tau).maxCoeff());
+}
+
 void PrintReport(const stt::Scenario& scenario, const stt::FeasibilityReport& r) {
   std::printf("scenario   %s (%s, n = %d, method %s)\n", scenario.name.c_str(),
               scenario.source_path.c_str(), scenario.dimension, stt::ToString(scenario.method));
@@ -45,6 +71,7 @@ void PrintReport(const stt::Scenario& scenario, const stt::FeasibilityReport& r)
   std::printf("Lemma 2: c_bar = %.6g  r_bar = %.6g   Theorem 1 (iii): r(t) >= %.6g   r(0) = %.6g\n",
               r.rates.center_rate, r.rates.radius_rate, r.minimum_radius, r.initial_radius);
   PrintBounds(r, scenario.controller.tau_max);
+  PrintSpacecraftAllocation(scenario);
   std::printf("%-18s %14s %14s %14s  %-6s %s\n", "condition", "required", "available", "margin",
               "holds", "source");
   for (const auto& c : r.conditions) {

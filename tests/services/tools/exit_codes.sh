@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # stt-check and stt-sim on every broken fixture (exit 2, the key on stderr), on every shipped
-# scenario (stt-check: 0 feasible, 1 infeasible with the failing condition), and stt-sim's refusal
-# of an infeasible design (exit 1) unless --allow-infeasible.
+# scenario (stt-check: 0 feasible, 1 infeasible with the failing condition; --bound sound|paper),
+# and stt-sim's refusal of an infeasible design (exit 1) unless --allow-infeasible.
 #   exit_codes.sh STT_CHECK STT_SIM SOURCE_DIR
 set -uo pipefail
 check=$1 sim=$2 src=$3
@@ -35,9 +35,22 @@ for s in mobile_robot_2d quadrotor_3d spacecraft_attitude comparison_input_const
   expect 0 "" "$check" "$src/deploy/scenarios/$s.yaml"
   grep -q "FEASIBLE: every condition holds" "$work/out" || fail "stt-check $s printed no verdict"
 done
-expect 1 "condition tau_bar[0] fails: required 17.05" "$check" \
+# The paper's gains, refused by the sound bound of Lemma 3 (docs/CERTIFICATE.md). The quadrotor's
+# is certified by the paper's statement of the lemma (--bound paper), the spacecraft's by neither.
+expect 1 "condition tau_bar[0] fails: required 15.43" "$check" \
   "$src/deploy/scenarios/spacecraft_paper_gains.yaml"
 grep -q "tau_bar\[2\] .* NO " "$work/out" || fail "stt-check table does not mark tau_bar[2] NO"
+expect 1 "(sound bound): condition tau_bar[0] fails: required 23.01" "$check" \
+  "$src/deploy/scenarios/quadrotor_3d_paper_gains.yaml"
+grep -qE "^verdict +INFEASIBLE +FEASIBLE" "$work/out" ||
+  fail "stt-check does not print the sound and the paper's verdicts side by side"
+grep -qE "^required tau\[2\] +25\.05.* +9\.41.* +10" "$work/out" ||
+  fail "stt-check does not print the required tau of both bounds"
+expect 0 "" "$check" --bound paper "$src/deploy/scenarios/quadrotor_3d_paper_gains.yaml"
+grep -q "this report uses: paper" "$work/out" || fail "stt-check --bound paper did not use it"
+expect 1 "(paper bound): condition tau_bar[0] fails: required 17.05" "$check" --bound paper \
+  "$src/deploy/scenarios/spacecraft_paper_gains.yaml"
+expect 2 "--bound" "$check" --bound loose "$src/deploy/scenarios/quadrotor_3d.yaml"
 
 # stt-sim refuses the infeasible design, and runs it when told to (5 s of it).
 expect 1 "refusing to run" "$sim" "$src/deploy/scenarios/spacecraft_paper_gains.yaml" \
