@@ -10,6 +10,9 @@
 # stt-check (sound bound of Lemma 3, docs/CERTIFICATE.md): required tau = [3.26, 3.26] N < 13 N.
 # No parameter changed for the sound certificate: with v_bar = 0.25 < 1 the paper's statement of
 # Lemma 3 (a_r = 2.86, 11.82 N) overstates the bound its proof derives (a_r = 0.72).
+# Not certified in every sample: the obstacles are 2 r_a apart at t = 0 only; in 3313 of the
+# 120197 samples of this run two sets closer than 2 r_a act at once (Assumption 4 violated,
+# TubeSample::crowded; no merge, no clamp). docs/CERTIFICATE.md, "Assumption 4 in the 2-D case".
 name: mobile_robot_2d
 method: input_constrained
 plant:

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <string>
 
 #include "stt/feasibility.hpp"
@@ -87,14 +86,12 @@ void PrintReport(const stt::Scenario& scenario, const stt::FeasibilityReport& r)
 int main(int argc, char** argv) {
   CLI::App app{"Offline feasibility check of an input-constrained STT design"};
   std::string path;
-  stt::AccelerationBound bound = stt::AccelerationBound::kSound;
-  const std::map<std::string, stt::AccelerationBound> bounds = {
-      {"sound", stt::AccelerationBound::kSound}, {"paper", stt::AccelerationBound::kPaper}};
+  std::string bound_name = "sound";
   app.add_option("scenario", path, "scenario YAML file")->required();
-  app.add_option("--bound", bound,
+  app.add_option("--bound", bound_name,
                  "bound on the reference acceleration in eqn:tau_bar_feas: sound (Lemma 3 as "
                  "derived, default) or paper (as stated; for comparison only)")
-      ->transform(CLI::CheckedTransformer(bounds, CLI::ignore_case));
+      ->check(CLI::IsMember({"sound", "paper"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -104,6 +101,8 @@ int main(int argc, char** argv) {
   stt::FeasibilityReport report;
   try {
     scenario = stt::LoadScenario(path);
+    const stt::AccelerationBound bound =
+        bound_name == "paper" ? stt::AccelerationBound::kPaper : stt::AccelerationBound::kSound;
     report = stt::CheckFeasibility(stt::DesignFromScenario(scenario), bound);
   } catch (const std::exception& e) {  // ScenarioError names the key, value and range
     std::cerr << "stt-check: " << path << ": " << e.what() << "\n";
