@@ -8,7 +8,7 @@ Needs only numpy and matplotlib (Debian python3-matplotlib 3.6, headless: Agg ba
 with /usr/bin/python3 (the shebang does) when another python3 comes first on PATH.
 
 Reads the run folder (contract: docs/RUN.md "Output folder"):
-  trace.csv      t, x0.., v0.., c0.., r, tau0.., e1, clearance (one row per step or decimated)
+  trace.csv      t, x0.., v0.., c0.., r, tau0.., e1, clearance, crowded, clamped (per step or decimated)
   obstacles.csv  t, id, o0.., radius (true obstacles at a decimation)
   summary.json   tau_max, reached, reach_time, max_tau_ratio, min_clearance, ...
 Panels:

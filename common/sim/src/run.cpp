@@ -94,6 +94,9 @@ void SummaryAccumulator::add(const StepRecord& r) {
   if (r.contact) ++s_.contact_steps;
   s_.min_radius = std::min(s_.min_radius, r.tube.radius);
   s_.obstacle_merges += r.tube.merges;
+  if (r.tube.merges > 0) ++s_.merged_steps;
+  if (r.tube.crowded > 0) ++s_.crowded_steps;
+  if (r.tube.lambda_clamped) ++s_.clamped_steps;
   if (r.control.flags & kErrorFlags) ++s_.flagged_commands;
 
   const bool inside = Inside(target_, r.state.x);

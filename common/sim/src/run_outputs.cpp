@@ -100,7 +100,7 @@ RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, Ou
   }
   header += ",r";
   for (int i = 0; i < n_; ++i) header += ",tau" + std::to_string(i);
-  header += ",e1,clearance\n";
+  header += ",e1,clearance,crowded,clamped\n";
   trace_.write(header);
   std::string obstacle_header = "t,id";
   for (int i = 0; i < n_; ++i) obstacle_header += ",o" + std::to_string(i);
@@ -130,7 +130,8 @@ void RunOutputWriter::write_step(const StepRecord& r, const std::vector<Obstacle
     AppendNumber(line_, r.control.e1);
     line_ += ',';
     AppendNumber(line_, r.clearance);
-    line_ += '\n';
+    line_ += ',' + std::to_string(r.tube.crowded);
+    line_ += r.tube.lambda_clamped ? ",1\n" : ",0\n";
     trace_.write(line_);
   }
   if (r.k % options_.obstacles_every == 0) {
@@ -173,6 +174,9 @@ nlohmann::ordered_json SummaryToJson(const RunSummary& s, const OutputOptions& o
   j["flagged_commands"] = s.flagged_commands;
   j["contact_steps"] = s.contact_steps;
   j["min_radius"] = JsonNumber(s.min_radius);
+  j["merged_steps"] = s.merged_steps;
+  j["crowded_steps"] = s.crowded_steps;
+  j["clamped_steps"] = s.clamped_steps;
   j["trace_decimation"] = options.trace_every;
   j["obstacles_decimation"] = options.obstacles_every;
   j["task_met"] = s.outcome == RunOutcome::kTaskMet;

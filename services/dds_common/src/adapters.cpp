@@ -172,6 +172,9 @@ msg::Tube ToMsg(const TubeSample& s, const Meta& meta) {
   m.nearest_distance(s.nearest_distance);
   m.reached(s.reached);
   m.merges(s.merges);
+  m.acting_sets(s.acting_sets);
+  m.crowded(s.crowded);
+  m.lambda_clamped(s.lambda_clamped);
   return m;
 }
 
@@ -289,6 +292,10 @@ std::optional<Received<TubeSample>> FromMsg(const msg::Tube& m, int n, DropCount
   s.nearest_distance = c.not_nan(m.nearest_distance(), "nearest_distance");  // +inf: none
   s.reached = m.reached();
   s.merges = m.merges();
+  c.require(m.acting_sets() >= 0 && m.crowded() >= 0, "negative acting_sets or crowded count");
+  s.acting_sets = m.acting_sets();
+  s.crowded = m.crowded();
+  s.lambda_clamped = m.lambda_clamped();
   if (!c.done(drops)) return std::nullopt;
   return r;
 }

@@ -48,16 +48,17 @@ TEST(RunOutputWriter, WritesTheContractedColumnsAndSummaryKeys) {
     writer.write_summary(s);
   }
   const std::string trace = Slurp(dir / "trace.csv");
-  EXPECT_EQ(trace.substr(0, trace.find('\n')), "t,x0,x1,v0,v1,c0,c1,r,tau0,tau1,e1,clearance");
+  EXPECT_EQ(trace.substr(0, trace.find('\n')), "t,x0,x1,v0,v1,c0,c1,r,tau0,tau1,e1,clearance,crowded,clamped");
   // Shortest round-trip text: 1/3 reads back exactly.
-  EXPECT_NE(trace.find("0.3333333333333333,-2,0.25,1.5"), std::string::npos) << trace;
+  EXPECT_NE(trace.find("0.3333333333333333,-2,0.25,1.5,0,0\n"), std::string::npos) << trace;
   const std::string obstacles = Slurp(dir / "obstacles.csv");
   EXPECT_EQ(obstacles, "t,id,o0,o1,radius\n0.5,7,0,0,0.2\n");
   const std::string summary = Slurp(dir / "summary.json");
-  for (const char* key : {"scenario", "feasible", "required_v", "v_max", "required_tau", "tau_max",
-                          "reached", "reach_time", "max_tau_ratio", "tube_exits", "min_clearance",
-                          "collisions", "max_funnel_ratio", "steps", "sim_time", "wall_time",
-                          "task_met", "outcome", "exit_code", "unmet"}) {
+  for (const char* key :
+       {"scenario",      "feasible",   "required_v",       "v_max",         "required_tau",
+        "tau_max",       "reached",    "reach_time",       "max_tau_ratio", "tube_exits",
+        "min_clearance", "collisions", "max_funnel_ratio", "steps",         "sim_time",
+        "wall_time",     "task_met",   "outcome",          "exit_code",     "unmet"}) {
     EXPECT_NE(summary.find("\"" + std::string(key) + "\":"), std::string::npos) << key;
   }
   std::filesystem::remove_all(dir);

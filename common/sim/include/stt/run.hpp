@@ -68,6 +68,10 @@ struct RunSummary {
   std::int64_t contact_steps = 0;  // steps in Bullet contact
   double min_radius = 0.0;
   std::string method;
+  // Steps outside what the feasibility certificate covers (Assumption 4, docs/CERTIFICATE.md):
+  std::int64_t merged_steps = 0;   // a merge of overlapping acting sets
+  std::int64_t crowded_steps = 0;  // acting sets closer than 2 r_a, not merged
+  std::int64_t clamped_steps = 0;  // lambda clamped: centre inside the r_min margin
   // The verdict (JudgeRun):
   RunOutcome outcome = RunOutcome::kTaskNotMet;
   std::vector<std::string> unmet;  // the task criteria the run missed, or the fault
