@@ -10,9 +10,12 @@
 # stt-check (sound bound of Lemma 3, docs/CERTIFICATE.md): required tau = [3.26, 3.26] N < 13 N.
 # No parameter changed for the sound certificate: with v_bar = 0.25 < 1 the paper's statement of
 # Lemma 3 (a_r = 2.86, 11.82 N) overstates the bound its proof derives (a_r = 0.72).
-# Not certified in every sample: the obstacles are 2 r_a apart at t = 0 only; in 3313 of the
-# 120197 samples of this run two sets closer than 2 r_a act at once (Assumption 4 violated,
-# TubeSample::crowded; no merge, no clamp). docs/CERTIFICATE.md, "Assumption 4 in the 2-D case".
+# Assumption 4 for the whole run: obstacles.random.gap_horizon = 400 s (= sim.duration) keeps the
+# random obstacles' surfaces >= min_gap = 2 r_a apart over the whole run for their constant
+# velocities (a draw whose closest approach is nearer is redrawn). With the gap at t = 0 only, 3313
+# of 120197 samples had two sets closer than 2 r_a acting at once (docs/CERTIFICATE.md,
+# "Assumption 4 in the 2-D case"); now 0 crowded, merged or clamped samples. The draw is a new
+# obstacle field: reached at 116.6 s (108.4 s with the old field).
 name: mobile_robot_2d
 method: input_constrained
 plant:
@@ -48,7 +51,7 @@ controller:
   psi_a: 1.0
 obstacles:
   speed_bound: 0.025
-  random: {count: 20, seed: 3, radius: [0.1, 0.25], region: {min: [-1.5, -1.5], max: [5.0, 5.0]}, min_gap: 1.0}
+  random: {count: 20, seed: 3, radius: [0.1, 0.25], region: {min: [-1.5, -1.5], max: [5.0, 5.0]}, min_gap: 1.0, gap_horizon: 400.0}
 sim:
   dt: 0.001
   duration: 400.0

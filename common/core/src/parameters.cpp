@@ -288,6 +288,13 @@ std::vector<Parameter> MakeTable() {
           .AtLeast(0)
           .Unit("u")
           .Optional("0", 0.0));
+  add(Number("obstacles.random.gap_horizon",
+             "The min_gap holds over [0, gap_horizon] for the drawn constant velocities (a draw "
+             "whose closest approach to another obstacle in that time is below min_gap is "
+             "redrawn): Assumption 4 for the whole run when it covers the run. 0: at t = 0 only.")
+          .AtLeast(0)
+          .Unit("s")
+          .Optional("0", 0.0));
   add(Number("obstacles.measurement_noise",
              "Standard deviation of the noise the simulator adds to measured obstacle centres.")
           .AtLeast(0)

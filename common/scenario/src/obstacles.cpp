@@ -8,7 +8,10 @@
 // excluded ball, or comes within obstacles.random.min_gap of an obstacle already placed (2 r_a
 // makes Assumption 4 hold at t = 0), is redrawn
 // (radius and centre again), at most 10000 times per obstacle. Once placed, its velocity is drawn:
-// direction (2-D: one angle; 3-D: z and azimuth, uniform on the sphere), then speed.
+// direction (2-D: one angle; 3-D: z and azimuth, uniform on the sphere), then speed. With
+// obstacles.random.gap_horizon > 0 the velocity is drawn inside each attempt instead, and the
+// attempt also fails when the closest approach to an obstacle already placed within
+// [0, gap_horizon] (constant velocities) is below min_gap: Assumption 4 over the whole run.
 
 #include <algorithm>
 #include <cmath>
@@ -63,6 +66,15 @@ Vec RandomVelocity(std::mt19937_64& rng, int n, double speed_bound) {
 // True when B(center, radius) touches B(keep_out_center, keep_out_radius).
 bool Touches(const Vec& center, double radius, const Vec& keep_out_center, double keep_out_radius) {
   return (center - keep_out_center).norm() <= radius + keep_out_radius;
+}
+
+// Smallest surface gap ||(p_a - p_b) + (v_a - v_b) t|| - r_a - r_b over t in [0, horizon].
+double ClosestGap(const Obstacle& a, const Obstacle& b, double horizon) {
+  const Vec dp = a.center - b.center;
+  const Vec dv = a.velocity - b.velocity;
+  const double speed2 = dv.squaredNorm();
+  const double t = speed2 > 0.0 ? std::clamp(-dp.dot(dv) / speed2, 0.0, horizon) : 0.0;
+  return (dp + t * dv).norm() - a.radius - b.radius;
 }
 
 }  // namespace
@@ -129,6 +141,12 @@ std::vector<Obstacle> InitialObstacles(const Scenario& scenario) {
                 std::none_of(obstacles.begin(), obstacles.end(), [&](const Obstacle& other) {
                   return Touches(o.center, o.radius + separation, other.center, other.radius);
                 }));
+      if (placed && r.gap_horizon > 0.0) {
+        o.velocity = RandomVelocity(rng, n, config.speed_bound);
+        placed = std::none_of(obstacles.begin(), obstacles.end(), [&](const Obstacle& other) {
+          return ClosestGap(o, other, r.gap_horizon) < separation;
+        });
+      }
     }
     if (!placed) {
       throw ScenarioError("obstacles.random",
@@ -136,10 +154,11 @@ std::vector<Obstacle> InitialObstacles(const Scenario& scenario) {
                               std::to_string(r.count) + " in " +
                               std::to_string(kMaxDrawsPerObstacle) +
                               " draws: every draw touched B(s, r_max + r_min), "
-                              "B(eta, r_max + r_min) or came within min_gap of another obstacle; "
+                              "B(eta, r_max + r_min) or came within min_gap of another obstacle "
+                              "(within gap_horizon); "
                               "enlarge obstacles.random.region or lower the count");
     }
-    o.velocity = RandomVelocity(rng, n, config.speed_bound);
+    if (!(r.gap_horizon > 0.0)) o.velocity = RandomVelocity(rng, n, config.speed_bound);
     obstacles.push_back(o);
   }
   return obstacles;

@@ -533,6 +533,11 @@ RandomObstacles Parser::ParseRandomObstacles(const Field& f) const {
   } else {
     r.min_gap = params::Get("obstacles.random.min_gap").default_value;
   }
+  if (const auto horizon = map.Optional("gap_horizon")) {
+    r.gap_horizon = Number(*horizon);
+  } else {
+    r.gap_horizon = params::Get("obstacles.random.gap_horizon").default_value;
+  }
   r.count = static_cast<int>(Unsigned(map.Required("count")));
   r.seed = Unsigned(map.Required("seed"));
   const Field radius = map.Required("radius");

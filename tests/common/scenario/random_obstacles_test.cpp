@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -126,6 +127,57 @@ TEST(RandomObstacleVelocities, HaveUniformlyDistributedDirections) {
       EXPECT_NEAR(square(i) / total, 1.0 / n, 0.02) << "n=" << n << " axis " << i;
     }
   }
+}
+
+// Closest surface gap of two constant-velocity balls over [0, horizon], by dense sampling (the
+// generator uses the closed form; this checks it independently).
+double SampledClosestGap(const Obstacle& a, const Obstacle& b, double horizon) {
+  double gap = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 4000; ++i) {
+    const double t = horizon * i / 4000.0;
+    gap = std::min(gap, ((a.center + t * a.velocity) - (b.center + t * b.velocity)).norm() -
+                            a.radius - b.radius);
+  }
+  return gap;
+}
+
+TEST(RandomObstacles, KeepTheirMinGapOverTheWholeGapHorizon) {
+  for (int n : {2, 3}) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      Scenario s = RandomScenario(n, 12, seed);
+      s.obstacles.random->region_min = Vec::Constant(n, -4.0);
+      s.obstacles.random->region_max = Vec::Constant(n, 8.0);
+      s.obstacles.random->min_gap = 1.0;
+      s.obstacles.random->gap_horizon = 300.0;
+      const std::vector<Obstacle> o = InitialObstacles(s);
+      const std::size_t explicit_count = s.obstacles.list.size();  // not redrawn: skip their pairs
+      ASSERT_EQ(o.size(), explicit_count + 12u);
+      for (std::size_t b = explicit_count; b < o.size(); ++b) {
+        for (std::size_t a = 0; a < b; ++a) {
+          EXPECT_GE(SampledClosestGap(o[a], o[b], 300.0), 1.0 - 1e-9)
+              << "n " << n << " seed " << seed << " obstacles " << a << ", " << b;
+        }
+      }
+    }
+  }
+}
+
+TEST(RandomObstacles, WithTheGapAtTimeZeroOnlyCanComeCloserLater) {
+  // The point of gap_horizon: without it the same field crowds within the horizon.
+  int closer = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Scenario s = RandomScenario(2, 12, seed);
+    s.obstacles.random->region_min = Vec::Constant(2, -4.0);
+    s.obstacles.random->region_max = Vec::Constant(2, 8.0);
+    s.obstacles.random->min_gap = 1.0;
+    const std::vector<Obstacle> o = InitialObstacles(s);
+    for (std::size_t a = 0; a < o.size(); ++a) {
+      for (std::size_t b = a + 1; b < o.size(); ++b) {
+        if (SampledClosestGap(o[a], o[b], 300.0) < 1.0) ++closer;
+      }
+    }
+  }
+  EXPECT_GT(closer, 0);
 }
 
 TEST(RandomObstacles, WithZeroSpeedBoundStandStill) {
