@@ -1,5 +1,6 @@
 // Parameter checks shared by the core's constructors: they throw std::invalid_argument naming
-// the parameter and its value (user input errors), as opposed to assert for internal invariants.
+// the parameter and its value (user input errors), as opposed to STT_DEMAND (stt/demand.hpp) for
+// internal invariants.
 #pragma once
 
 #include <cmath>

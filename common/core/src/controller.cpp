@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "stt/demand.hpp"
 
 namespace stt {
 
@@ -42,7 +43,10 @@ Vec InputConstrainedController::brake(const Vec& v) const {
   const Eigen::Index n = p_.tau_max.size();
   Vec tau = Vec::Zero(n);
   if (v.size() != n || !v.allFinite()) return tau;
-  for (Eigen::Index i = 0; i < n; ++i) tau[i] = -psi_.value(v[i] / p_.p_v[i]) * p_.tau_max[i];
+  for (Eigen::Index i = 0; i < n; ++i) {
+    tau[i] = -psi_.value(v[i] / p_.p_v[i]) * p_.tau_max[i];
+    STT_DEMAND(std::fabs(tau[i]) <= p_.tau_max[i]);  // |Psi| <= 1
+  }
   return tau;
 }
 
@@ -76,10 +80,14 @@ ControlOutput InputConstrainedController::compute(const PlantState& state,
   // Stage 2: tau = -diag(Psi(eps_v)) tau_bar with eps_v = e_v / rho_v(t) (eqn:control_law).
   // The funnel starts at t = 0; a negative time (clock skew) is held at the initial width.
   out.rho_v = FunnelWidth(std::max(state.t, 0.0), p_.mu_v, p_.p_v, p_.q_v);
+  // rho_v >= q_v > 0 for t >= 0 (the constructor checked 0 < q_v < p_v and mu_v > 0).
+  STT_DEMAND((out.rho_v.array() > 0.0).all());
   out.e_v = state.v - out.v_r;
   out.eps_v = out.e_v.cwiseQuotient(out.rho_v);
   for (Eigen::Index i = 0; i < n; ++i) {
     out.tau[i] = -psi_.value(out.eps_v[i]) * p_.tau_max[i];
+    // The input bound is the method's point: |Psi| <= 1 everywhere (NaN maps to 0).
+    STT_DEMAND(std::fabs(out.tau[i]) <= p_.tau_max[i]);
     if (std::fabs(out.eps_v[i]) >= 1.0) out.flags |= kControlOutsideFunnel;
   }
   return out;

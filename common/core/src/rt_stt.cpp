@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "checks.hpp"
+#include "stt/demand.hpp"
 
 namespace stt {
 namespace {
@@ -78,6 +79,7 @@ ControlOutput RtSttController::compute(const PlantState& state, const TubeSample
   if (out.e1 >= 1.0) out.flags |= kControlOutsideTube;
   if (dist > 0.0) out.v_r = (-rt_.gain * LogBarrier(out.e1) / dist) * diff;
   out.rho_v = FunnelWidth(std::max(state.t, 0.0), p_.mu_v, p_.p_v, p_.q_v);
+  STT_DEMAND((out.rho_v.array() > 0.0).all());  // validated 0 < q_v < p_v, t >= 0
   out.e_v = state.v - out.v_r;
   out.eps_v = out.e_v.cwiseQuotient(out.rho_v);
   for (Eigen::Index i = 0; i < n; ++i) {

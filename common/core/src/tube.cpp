@@ -1,12 +1,12 @@
 #include "stt/tube.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
 #include "checks.hpp"
+#include "stt/demand.hpp"
 
 namespace stt {
 namespace {
@@ -74,7 +74,7 @@ Vec TangentDirection(const Vec& m) {
     v << -m[1], m[0];
     return v;
   }
-  assert(m.size() == 3);
+  STT_DEMAND(m.size() == 3);
   // e_z x m = [-m_y, m_x, 0].
   const double planar = std::hypot(m[0], m[1]);
   if (planar > 1e-12) {
