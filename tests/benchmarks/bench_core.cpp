@@ -22,78 +22,24 @@
 #include "stt/rt_stt.hpp"
 #include "stt/tube.hpp"
 #include "stt/types.hpp"
+#include "test_parameters.hpp"
 
 namespace {
 
 using stt::Vec;
 
-Vec Filled(int n, double value) { return Vec::Constant(n, value); }
-
-Vec Make(std::initializer_list<double> values) {
-  Vec v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double x : values) v(i++) = x;
-  return v;
-}
-
-// Parameters of the case studies: deploy/scenarios/mobile_robot_2d.yaml (n = 2) and
-// deploy/scenarios/quadrotor_3d.yaml (n = 3).
+// The case studies' parameters (tests/common/core/test_parameters.hpp):
+// deploy/scenarios/mobile_robot_2d.yaml (n = 2) and deploy/scenarios/quadrotor_3d.yaml (n = 3).
 stt::TubeParameters TubeParams(int n) {
-  stt::TubeParameters p;
-  if (n == 2) {
-    p.start = Make({0.0, -0.3});
-    p.target = Make({3.0, 3.0});
-    p.target_radius = 0.8;
-    p.k1 = 0.06;
-    p.k2 = 0.03;
-    p.k3 = 0.03;
-    p.epsilon = 0.1;
-    p.acting_radius = 0.5;
-    p.r_max = 0.45;
-    p.r_min = 0.4;
-    p.nu = 50.0;
-  } else {
-    p.start = Make({1.0, 1.0, 1.0});
-    p.target = Make({8.0, 8.0, 8.0});
-    p.target_radius = 1.0;
-    p.k1 = 0.4;
-    p.k2 = 1.0;
-    p.k3 = 1.0;
-    p.epsilon = 0.3;
-    p.acting_radius = 0.6;
-    p.r_max = 0.54;
-    p.r_min = 0.42;
-    p.nu = 50.0;
-  }
-  return p;
+  return n == 2 ? stt::test::MobileRobot2DTube() : stt::test::Quadrotor3DTube();
 }
 
 stt::ControllerParameters ControllerParams(int n) {
-  stt::ControllerParameters p;
-  if (n == 2) {
-    p.tau_max = Filled(n, 13.0);
-    p.v_max = 0.25;
-    p.mu_v = 0.5;
-    p.p_v = Filled(n, 0.05);
-    p.q_v = Filled(n, 0.005);
-  } else {
-    p.tau_max = Filled(n, 10.0);
-    p.v_max = 3.15;
-    p.mu_v = 0.1;
-    p.p_v = Filled(n, 0.1);
-    p.q_v = Filled(n, 0.05);
-  }
-  p.psi_a = 1.0;
-  return p;
+  return n == 2 ? stt::test::MobileRobot2DController() : stt::test::Quadrotor3DController();
 }
 
 // As in deploy/scenarios/comparison_rt_stt.yaml.
-stt::RtSttParameters RtParams() {
-  stt::RtSttParameters rt;
-  rt.t_c = 200.0;
-  rt.gain = 1.0;
-  return rt;
-}
+stt::RtSttParameters RtParams() { return stt::test::ComparisonRtStt(); }
 
 struct Scene {
   stt::TubeState tube_state;

@@ -107,11 +107,67 @@ TEST(BoundedTransform, DerivativeMatchesCentralFiniteDifferences) {
   }
 }
 
+// Every derivative vanishes at +-1 (Psi approaches 1 faster than any power of 1 - s), so the
+// joins with the constant parts are smooth and Psi' falls continuously to the 0 it has outside.
+// Reference: Appendix A in 400-digit arithmetic (mpmath), gap = 1 - Psi(s) = 2 e^{-B} / (e^{-A} +
+// e^{-B}) with A = (1+s)^-a, B = (1-s)^-a, and slope = Psi'(s). A gap below half an ulp of 1 must
+// round Psi(s) to exactly 1; a slope below the smallest normal double must come out as 0.
 TEST(BoundedTransform, IsSmoothAtTheJoinsWithTheSaturatedParts) {
-  const BoundedTransform psi(1.0);
-  // Every derivative vanishes at +-1: Psi approaches 1 faster than any power of (1 - s).
-  EXPECT_LT(1.0 - psi.value(0.99), 1e-40);
-  EXPECT_LT(psi.derivative(0.99), 1e-35);
+  struct Point {
+    double a, s, gap, slope;
+  };
+  const Point points[] = {
+      {0.5, 0.9, 0.16081821971558332, 2.3665321161075701},
+      {0.5, 0.95, 0.045685175440222555, 2.0046304501276366},
+      {0.5, 0.99, 1.8446259540250204e-4, 0.092255642849415759},
+      {0.5, 0.995, 2.9285662708486017e-6, 4.1421317230153719e-3},
+      {1.0, 0.8, 0.023214632890609264, 0.58071117612342086},
+      {1.0, 0.9, 1.5368371368031124e-4, 0.015409758828392165},
+      {1.0, 0.95, 6.8842316404152684e-9, 2.7555030955019686e-6},
+      {1.0, 0.97, 1.1091781795682855e-14, 1.2327060038903195e-11},
+      {1.0, 0.99, 1.2297596479488315e-43, 1.2297907017012102e-39},
+      {1.0, 0.995, 4.5690413098538497e-87, 1.8276280038727209e-82},
+      {2.0, 0.8, 3.7818948941887413e-11, 9.4677066965211803e-9},
+      {2.0, 0.9, 9.8148798142827493e-44, 1.963262152674724e-40},
+      {2.0, 0.95, 4.9825322208782594e-174, 7.9721859462903514e-170},
+      {2.0, 0.97, 0.0, 0.0},  // 7.3e-483 and 5.4e-478: below every double
+  };
+  constexpr double kHalfUlpBelowOne = 0x1p-54;
+  for (const Point& p : points) {
+    const BoundedTransform psi(p.a);
+    SCOPED_TRACE(testing::Message() << "a = " << p.a << ", s = " << p.s);
+    if (p.gap < kHalfUlpBelowOne) {
+      EXPECT_EQ(psi.value(p.s), 1.0);
+    } else {
+      // 1 - Psi(s) carries the rounding of Psi(s) near 1 (an ulp there is 2^-53).
+      EXPECT_NEAR(1.0 - psi.value(p.s), p.gap, 0x1p-53 + 1e-12 * p.gap);
+    }
+    if (p.slope < std::numeric_limits<double>::min()) {
+      EXPECT_EQ(psi.derivative(p.s), 0.0);
+    } else {
+      EXPECT_NEAR(psi.derivative(p.s), p.slope, 1e-10 * p.slope);
+    }
+    // The join at -1 mirrors the one at +1 (Psi odd, Psi' even).
+    EXPECT_EQ(psi.value(-p.s), -psi.value(p.s));
+    EXPECT_EQ(psi.derivative(-p.s), psi.derivative(p.s));
+  }
+  // Approaching the join Psi rises to exactly 1 and Psi' falls to exactly 0, monotonically.
+  for (double a : {0.5, 1.0, 2.0, 3.0}) {
+    const BoundedTransform psi(a);
+    double previous_value = psi.value(0.99);
+    double previous_slope = psi.derivative(0.99);
+    for (int k = 1; k < 1000; ++k) {
+      const double s = 0.99 + 1e-5 * k;
+      ASSERT_GE(psi.value(s), previous_value) << "a = " << a << ", s = " << s;
+      ASSERT_LE(psi.derivative(s), previous_slope) << "a = " << a << ", s = " << s;
+      previous_value = psi.value(s);
+      previous_slope = psi.derivative(s);
+    }
+    EXPECT_EQ(psi.value(1.0 - 1e-5), 1.0) << "a = " << a;
+    EXPECT_LT(psi.derivative(1.0 - 1e-5), 1e-100) << "a = " << a;
+    EXPECT_EQ(psi.value(1.0), 1.0);
+    EXPECT_EQ(psi.derivative(1.0), 0.0);
+  }
 }
 
 }  // namespace

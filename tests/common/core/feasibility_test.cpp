@@ -4,46 +4,13 @@
 
 #include <cmath>
 
+#include "test_parameters.hpp"
+
 namespace stt {
 namespace {
 
-Vec V2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
-
-// The ARCHITECTURE.md example (the paper's 2-D case study with v_bar = 0.25, a = 1).
-DesignInputs Example2D() {
-  DesignInputs d;
-  d.tube.start = V2(0.0, -0.3);
-  d.tube.target = V2(3.0, 3.0);
-  d.tube.target_radius = 0.8;
-  d.tube.k1 = 0.06;
-  d.tube.k2 = 0.03;
-  d.tube.k3 = 0.03;
-  d.tube.epsilon = 0.1;
-  d.tube.acting_radius = 0.5;
-  d.tube.r_max = 0.45;
-  d.tube.r_min = 0.4;
-  d.tube.nu = 50.0;
-  d.controller.tau_max = V2(13.0, 13.0);
-  d.controller.v_max = 0.25;
-  d.controller.mu_v = 0.5;
-  d.controller.p_v = V2(0.05, 0.05);
-  d.controller.q_v = V2(0.005, 0.005);
-  d.controller.psi_a = 1.0;
-  d.bounds.tau_max = d.controller.tau_max;
-  d.bounds.m_lower = 0.25;
-  d.bounds.m_i = 0.25;
-  d.bounds.d_max = V2(0.1, 0.1);
-  d.bounds.vm_max = V2(0.05, 0.05);
-  d.speed_bound = 0.025;
-  d.initial_set = Ball{V2(0.0, -0.3), 0.8};
-  d.target_set = Ball{V2(3.0, 3.0), 0.8};
-  d.initial_state = PlantState{0.0, V2(0.0, -0.3), V2(0.0, 0.0)};
-  return d;
-}
+using test::MobileRobot2DDesign;
+using test::V2;
 
 const FeasibilityCondition& Find(const FeasibilityReport& r, const std::string& name) {
   for (const auto& c : r.conditions) {
@@ -68,7 +35,7 @@ TEST(ReferenceAccelerationBound, MatchesLemmaArByHand) {
 }
 
 TEST(CheckFeasibility, FindsTheArchitectureExampleFeasibleNeedingAbout11Point8Newtons) {
-  const FeasibilityReport r = CheckFeasibility(Example2D());
+  const FeasibilityReport r = CheckFeasibility(MobileRobot2DDesign());
   ASSERT_TRUE(r.feasible()) << (r.first_failure() ? r.first_failure()->name : "");
   // By hand with alpha 1.534, beta 0.956, theta 1.256 (a = 1):
   // c_bar 0.06, r_bar 0.085, ||p_v|| = 0.0707; required v = 0.2157;
@@ -81,7 +48,7 @@ TEST(CheckFeasibility, FindsTheArchitectureExampleFeasibleNeedingAbout11Point8Ne
 }
 
 TEST(CheckFeasibility, RefusesTooLittleTorqueNamingTheAxisAndTheNumbers) {
-  DesignInputs d = Example2D();
+  DesignInputs d = MobileRobot2DDesign();
   d.controller.tau_max = V2(13.0, 11.0);
   const FeasibilityReport r = CheckFeasibility(d);
   ASSERT_FALSE(r.feasible());
@@ -108,7 +75,7 @@ TEST(CheckFeasibility, RefusesEachSideConditionWhenBroken) {
       {"|e_v(0)|<p_v[1]", [](DesignInputs& d) { d.initial_state.v[1] = 0.06; }},
   };
   for (const Case& c : cases) {
-    DesignInputs d = Example2D();
+    DesignInputs d = MobileRobot2DDesign();
     c.breaks(d);
     const FeasibilityReport r = CheckFeasibility(d);
     EXPECT_FALSE(Find(r, c.name).holds) << c.name;
@@ -117,7 +84,7 @@ TEST(CheckFeasibility, RefusesEachSideConditionWhenBroken) {
 }
 
 TEST(CheckFeasibility, RequiresTheStartToBeClearOfTheInitialUnsafeSets) {
-  DesignInputs d = Example2D();
+  DesignInputs d = MobileRobot2DDesign();
   Obstacle o;
   o.center = V2(0.5, -0.3);
   o.radius = 0.2;

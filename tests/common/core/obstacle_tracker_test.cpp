@@ -6,14 +6,12 @@
 #include <limits>
 #include <random>
 
+#include "test_parameters.hpp"
+
 namespace stt {
 namespace {
 
-Vec V2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using test::V2;
 
 TrackerParameters Params(double noise) {
   TrackerParameters p;

@@ -7,45 +7,15 @@
 #include <random>
 
 #include "stt/feasibility.hpp"
+#include "test_parameters.hpp"
 
 namespace stt {
 namespace {
 
-Vec V2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
-Vec V3(double a, double b, double c) {
-  Vec v(3);
-  v << a, b, c;
-  return v;
-}
-
-TubeParameters Paper2D() {
-  TubeParameters p;
-  p.start = V2(0.0, -0.3);
-  p.target = V2(3.0, 3.0);
-  p.target_radius = 0.8;
-  p.k1 = 0.06;
-  p.k2 = 0.03;
-  p.k3 = 0.03;
-  p.epsilon = 0.1;
-  p.acting_radius = 0.5;
-  p.r_max = 0.45;
-  p.r_min = 0.4;
-  p.nu = 50.0;
-  return p;
-}
-
-Obstacle MakeObstacle(int id, const Vec& c, double r, const Vec& v) {
-  Obstacle o;
-  o.id = id;
-  o.center = c;
-  o.radius = r;
-  o.velocity = v;
-  return o;
-}
+using test::MakeObstacle;
+using test::MobileRobot2DTube;
+using test::V2;
+using test::V3;
 
 Vec RandomUnit(std::mt19937_64& rng, int n) {
   std::normal_distribution<double> g(0.0, 1.0);
@@ -150,7 +120,7 @@ TEST(SmoothMinRadius, StaysBelowMinOfRMaxAndD1AndAboveZeroForRandomInputs) {
 }
 
 TEST(TubeGenerator, FollowsGammaWhenNoUnsafeSetIsWithinTheActingRadius) {
-  const TubeGenerator tube(Paper2D());
+  const TubeGenerator tube(MobileRobot2DTube());
   const TubeState s = tube.initial_state();
   const std::vector<Obstacle> far = {MakeObstacle(0, V2(10.0, 10.0), 0.2, V2(0.0, 0.0))};
   const TubeSample out = tube.evaluate(s, far);
@@ -161,7 +131,7 @@ TEST(TubeGenerator, FollowsGammaWhenNoUnsafeSetIsWithinTheActingRadius) {
 }
 
 TEST(TubeGenerator, BlendsGoalAndAvoidanceTermsInsideTheActingRadius) {
-  const TubeGenerator tube(Paper2D());
+  const TubeGenerator tube(MobileRobot2DTube());
   // Obstacle 0.9 m to the right of c: d1 = 0.9 - 0.2 = 0.7, d = 0.3, lambda = 0.6.
   const TubeState s{0.0, V2(1.0, 1.0)};
   const std::vector<Obstacle> near = {MakeObstacle(4, V2(1.9, 1.0), 0.2, V2(-0.01, 0.0))};
@@ -180,7 +150,7 @@ TEST(TubeGenerator, BlendsGoalAndAvoidanceTermsInsideTheActingRadius) {
 }
 
 TEST(TubeGenerator, RejectsParametersOutOfRangeNamingThem) {
-  TubeParameters p = Paper2D();
+  TubeParameters p = MobileRobot2DTube();
   p.nu = -1.0;
   try {
     TubeGenerator tube(p);
@@ -284,7 +254,7 @@ TEST(TubeGenerator, KeepsTheCentreClearOfAMovingUnsafeSetAndTheRadiusPositive) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int trial = 0; trial < 200; ++trial) {
     const int n = 2 + trial % 2;
-    TubeParameters p = Paper2D();
+    TubeParameters p = MobileRobot2DTube();
     p.start = Vec::Zero(n);
     p.target = Vec::Constant(n, 3.0);
     p.k1 = 0.2;
@@ -322,13 +292,7 @@ namespace {
 TEST(FindActingUnsafeSet, MergesOnlyTheSetsInsideTheActingRegion) {
   Vec c = Vec::Zero(2);
   auto ball = [](int id, double x, double y, double r) {
-    Obstacle o;
-    o.id = id;
-    o.center = Vec::Zero(2);
-    o.center << x, y;
-    o.velocity = Vec::Zero(2);
-    o.radius = r;
-    return o;
+    return test::MakeObstacle(id, V2(x, y), r, V2(0.0, 0.0));
   };
   // r_min 0.4, r_a 0.5: a set acts when ||c - o|| - r_o <= 0.9. Sets 5 and 2 both act and
   // overlap, so the nearest (2) absorbs 5; set 1 acts too but stays 1.6 away.
