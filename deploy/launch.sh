@@ -8,13 +8,17 @@
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
 # the plant simulator writes summary.json, trace.csv, obstacles.csv and stack_report.json there.
-# Exit code: the plant simulator's (0 only when the task was met; 1 task not met; 2 bad
-# configuration; 3 fault), 130 when interrupted. SIGINT/SIGTERM stop every process this script
-# started (by PID), wait for them and remove the Fast DDS shared-memory files they left behind
-# (only files created during this run whose lock no live process holds).
+# Exit code: the plant simulator's, the same table as stt-sim's (deploy/lib/processes.sh): 0 task
+# met, 1 infeasible design refused, 2 malformed scenario/options/profile, 3 run finished without
+# meeting the task, 4 fault (stage timeout, DDS error, I/O error, stopped by a signal); 130 when
+# interrupted. SIGINT/SIGTERM stop every process this script started (by PID), wait for them and
+# remove the Fast DDS shared-memory files they left behind (only files created during this run
+# whose lock no live process holds).
 set -uo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+PROCESSES_LOG_PREFIX=launch.sh
+source "$here/lib/processes.sh"  # EXIT_*, spawn, reap_all, shm_snapshot, shm_cleanup
 root=$(dirname "$here")
 bin_dir=${STT_BIN_DIR:-$root/build/bin}
 profile=$here/profiles/loopback.xml
@@ -24,7 +28,7 @@ realtime=()
 timeout=5
 extra=()
 
-usage() { sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit "$EXIT_CONFIG"; }
 (( $# >= 1 )) || usage
 scenario=""
 while (( $# )); do
@@ -41,14 +45,14 @@ while (( $# )); do
   esac
 done
 [[ -n $scenario ]] || usage
-[[ -f $scenario ]] || { echo "launch.sh: scenario '$scenario' not found" >&2; exit 2; }
-[[ -f $profile ]] || { echo "launch.sh: DDS profile '$profile' not found" >&2; exit 2; }
+[[ -f $scenario ]] || { echo "launch.sh: scenario '$scenario' not found" >&2; exit "$EXIT_CONFIG"; }
+[[ -f $profile ]] || { echo "launch.sh: DDS profile '$profile' not found" >&2; exit "$EXIT_CONFIG"; }
 names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
 for n in "${names[@]}"; do
-  [[ -x $bin_dir/$n ]] || { echo "launch.sh: $bin_dir/$n missing (build it or set STT_BIN_DIR)" >&2; exit 2; }
+  [[ -x $bin_dir/$n ]] || { echo "launch.sh: $bin_dir/$n missing (build it or set STT_BIN_DIR)" >&2; exit "$EXIT_CONFIG"; }
 done
 [[ -n $out ]] || out=$root/runs/$(basename "${scenario%.*}")-$(date +%Y%m%d-%H%M%S)
-mkdir -p "$out" || exit 2
+mkdir -p "$out" || exit "$EXIT_FAULT"
 out=$(cd "$out" && pwd)
 rm -f "$out"/*.ready
 profile=$(cd "$(dirname "$profile")" && pwd)/$(basename "$profile")
@@ -57,49 +61,21 @@ profile=$(cd "$(dirname "$profile")" && pwd)/$(basename "$profile")
 export FASTRTPS_DEFAULT_PROFILES_FILE=$profile
 
 shm_before=$(mktemp)
-ls /dev/shm 2>/dev/null | sort >"$shm_before"
+shm_snapshot "$shm_before"
 
 declare -A pid_of=()
-pids=()
 start() {
   local name=$1
-  "$bin_dir/$name" --scenario "$scenario" --profile "$profile" --domain "$domain" --out "$out" \
-    --timeout "$timeout" "${realtime[@]}" "${extra[@]}" >"$out/$name.console.log" 2>&1 &
-  pid_of[$name]=$!
-  pids+=($!)
+  spawn "$out/$name.console.log" "$bin_dir/$name" --scenario "$scenario" --profile "$profile" \
+    --domain "$domain" --out "$out" --timeout "$timeout" "${realtime[@]}" "${extra[@]}"
+  pid_of[$name]=$SPAWNED_PID
 }
 
-# Removes Fast DDS SHM files created during this run that no live process holds any more.
-shm_cleanup() {
-  local f lock
-  while read -r f; do
-    case $f in
-      fastrtps_*_el|fastrtps_*_sl)
-        lock=/dev/shm/$f
-        [[ -e $lock ]] || continue
-        if flock -n -x "$lock" true 2>/dev/null; then
-          rm -f "$lock" "/dev/shm/${f%_??}" "/dev/shm/sem.${f%_??}_mutex"
-        fi ;;
-      fastrtps_port[0-9]*)  # a port segment left without its lock file (its owner was killed)
-        [[ $f == *_el || $f == *_sl ]] && continue
-        [[ -e /dev/shm/${f}_el || -e /dev/shm/${f}_sl ]] && continue
-        rm -f "/dev/shm/$f" "/dev/shm/sem.${f}_mutex" ;;
-    esac
-  done < <(ls /dev/shm 2>/dev/null | sort | comm -13 "$shm_before" -)
-  rm -f "$shm_before"
-}
-
+# Stops every process this script started (by PID) and removes the SHM files they left.
 stop_all() {
-  local pid deadline
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
-  deadline=$((SECONDS + 5))
-  for pid in "${pids[@]}"; do
-    while kill -0 "$pid" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
-    kill -0 "$pid" 2>/dev/null && { echo "launch.sh: $pid did not stop, killing" >&2; kill -KILL "$pid" 2>/dev/null; }
-    wait "$pid" 2>/dev/null
-  done
-  pids=()
+  reap_all
   shm_cleanup
+  rm -f "$shm_before"
 }
 
 interrupted=0
@@ -107,12 +83,12 @@ on_signal() { interrupted=1; }
 trap on_signal INT TERM
 
 for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
-echo "launch.sh: started ${names[*]} (pids ${pids[*]}), domain $domain, profile $profile, out $out"
+echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out"
 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).
 ready_deadline=$((SECONDS + 40))
 while :; do
-  (( interrupted )) && { echo "launch.sh: interrupted" >&2; stop_all; exit 130; }
+  (( interrupted )) && { echo "launch.sh: interrupted" >&2; stop_all; exit "$EXIT_INTERRUPTED"; }
   missing=()
   for n in "${names[@]}"; do [[ -f $out/$n.ready ]] || missing+=("$n"); done
   (( ${#missing[@]} == 0 )) && break
@@ -122,11 +98,11 @@ while :; do
       echo "launch.sh: $n exited with $rc before the stack was ready (see $out/$n.console.log):" >&2
       tail -3 "$out/$n.console.log" >&2
       stop_all
-      (( rc == 0 )) && rc=3
+      (( rc == EXIT_TASK_MET )) && rc=$EXIT_FAULT
       exit $rc
     fi
   done
-  (( SECONDS > ready_deadline )) && { echo "launch.sh: not ready: ${missing[*]}" >&2; stop_all; exit 3; }
+  (( SECONDS > ready_deadline )) && { echo "launch.sh: not ready: ${missing[*]}" >&2; stop_all; exit "$EXIT_FAULT"; }
   sleep 0.1
 done
 echo "launch.sh: all processes matched"
@@ -137,7 +113,7 @@ duration=$(sed -nE 's/^  duration:[[:space:]]*([0-9.eE+-]+).*/\1/p' "$scenario" 
 started=$SECONDS
 next_report=$((SECONDS + 10))
 while kill -0 "$plant" 2>/dev/null; do
-  (( interrupted )) && { echo "launch.sh: interrupted, stopping the stack" >&2; stop_all; exit 130; }
+  (( interrupted )) && { echo "launch.sh: interrupted, stopping the stack" >&2; stop_all; exit "$EXIT_INTERRUPTED"; }
   if (( SECONDS >= next_report )); then
     t=$(tail -n 1 "$out/trace.csv" 2>/dev/null | cut -d, -f1)
     [[ $t =~ ^[0-9] ]] && printf 'launch.sh: t = %.1f s of at most %s s (%d s wall)\n' \
@@ -153,5 +129,5 @@ for n in stt-obstacle-tracker stt-tube-generator stt-controller; do
   while kill -0 "${pid_of[$n]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
 done
 stop_all
-echo "launch.sh: stt-plant-sim exited with $rc ($( ((rc == 0)) && echo "task met" || echo "see $out/stt-plant-sim.log"))"
+echo "launch.sh: stt-plant-sim exited with $rc ($( ((rc == EXIT_TASK_MET)) && echo "task met" || echo "see $out/stt-plant-sim.log"))"
 exit $rc

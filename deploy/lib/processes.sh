@@ -1,0 +1,78 @@
+# Process and Fast DDS shared-memory housekeeping shared by deploy/launch.sh and the stack tests
+# (tests/services/lib.sh); sourced, bash only. Every process is started through `spawn`, which
+# records its PID; `reap_all` stops exactly those PIDs (never by name), SIGTERM first and SIGKILL
+# for what is still alive 5 s later; `shm_cleanup` removes the Fast DDS shared-memory files that
+# appeared in /dev/shm after `shm_snapshot` and that no live process holds any more (a killed
+# participant leaves its segments and lock files behind).
+
+# --- exit codes of stt-sim, stt-plant-sim and deploy/launch.sh (the plant simulator's) ---------
+EXIT_TASK_MET=0        # the run met the task
+EXIT_INFEASIBLE=1      # infeasible design refused (stt-check: design infeasible)
+EXIT_CONFIG=2          # malformed scenario, options or DDS profile
+EXIT_TASK_NOT_MET=3    # the run finished without meeting the task
+EXIT_FAULT=4           # stage timeout, DDS error, I/O error, stopped by a signal
+EXIT_INTERRUPTED=130   # deploy/launch.sh stopped by SIGINT/SIGTERM (128 + SIGINT)
+
+# What reap_all prints before a SIGKILL ("<prefix>: pid N did not stop within 5 s, killing").
+PROCESSES_LOG_PREFIX=${PROCESSES_LOG_PREFIX:-processes}
+SPAWNED_PIDS=()
+
+# spawn LOGFILE CMD... : starts CMD in the background, stdout and stderr into LOGFILE, records
+# its PID in SPAWNED_PIDS and sets SPAWNED_PID.
+spawn() {
+  local log=$1
+  shift
+  "$@" >"$log" 2>&1 &
+  SPAWNED_PID=$!
+  SPAWNED_PIDS+=("$SPAWNED_PID")
+}
+
+# reap_all: SIGTERM to every recorded PID, up to 5 s for all of them to exit, SIGKILL to the
+# rest; waits for each (no zombie left) and empties the record.
+reap_all() {
+  local pid deadline
+  for pid in "${SPAWNED_PIDS[@]}"; do kill -TERM "$pid" 2>/dev/null; done
+  deadline=$((SECONDS + 5))
+  for pid in "${SPAWNED_PIDS[@]}"; do
+    while kill -0 "$pid" 2>/dev/null && ((SECONDS < deadline)); do sleep 0.1; done
+    if kill -0 "$pid" 2>/dev/null; then
+      echo "$PROCESSES_LOG_PREFIX: pid $pid did not stop within 5 s, killing" >&2
+      kill -KILL "$pid" 2>/dev/null
+    fi
+    wait "$pid" 2>/dev/null
+  done
+  SPAWNED_PIDS=()
+}
+
+# shm_snapshot FILE: records which files /dev/shm holds now (FILE keeps the list).
+shm_snapshot() {
+  SHM_BEFORE=$1
+  ls /dev/shm 2>/dev/null | sort >"$SHM_BEFORE"
+}
+
+# shm_new_files: the Fast DDS files of /dev/shm that were not there at shm_snapshot.
+shm_new_files() {
+  ls /dev/shm 2>/dev/null | sort | comm -13 "$SHM_BEFORE" - | grep fastrtps
+}
+
+# shm_cleanup: removes the Fast DDS files created since shm_snapshot that no live process holds:
+# a lock file (fastrtps_*_el / _sl) nobody has locked goes with its segment and semaphore; a
+# port segment whose lock file is gone (its owner was killed) goes with its semaphore.
+shm_cleanup() {
+  local f
+  while read -r f; do
+    case $f in
+      fastrtps_*_el | fastrtps_*_sl)
+        [[ -e /dev/shm/$f ]] || continue
+        if flock -n -x "/dev/shm/$f" true 2>/dev/null; then
+          rm -f "/dev/shm/$f" "/dev/shm/${f%_??}" "/dev/shm/sem.${f%_??}_mutex"
+        fi
+        ;;
+      fastrtps_port[0-9]*)
+        [[ $f == *_el || $f == *_sl ]] && continue
+        [[ -e /dev/shm/${f}_el || -e /dev/shm/${f}_sl ]] && continue
+        rm -f "/dev/shm/$f" "/dev/shm/sem.${f}_mutex"
+        ;;
+    esac
+  done < <(ls /dev/shm 2>/dev/null | sort | comm -13 "$SHM_BEFORE" -)
+}
