@@ -27,8 +27,8 @@
 #   The stack's sense-to-act path is two DDS hops (state, command) plus the controller's wait for
 #   its next 1 kHz tick and its computation, so the like-for-like raw figure is the ping-pong's
 #   round trip; rtt/2 and the one-way hop are printed beside it.
-#   Single runs on whatever machine this is; run it under /work/shared/tools/no-offhost-traffic
-#   to prove that nothing leaves loopback.
+#   Single runs on whatever machine this is; run it under the loopback guard
+#   (no-offhost-traffic -- deploy/bench_latency.sh ...) to prove that nothing leaves loopback.
 set -uo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

@@ -17,15 +17,21 @@ mapfile -t sources < <(git ls-files '*.cpp' '*.hpp' '*.h' 2>/dev/null ||
   find common services tests -name '*.cpp' -o -name '*.hpp')
 clang-format --dry-run --Werror "${sources[@]}"
 
+# The loopback guard: $STT_NO_OFFHOST, else ../shared/tools/no-offhost-traffic next to the
+# repository. CMake wraps each DDS test in it as well (tests/services/CMakeLists.txt).
+guard=()
+for candidate in "${STT_NO_OFFHOST:-}" "$root/../shared/tools/no-offhost-traffic"; do
+  if [[ -n $candidate && -x $candidate ]]; then
+    guard=("$(cd "$(dirname "$candidate")" && pwd)/$(basename "$candidate")" --)
+    break
+  fi
+done
+
 echo "== build (warnings are errors)"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTT_WERROR=ON
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTT_WERROR=ON \
+  -DSTT_NO_OFFHOST="${guard[0]:-}"
 cmake --build "$build" -j"$(nproc)"
 
-guard=()
-for candidate in "${STT_NO_OFFHOST:-}" "$root/../shared/tools/no-offhost-traffic" \
-                 /work/shared/tools/no-offhost-traffic; do
-  if [[ -n $candidate && -x $candidate ]]; then guard=("$candidate" --); break; fi
-done
 echo "== ctest ${guard:+inside ${guard[0]}}"
 cd "$build"
 "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 "$@"

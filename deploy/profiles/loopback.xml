@@ -3,8 +3,9 @@
   <!-- Default profile of the stack: all DDS traffic stays on this host. Shared memory first,
        UDPv4 only on 127.0.0.1 (interface whitelist), metatraffic unicast and initial peers on
        127.0.0.1, builtin transports (which multicast discovery on every interface) disabled.
-       The participant part is /work/shared/design/loopback-profile.xml (verified to send no
-       packet off loopback with Fast DDS 2.9.1); only the profile name differs. -->
+       The participant part is the project's verified loopback participant (no packet off
+       loopback with Fast DDS 2.9.1 under the loopback guard no-offhost-traffic); only the
+       profile name differs. -->
   <profiles>
     <transport_descriptors>
       <transport_descriptor>

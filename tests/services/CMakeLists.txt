@@ -1,5 +1,7 @@
-# Tests of the distributed stack. Every DDS test uses its own domain id and, where the tool
-# exists, runs inside /work/shared/tools/no-offhost-traffic (fails if a packet leaves loopback).
+# Tests of the distributed stack. Every DDS test uses its own domain id and, when STT_NO_OFFHOST
+# names the loopback guard (a command that runs its arguments in a fresh network namespace and
+# fails if a packet leaves loopback), runs inside it. deploy/run-tests.sh finds the guard and
+# passes it here (and runs the whole ctest inside it too); without it, run ctest in the guard.
 if(NOT STT_BUILD_DDS)
   return()
 endif()
@@ -7,10 +9,16 @@ endif()
 stt_add_test(stt_dds_adapters_test adapters_test.cpp)
 target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)
 
-set(STT_NO_OFFHOST /work/shared/tools/no-offhost-traffic)
-if(EXISTS ${STT_NO_OFFHOST})
+set(STT_NO_OFFHOST "$ENV{STT_NO_OFFHOST}"
+    CACHE FILEPATH "Loopback guard wrapped around every DDS test (empty: none)")
+if(STT_NO_OFFHOST)
+  if(NOT EXISTS "${STT_NO_OFFHOST}")
+    message(FATAL_ERROR "STT_NO_OFFHOST = ${STT_NO_OFFHOST} does not exist")
+  endif()
   set(stt_guard ${STT_NO_OFFHOST} --)
 else()
+  message(STATUS "DDS tests are not wrapped in a loopback guard (STT_NO_OFFHOST empty): "
+                 "run ctest inside one")
   set(stt_guard)
 endif()
 

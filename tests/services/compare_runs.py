@@ -11,6 +11,8 @@ ra = list(csv.reader(open(a + "/trace.csv")))
 rb = list(csv.reader(open(b + "/trace.csv")))
 if ra[0] != rb[0]:
     sys.exit(f"headers differ: {ra[0]} vs {rb[0]}")
+if len(ra) < 2:
+    sys.exit("stt-sim's trace.csv has no step: nothing to compare")
 if len(ra) != len(rb):
     sys.exit(f"row counts differ: stt-sim {len(ra) - 1}, stack {len(rb) - 1}")
 worst = 0.0

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Ctrl-C on a terminal: SIGINT to launch.sh's whole process group mid-run stops every process of
-# the stack and leaves no process and no new Fast DDS shared-memory file behind.
+# the stack, launch.sh exits EXIT_INTERRUPTED (130) after saying so, and no process and no new
+# Fast DDS shared-memory file is left behind.
 #   ctrl_c.sh DOMAIN
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
@@ -23,9 +24,12 @@ members=$(ps -o pid= -g "$group" | wc -l)
 kill -INT -- "-$group"
 rc=0; wait_pid "$launcher" 30 || rc=$?
 (( rc == 124 )) && fail "launch.sh still running 30 s after Ctrl-C"
+# bash reports 130 for a script killed by SIGINT too: the message shows launch.sh handled it.
+(( rc == EXIT_INTERRUPTED )) || { cat "$WORK/launch.log" >&2; fail "launch.sh exited $rc ($(exit_name "$rc")) after Ctrl-C, expected $EXIT_INTERRUPTED"; }
+grep -q "launch.sh: interrupted" "$WORK/launch.log" || { cat "$WORK/launch.log" >&2; fail "launch.sh did not handle the interrupt"; }
 sleep 0.5
 left=$(ps -o pid=,cmd= -g "$group" || true)
 [[ -z $left ]] || fail "processes left after Ctrl-C: $left"
-new_shm=$(ls /dev/shm 2>/dev/null | sort | comm -13 "$_shm_before" - | grep fastrtps || true)
+new_shm=$(shm_new_files || true)
 [[ -z $new_shm ]] || fail "shared-memory files left after Ctrl-C: $new_shm"
 echo "OK: Ctrl-C stopped every process of group $group (launcher exit $rc), no /dev/shm files left"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Realtime: killing the tube generator mid-run makes the controller command the bounded brake
-# (|tau| <= tau_max) within its stale limit, the plant simulator reports the fault instead of
-# hanging, and restarting the tube generator lets the run continue to its end.
+# (|tau| <= tau_max) within its stale limit for the whole outage, the plant simulator reports the
+# fault instead of hanging, and restarting the tube generator lets the run recover and meet the
+# task (exit EXIT_TASK_MET).
 #   kill_restart.sh DOMAIN [SCENARIO]
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
@@ -31,21 +32,8 @@ killed_at=$(date +%s.%N)
 kill -KILL "${pid[stt-tube-generator]}"
 wait "${pid[stt-tube-generator]}" 2>/dev/null
 sleep 2
-grep -q "stale input" "$out/stt-controller.log" || fail "controller did not report stale input"
-grep -q "FAULT tube stale" "$out/stt-plant-sim.log" || fail "plant simulator did not report the fault"
 kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "plant simulator stopped during the outage"
-python3 - "$out/stt-controller.log" "$killed_at" "$stale" <<'PY' || fail "brake too late"
-import sys, datetime
-log, killed, stale = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
-for line in open(log):
-    if "stale input" in line:
-        ts = datetime.datetime.strptime(line[1:24], "%Y-%m-%d %H:%M:%S.%f").timestamp()
-        delay = ts - killed
-        print(f"controller braked {delay * 1000:.1f} ms after the kill (stale limit {stale * 1000:.0f} ms)")
-        # Stale limit plus scheduling slack of a loaded 2-core machine.
-        sys.exit(0 if delay <= stale + 0.1 else 1)
-sys.exit(1)
-PY
+restarted_at=$(date +%s.%N)
 rm -f "$out/stt-tube-generator.ready"
 start stt-tube-generator
 until [[ -f $out/stt-tube-generator.ready ]]; do
@@ -54,17 +42,48 @@ until [[ -f $out/stt-tube-generator.ready ]]; do
 done
 rc=0; wait_pid "${pid[stt-plant-sim]}" 600 || rc=$?
 (( rc == 124 )) && fail "the run did not end after the restart"
-(( rc == 0 || rc == 1 )) || { tail -n 5 "$out"/*.log >&2; fail "plant simulator exited $rc"; }
-grep -q "inputs fresh again" "$out/stt-controller.log" || fail "controller never resumed"
+(( rc == EXIT_TASK_MET )) || { tail -n 5 "$out"/*.log >&2; fail "plant simulator exited $rc ($(exit_name "$rc")), expected $EXIT_TASK_MET (task met)"; }
 grep -q "resuming a run in progress" "$out/stt-tube-generator.log" || fail "tube did not resume"
-python3 - "$out" <<'PY' || fail "outputs"
-import json, sys
-d = sys.argv[1]
+# Log lines start with "[YYYY-mm-dd HH:MM:SS.mmm]" (wall clock); the controller also reports stale
+# input at its start (no tube yet), so only lines after the kill count.
+python3 - "$out" "$killed_at" "$restarted_at" "$stale" "$EXIT_TASK_MET" <<'PY' || fail "outage and recovery"
+import datetime, json, re, sys
+d, killed, restarted, stale = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+task_met_code = int(sys.argv[5])
+def lines(name):
+    for line in open(f"{d}/{name}.log"):
+        yield datetime.datetime.strptime(line[1:24], "%Y-%m-%d %H:%M:%S.%f").timestamp(), line
+def first(name, text, after):
+    return next((ts for ts, line in lines(name) if text in line and ts >= after), None)
+braked = first("stt-controller", "stale input", killed)
+assert braked is not None, "controller did not report stale input after the kill"
+print(f"controller braked {(braked - killed) * 1000:.1f} ms after the kill (stale limit {stale * 1000:.0f} ms)")
+# Stale limit plus scheduling slack of a loaded 2-core machine.
+assert braked - killed <= stale + 0.1, "brake too late"
+assert first("stt-plant-sim", "FAULT tube stale", killed) is not None, "plant did not report the fault"
+assert first("stt-controller", "inputs fresh again", restarted) is not None, "controller never resumed"
+assert first("stt-plant-sim", "tube fresh again", restarted) is not None, "plant never saw a fresh tube"
+
 s = json.load(open(d + "/summary.json")); r = json.load(open(d + "/stack_report.json"))
-print("summary:", {k: s[k] for k in ("reached", "max_tau_ratio", "tube_exits", "collisions", "steps")})
-print("stack report:", r)
+print("summary:", {k: s[k] for k in ("reached", "max_tau_ratio", "tube_exits", "collisions",
+                                     "flagged_commands", "steps")})
+print("stack report:", {k: r[k] for k in ("exit_code", "task_met", "faults", "fault_log",
+                                          "stale_commands", "dropped_messages")})
+# The outage in simulated time: from the plant's "tube stale" fault to its "tube fresh again".
+fault = next(f for f in r["fault_log"] if "tube stale" in f)
+t_stale = float(re.match(r"t = ([0-9.]+) s", fault).group(1))
+t_fresh = min(float(m.group(1)) for _, line in lines("stt-plant-sim")
+              for m in [re.search(r"tube fresh again at t = ([0-9.]+) s", line)] if m and
+              float(m.group(1)) > t_stale)
+outage_steps = (t_fresh - t_stale) / float(s["sim_time"] / (s["steps"] - 1))
+# Every step of the outage applies a command flagged kControlStaleInput: the controller's bounded
+# brake (or, without a fresh command, the plant's own; stale_commands counts only those). 80%
+# leaves room for steps the loaded machine's scheduling shifts across the outage's ends.
+print(f"outage t = {t_stale:.3f} .. {t_fresh:.3f} s: {outage_steps:.0f} steps, "
+      f"{s['flagged_commands']} commands with the stale brake")
+assert s["flagged_commands"] >= 0.8 * outage_steps, "the bounded brake did not act during the outage"
 assert s["max_tau_ratio"] <= 1.0, "input bound violated"
-assert r["faults"] >= 1 and any("tube stale" in f for f in r["fault_log"]), "fault not reported"
-assert r["stale_commands"] >= 0
+assert s["reached"] and s["tube_exits"] == 0 and s["collisions"] == 0, "task not met"
+assert r["task_met"] and r["exit_code"] == task_met_code, "stack report does not say task met"
 PY
 echo "PASS kill/restart (plant exit $rc)"

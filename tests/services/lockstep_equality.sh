@@ -15,14 +15,16 @@ fi
 spawn "$WORK/sim.log" "$STT_BIN_DIR/stt-sim" "$scenario" --out "$WORK/sim" --quiet
 rc=0; wait_pid "$SPAWNED_PID" 300 || rc=$?
 (( rc == 124 )) && fail "stt-sim timed out"
-(( rc == 0 || rc == 3 )) || { cat "$WORK/sim.log" >&2; fail "stt-sim exited with $rc"; }
+(( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) ||
+  { cat "$WORK/sim.log" >&2; fail "stt-sim exited with $rc ($(exit_name "$rc"))"; }
 
 spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
   "$scenario" --out "$WORK/dds" --domain "$domain"
 rc=0; wait_pid "$SPAWNED_PID" 600 || rc=$?
 cat "$WORK/launch.log"
 (( rc == 124 )) && fail "launch.sh timed out"
-(( rc == 0 || rc == 1 )) || { tail -n 20 "$WORK"/dds/*.log >&2; fail "launch.sh exited with $rc"; }
+(( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) ||
+  { tail -n 20 "$WORK"/dds/*.log >&2; fail "launch.sh exited with $rc ($(exit_name "$rc"))"; }
 
 python3 "$(dirname "${BASH_SOURCE[0]}")/compare_runs.py" "$WORK/sim" "$WORK/dds" || fail "traces differ"
 [[ -f $WORK/dds/obstacles.csv ]] || fail "no obstacles.csv from the stack"

@@ -4,8 +4,9 @@
 # names for the server) runs `fastdds discovery -i 0 -l 192.168.50.1 -p 11811`, stt-plant-sim and
 # stt-obstacle-tracker; "host B" (192.168.50.2) runs stt-tube-generator and stt-controller. The
 # two are joined by one veth pair and nothing else (no route out), so the traffic cannot leave
-# them. Lockstep run of a short scenario; the plant must run to the end (exit 0 or 1) and its
-# trace.csv / summary.json must equal stt-sim's; the veth must have carried the per-step traffic.
+# them. Lockstep run of a short scenario; the plant must run to the end (EXIT_TASK_MET or
+# EXIT_TASK_NOT_MET) and its trace.csv / summary.json must equal stt-sim's; the veth must have
+# carried the per-step traffic.
 # The server gets a generated UDPv4-only profile (-x) so that nothing of the run goes through
 # the host-wide /dev/shm; the four services use the shipped profile unchanged.
 #
@@ -128,7 +129,8 @@ counter() { ip netns exec "$1" cat "/sys/class/net/$2/statistics/$3" 2>/dev/null
 spawn "$WORK/sim.log" "$STT_BIN_DIR/stt-sim" "$scenario" --out "$WORK/sim" --quiet
 rc=0; wait_pid "$SPAWNED_PID" 120 || rc=$?
 (( rc == 124 )) && fail "stt-sim timed out"
-(( rc == 0 || rc == 3 )) || { cat "$WORK/sim.log" >&2; fail "stt-sim exited with $rc"; }
+(( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) ||
+  { cat "$WORK/sim.log" >&2; fail "stt-sim exited with $rc ($(exit_name "$rc"))"; }
 
 # --- discovery server on host A -------------------------------------------------------------
 # Not the stack profile (a CLIENT profile). Its own profile (-x) keeps it on UDPv4 only: with the
@@ -212,9 +214,9 @@ echo "all four processes matched through the discovery server"
 rc=0; wait_pid "${pid_of[stt-plant-sim]}" "$(left_s)" || rc=$?
 (( rc == 124 )) && fail "stt-plant-sim did not finish within the test budget ($budget s)"
 echo "stt-plant-sim exited with $rc"
-if ! (( rc == 0 || rc == 1 )); then
+if ! (( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )); then
   for n in "${names[@]}"; do echo "== $n" >&2; tail -n 8 "${out_of[$n]}/$n.console.log" >&2; done
-  fail "stt-plant-sim exited with $rc (2 bad configuration, 3 fault)"
+  fail "stt-plant-sim exited with $rc ($(exit_name "$rc"))"
 fi
 for n in stt-obstacle-tracker stt-tube-generator stt-controller; do   # they leave on run-finished
   src_rc=0; wait_pid "${pid_of[$n]}" 10 || src_rc=$?
@@ -230,5 +232,6 @@ steps=$(( $(wc -l <"$out_a/trace.csv") - 1 ))
 # step each way, or the data did not travel between the "hosts".
 (( tx >= steps && rx >= steps )) ||
   fail "only $tx/$rx packets crossed the veth for $steps steps: the stages did not talk over UDP"
-[[ -f $out_a/obstacles.csv ]] && { cmp -s "$WORK/sim/obstacles.csv" "$out_a/obstacles.csv" || fail "obstacles.csv differ"; }
+[[ -f $out_a/obstacles.csv ]] || fail "no obstacles.csv from the stack"
+cmp -s "$WORK/sim/obstacles.csv" "$out_a/obstacles.csv" || fail "obstacles.csv differ"
 echo "PASS multi-host discovery server ($steps steps between $ns_a and $ns_b)"

@@ -74,9 +74,10 @@ TEST_F(Profiles, MissingFileIsAClearError) {
   EXPECT_EXIT(LoadAll("/nonexistent/profile.xml"), ::testing::ExitedWithCode(1), "does not exist");
 }
 TEST_F(Profiles, FileWithoutOurProfilesIsAClearError) {
-  // The verified participant-only profile has neither stt_participant nor endpoint profiles.
-  EXPECT_EXIT(LoadAll("/work/shared/design/loopback-profile.xml"), ::testing::ExitedWithCode(1),
-              "stt_participant");
+  // A participant-only profile: neither stt_participant nor endpoint profiles.
+  EXPECT_EXIT(
+      LoadAll(std::string(STT_SOURCE_DIR) + "/tests/services/data/participant_only_profile.xml"),
+      ::testing::ExitedWithCode(1), "stt_participant");
 }
 
 void TalkToSelf(const std::string& file, int domain) {
