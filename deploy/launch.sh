@@ -81,6 +81,13 @@ stop_all() {
 interrupted=0
 on_signal() { interrupted=1; }
 trap on_signal INT TERM
+# Ctrl-C reaches the whole process group: the stages may exit (with their own code) before this
+# script's trap has run, so every place that sees a process gone checks `interrupted` first.
+stop_interrupted() {
+  echo "launch.sh: interrupted, stopping the stack" >&2
+  stop_all
+  exit "$EXIT_INTERRUPTED"
+}
 
 for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
 echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out"
@@ -88,13 +95,14 @@ echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).
 ready_deadline=$((SECONDS + 40))
 while :; do
-  (( interrupted )) && { echo "launch.sh: interrupted" >&2; stop_all; exit "$EXIT_INTERRUPTED"; }
+  (( interrupted )) && stop_interrupted
   missing=()
   for n in "${names[@]}"; do [[ -f $out/$n.ready ]] || missing+=("$n"); done
   (( ${#missing[@]} == 0 )) && break
   for n in "${names[@]}"; do
     if ! kill -0 "${pid_of[$n]}" 2>/dev/null; then
       wait "${pid_of[$n]}"; rc=$?
+      (( interrupted )) && stop_interrupted
       echo "launch.sh: $n exited with $rc before the stack was ready (see $out/$n.console.log):" >&2
       tail -3 "$out/$n.console.log" >&2
       stop_all
@@ -113,7 +121,7 @@ duration=$(sed -nE 's/^  duration:[[:space:]]*([0-9.eE+-]+).*/\1/p' "$scenario" 
 started=$SECONDS
 next_report=$((SECONDS + 10))
 while kill -0 "$plant" 2>/dev/null; do
-  (( interrupted )) && { echo "launch.sh: interrupted, stopping the stack" >&2; stop_all; exit "$EXIT_INTERRUPTED"; }
+  (( interrupted )) && stop_interrupted
   if (( SECONDS >= next_report )); then
     t=$(tail -n 1 "$out/trace.csv" 2>/dev/null | cut -d, -f1)
     [[ $t =~ ^[0-9] ]] && printf 'launch.sh: t = %.1f s of at most %s s (%d s wall)\n' \
@@ -123,6 +131,7 @@ while kill -0 "$plant" 2>/dev/null; do
   sleep 0.1
 done
 wait "$plant"; rc=$?
+(( interrupted )) && stop_interrupted
 # The stages leave on the run-finished event; give them a moment, then stop what is left.
 deadline=$((SECONDS + 3))
 for n in stt-obstacle-tracker stt-tube-generator stt-controller; do

@@ -49,6 +49,7 @@ no_leftovers() {
   done
   for pid in $(pgrep -f -- "--out $out( |$)"); do left+=("$pid"); done
   (( ${#left[@]} == 0 )) && return 0
+  mapfile -t left < <(printf '%s\n' "${left[@]}" | sort -un)
   ps -o pid=,args= -p "${left[*]// /,}" >&2
   kill -KILL "${left[@]}" 2>/dev/null
   fail "launch.sh left processes running: ${left[*]}"

@@ -7,9 +7,11 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
 sed -E 's/^(  duration:).*/\1 120.0/' "$STT_SOURCE_DIR/deploy/scenarios/mobile_robot_2d.yaml" \
   > "$WORK/long.yaml"
-# setsid gives the launcher its own process group, as a terminal's foreground job has.
-spawn "$WORK/launch.log" setsid env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
-  "$WORK/long.yaml" --out "$WORK/run" --domain "$domain"
+# setsid gives the launcher its own process group, as a terminal's foreground job has. A
+# background job of this (non-interactive) script starts with SIGINT ignored, which a bash
+# script cannot trap; a terminal's foreground job has it at its default: restore that.
+spawn "$WORK/launch.log" setsid env --default-signal=INT STT_BIN_DIR="$STT_BIN_DIR" \
+  "$STT_SOURCE_DIR/deploy/launch.sh" "$WORK/long.yaml" --out "$WORK/run" --domain "$domain"
 launcher=$SPAWNED_PID
 for _ in $(seq 1 300); do
   grep -q "all processes matched" "$WORK/launch.log" 2>/dev/null && break
