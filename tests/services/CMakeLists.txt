@@ -2,6 +2,13 @@
 # names the loopback guard (a command that runs its arguments in a fresh network namespace and
 # fails if a packet leaves loopback), runs inside it. deploy/run-tests.sh finds the guard and
 # passes it here (and runs the whole ctest inside it too); without it, run ctest in the guard.
+
+# The process/SHM library of launch.sh and the stack tests, with stand-ins (no DDS). A reap_all
+# that never sends SIGKILL hangs on its stand-in: the timeout turns that into a failure.
+add_test(NAME stt_processes_lib
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/processes_lib_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(stt_processes_lib PROPERTIES TIMEOUT 60)
+
 if(NOT STT_BUILD_DDS)
   return()
 endif()
