@@ -28,7 +28,7 @@ realtime=()
 timeout=5
 extra=()
 
-usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit "$EXIT_CONFIG"; }
+usage() { sed -n '2,/^[^#]/s/^# \{0,1\}//p' "${BASH_SOURCE[0]}" >&2; exit "$EXIT_CONFIG"; }
 (( $# >= 1 )) || usage
 scenario=""
 while (( $# )); do
