@@ -1,8 +1,8 @@
 // Parameter checks shared by the core's constructors: they throw std::invalid_argument naming
-// the parameter and its value (user input errors), as opposed to assert for internal invariants.
-// Scenario parameters are checked against their entry of the parameter table (stt/parameters.hpp)
-// and named by their scenario key, so the core and the loader refuse the same values with the
-// same words (docs/SCENARIO.md).
+// the parameter and its value (user input errors), as opposed to STT_DEMAND (stt/demand.hpp) for
+// internal invariants. Scenario parameters are checked against their entry of the parameter
+// table (stt/parameters.hpp) and named by their scenario key, so the core and the loader refuse
+// the same values with the same words (docs/SCENARIO.md).
 #pragma once
 
 #include <cmath>

@@ -8,51 +8,14 @@
 
 #include "stt/bounded_transform.hpp"
 
+#include "test_parameters.hpp"
+
 namespace stt {
 namespace {
 
-Vec V2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
-Vec V3(double a, double b, double c) {
-  Vec v(3);
-  v << a, b, c;
-  return v;
-}
-
-// The ARCHITECTURE.md example (the paper's 2-D case study with v_bar = 0.25, a = 1).
-DesignInputs Example2D() {
-  DesignInputs d;
-  d.tube.start = V2(0.0, -0.3);
-  d.tube.target = V2(3.0, 3.0);
-  d.tube.target_radius = 0.8;
-  d.tube.k1 = 0.06;
-  d.tube.k2 = 0.03;
-  d.tube.k3 = 0.03;
-  d.tube.epsilon = 0.1;
-  d.tube.acting_radius = 0.5;
-  d.tube.r_max = 0.45;
-  d.tube.r_min = 0.4;
-  d.tube.nu = 50.0;
-  d.controller.tau_max = V2(13.0, 13.0);
-  d.controller.v_max = 0.25;
-  d.controller.mu_v = 0.5;
-  d.controller.p_v = V2(0.05, 0.05);
-  d.controller.q_v = V2(0.005, 0.005);
-  d.controller.psi_a = 1.0;
-  d.bounds.tau_max = d.controller.tau_max;
-  d.bounds.m_lower = 0.25;
-  d.bounds.m_i = 0.25;
-  d.bounds.d_max = V2(0.1, 0.1);
-  d.bounds.vm_max = V2(0.05, 0.05);
-  d.speed_bound = 0.025;
-  d.initial_set = Ball{V2(0.0, -0.3), 0.8};
-  d.target_set = Ball{V2(3.0, 3.0), 0.8};
-  d.initial_state = PlantState{0.0, V2(0.0, -0.3), V2(0.0, 0.0)};
-  return d;
-}
+using test::MobileRobot2DDesign;
+using test::V2;
+using test::V3;
 
 const FeasibilityCondition& Find(const FeasibilityReport& r, const std::string& name) {
   for (const auto& c : r.conditions) {
@@ -169,7 +132,7 @@ TEST(ReferenceAccelerationBound, PaperStatementIsExceededWhenVbarIsAboveOne) {
 }
 
 TEST(CheckFeasibility, FindsTheArchitectureExampleFeasibleNeedingAbout3Point3Newtons) {
-  const FeasibilityReport r = CheckFeasibility(Example2D());
+  const FeasibilityReport r = CheckFeasibility(MobileRobot2DDesign());
   ASSERT_TRUE(r.feasible()) << (r.first_failure() ? r.first_failure()->name : "");
   EXPECT_EQ(r.bound, AccelerationBound::kSound);
   // By hand with alpha 1.534, beta 0.956, theta 1.256 (a = 1):
@@ -190,7 +153,7 @@ TEST(CheckFeasibility, FindsTheArchitectureExampleFeasibleNeedingAbout3Point3New
 }
 
 TEST(CheckFeasibility, UsesThePaperStatementOnlyWhenAskedAndReportsBothBounds) {
-  const FeasibilityReport r = CheckFeasibility(Example2D(), AccelerationBound::kPaper);
+  const FeasibilityReport r = CheckFeasibility(MobileRobot2DDesign(), AccelerationBound::kPaper);
   EXPECT_EQ(r.bound, AccelerationBound::kPaper);
   EXPECT_NEAR(r.reference_acceleration, 2.859, 2e-3);
   EXPECT_NEAR(Find(r, "tau_bar[0]").required, 11.82, 1e-2);
@@ -244,7 +207,7 @@ TEST(CheckFeasibility, RefusesTheQuadrotorWithThePaperGainsThatThePaperStatement
 
 // exp(-nu r) underflows to 0 for nu r > ~745: the literal formula gave r_lo = +inf.
 TEST(CheckFeasibility, KeepsTheGuaranteedRadiusFiniteForALargeNuAndRefusesAStartOutsideIt) {
-  DesignInputs d = Example2D();
+  DesignInputs d = MobileRobot2DDesign();
   d.tube.nu = 2000.0;
   d.initial_state.x[0] += 0.44;  // inside S (0.8), outside every tube radius (<= 0.4)
   const FeasibilityReport r = CheckFeasibility(d);
@@ -261,7 +224,7 @@ TEST(CheckFeasibility, KeepsTheGuaranteedRadiusFiniteForALargeNuAndRefusesAStart
 // (0.398) but not at the radius the tube actually starts with (r_max = 0.45, no unsafe set):
 // the controller's first step has |eps_v| = 1.43.
 TEST(CheckFeasibility, ChecksTheInitialFunnelAtTheRadiusTheRunStartsFrom) {
-  DesignInputs d = Example2D();
+  DesignInputs d = MobileRobot2DDesign();
   d.initial_state.x = d.tube.start + V2(0.3, 0.0);
   d.initial_state.v = V2(-0.28, 0.0);
   const FeasibilityReport r = CheckFeasibility(d);
@@ -281,7 +244,7 @@ TEST(CheckFeasibility, ChecksTheInitialFunnelAtTheRadiusTheRunStartsFrom) {
 // design does not list, so r(0) can be anything down to the guaranteed radius: a start inside the
 // funnel at r(0) = r_max but outside it at r_lo is refused.
 TEST(CheckFeasibility, ChecksTheInitialFunnelForEveryStartRadiusDownToTheGuaranteedOne) {
-  DesignInputs d = Example2D();
+  DesignInputs d = MobileRobot2DDesign();
   d.controller.v_max = 1.0;
   const BoundedTransform psi(1.0);
   d.initial_state.x = d.tube.start + V2(0.2, 0.0);
@@ -296,7 +259,7 @@ TEST(CheckFeasibility, ChecksTheInitialFunnelForEveryStartRadiusDownToTheGuarant
 // The same start with the tube starting next to an unsafe set: r(0) is then the smooth minimum
 // of r_max and d1(0), as the tube computes it.
 TEST(CheckFeasibility, TakesTheInitialRadiusFromTheTubeAtTheUnsafeSetsOfTimeZero) {
-  DesignInputs d = Example2D();
+  DesignInputs d = MobileRobot2DDesign();
   Obstacle o;
   o.id = 3;
   o.center = d.tube.start + V2(0.0, 0.65);
@@ -309,7 +272,7 @@ TEST(CheckFeasibility, TakesTheInitialRadiusFromTheTubeAtTheUnsafeSetsOfTimeZero
 }
 
 TEST(CheckFeasibility, RefusesTooLittleTorqueNamingTheAxisAndTheNumbers) {
-  DesignInputs d = Example2D();
+  DesignInputs d = MobileRobot2DDesign();
   d.controller.tau_max = V2(13.0, 3.0);
   const FeasibilityReport r = CheckFeasibility(d);
   ASSERT_FALSE(r.feasible());
@@ -343,7 +306,7 @@ TEST(CheckFeasibility, RefusesEachSideConditionWhenBroken) {
       {"|e_v(0)|<p_v[1]", [](DesignInputs& d) { d.initial_state.v[1] = 0.06; }},
   };
   for (const Case& c : cases) {
-    DesignInputs d = Example2D();
+    DesignInputs d = MobileRobot2DDesign();
     c.breaks(d);
     const FeasibilityReport r = CheckFeasibility(d);
     EXPECT_FALSE(Find(r, c.name).holds) << c.name;
@@ -352,7 +315,7 @@ TEST(CheckFeasibility, RefusesEachSideConditionWhenBroken) {
 }
 
 TEST(CheckFeasibility, RequiresTheStartToBeClearOfTheInitialUnsafeSets) {
-  DesignInputs d = Example2D();
+  DesignInputs d = MobileRobot2DDesign();
   Obstacle o;
   o.center = V2(0.5, -0.3);
   o.radius = 0.2;
