@@ -340,7 +340,7 @@ TEST(FindActingUnsafeSet, MergesOnlyTheSetsInsideTheActingRegion) {
   EXPECT_EQ(once.merges, 1);
   EXPECT_EQ(once.crowded, 1);
   EXPECT_EQ(once.acting_sets, 2);
-  TubeParameters p = Paper2D();
+  TubeParameters p = MobileRobot2DTube();
   p.start = c;
   const TubeGenerator tube(p);
   const TubeSample sample = tube.evaluate(tube.initial_state(), three);
