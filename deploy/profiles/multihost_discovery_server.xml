@@ -8,7 +8,7 @@
        Server id 0 has the GUID prefix 44.53.00.5f.45.50.52.4f.53.49.4d.41 (the fastdds CLI's
        default for -i 0). Every process of the stack is a CLIENT of that server: no multicast
        discovery happens; user data flows over UDPv4 unicast between the hosts. Test this only
-       between network namespaces that the test creates (ARCHITECTURE.md). -->
+       between network namespaces that the test creates (docs/ARCHITECTURE.md). -->
   <profiles>
     <transport_descriptors>
       <transport_descriptor>

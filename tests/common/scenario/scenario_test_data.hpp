@@ -5,10 +5,10 @@
 
 namespace stt::test {
 
-// The ARCHITECTURE.md example, minus the two entries that example shows only to document the
-// schema and that are refused in a real file: plant.inertia (spacecraft only) and rt_stt (only
-// with method: rt_stt). Every other key, optional ones included, is present. One key per line so
-// that table-driven tests can mutate a single line.
+// The starting design's example scenario (the paper's 2-D case study), minus the two entries that
+// example shows only to document the schema and that are refused in a real file: plant.inertia
+// (spacecraft only) and rt_stt (only with method: rt_stt). Every other key, optional ones included,
+// is present. One key per line so that table-driven tests can mutate a single line.
 inline const std::string kValid2d = R"(name: mobile_robot_2d
 method: input_constrained
 plant:

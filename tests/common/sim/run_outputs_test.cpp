@@ -48,7 +48,8 @@ TEST(RunOutputWriter, WritesTheContractedColumnsAndSummaryKeys) {
     writer.write_summary(s);
   }
   const std::string trace = Slurp(dir / "trace.csv");
-  EXPECT_EQ(trace.substr(0, trace.find('\n')), "t,x0,x1,v0,v1,c0,c1,r,tau0,tau1,e1,clearance,crowded,clamped");
+  EXPECT_EQ(trace.substr(0, trace.find('\n')),
+            "t,x0,x1,v0,v1,c0,c1,r,tau0,tau1,e1,clearance,crowded,clamped");
   // Shortest round-trip text: 1/3 reads back exactly.
   EXPECT_NE(trace.find("0.3333333333333333,-2,0.25,1.5,0,0\n"), std::string::npos) << trace;
   const std::string obstacles = Slurp(dir / "obstacles.csv");

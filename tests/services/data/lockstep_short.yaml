@@ -1,4 +1,4 @@
-# Short 2-D run for the lockstep equality test (the ARCHITECTURE.md example, 1.5 s, noisy
+# Short 2-D run for the lockstep equality test (the starting design's example, the paper's 2-D case study, 1.5 s, noisy
 # measurements so the tracker matters). Not expected to reach the target in that time.
 name: lockstep_short
 method: input_constrained

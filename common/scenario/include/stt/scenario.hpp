@@ -44,7 +44,7 @@ struct RandomObstacles {
   double radius_max = 0.0;
   Vec region_min;
   Vec region_max;
-  double min_gap = 0.0;  // m: minimum surface gap between random obstacles at t = 0 (optional)
+  double min_gap = 0.0;      // m: minimum surface gap between random obstacles at t = 0 (optional)
   double gap_horizon = 0.0;  // s: min_gap holds over [0, gap_horizon] (0: at t = 0 only)
 };
 
