@@ -36,25 +36,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
                    rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue);
   Writer<msg::Command, msg::CommandPubSubType> commands(
       participant, kCommandTopic, QosProfileName(kCommandTopic, rt, Endpoint::kWriter));
-  SimEventReader events(participant, kSimEventsTopic,
-                        QosProfileName(kSimEventsTopic, rt, Endpoint::kReader),
-                        SimEventReader::Mode::kQueue);
-  HealthPublisher health(participant, kControllerNode, o.health_period);
-  DropCounter drops;
-  HealthReport report;
-
-  health.update(report, 0, 0, true);
-  const std::string unmatched = WaitForMatches(
-      {{&states, 1}, {&tubes, 1}, {&commands, 1}, {&events, 1}}, o.match_timeout, StopFlag());
-  if (!unmatched.empty()) {
-    log.error("{}", unmatched);
-    return StopRequested() ? kExitOk : kExitFault;
-  }
-  AnnounceReady(kControllerNode, o.out, "matched");
-  log.info("matched: plant state, tube, command, sim events");
+  StageCommon common(participant, kControllerNode, o);
+  if (!common.join({{&states, 1}, {&tubes, 1}, {&commands, 1}}, "plant state, tube, command", log))
+    return common.failed_start_code();
 
   const stt::ControllerStage stage(scenario);
-  LockstepInputs<StateReader, TubeReader> lockstep(states, tubes, n, drops, log);
+  LockstepInputs<StateReader, TubeReader> lockstep(states, tubes, n, common.drops, log);
   IdleWatchdog idle(opt.idle_timeout_s);
   std::int64_t next_k = 0, stamp = 0;
   bool was_stale = false;
@@ -66,14 +53,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   auto publish = [&](const stt::ControlOutput& u, double t, std::int64_t seq, std::int64_t ns) {
     msg::Command m = ToMsg(CommandSample{t, u}, Meta{ns, seq, kControllerNode});
     if (!commands.write(m)) log.warn("command for step {} not written", seq);
-    ++report.processed;
-    report.flags = u.flags;
+    ++common.report.processed;
+    common.report.flags = u.flags;
     stamp = ns;
   };
 
   int code = kExitOk;
   while (!StopRequested()) {
-    if (TakeRunEnded(events, drops, log)) break;
+    if (TakeRunEnded(common.events, common.drops, log)) break;
     if (!rt) {
       // Read -> step -> write, one step at a time, in order.
       while (auto in = lockstep.next(next_k, 0.05)) {
@@ -88,8 +75,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
         code = kExitFault;
         break;
       }
-      report.input_age = idle.idle_s();
-      report.state = HealthState::kRunning;
+      common.report.input_age = idle.idle_s();
+      common.report.state = HealthState::kRunning;
     } else {
       std::this_thread::sleep_until(next_tick);
       next_tick += period;
@@ -97,11 +84,11 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
       const auto now = Clock::now();
       const Latest<msg::PlantState>* state = states.latest();
       const Latest<msg::Tube>* tube = tubes.latest();
-      const auto s = state ? FromMsg(state->msg, n, drops) : std::nullopt;
-      const auto t = tube ? FromMsg(tube->msg, n, drops) : std::nullopt;
+      const auto s = state ? FromMsg(state->msg, n, common.drops) : std::nullopt;
+      const auto t = tube ? FromMsg(tube->msg, n, common.drops) : std::nullopt;
       const double state_age = state ? Seconds(now - state->arrival) : 1e300;
       const double tube_age = tube ? Seconds(now - tube->arrival) : 1e300;
-      report.input_age = std::max(state_age, tube_age);
+      common.report.input_age = std::max(state_age, tube_age);
       if (s) {
         // Step: the control law, replaced by the bounded brake when an input is stale.
         const bool stale = state_age > o.stale || tube_age > o.stale || !t;
@@ -110,33 +97,33 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
         if (stale) {
           u.tau = stage.BrakeTau(s->value.v);
           u.flags |= stt::kControlStaleInput;
-          ++report.stale;
+          ++common.report.stale;
           if (!was_stale) {
             log.warn(
                 "stale input (state age {:.3f} s, tube age {:.3f} s > {:.3f} s): "
                 "commanding the bounded brake",
                 state_age, tube_age, o.stale);
-            health.update(report, stamp, s->meta.seq, true);
+            common.health.update(common.report, stamp, s->meta.seq, true);
           }
         } else if (was_stale) {
           log.info("inputs fresh again: nominal control resumed");
         }
         was_stale = stale;
-        report.state = stale ? HealthState::kDegraded : HealthState::kRunning;
+        common.report.state = stale ? HealthState::kDegraded : HealthState::kRunning;
         // Write.
         publish(u, s->value.t, s->meta.seq, s->meta.stamp_ns);
       }
     }
-    report.dropped = drops.total();
-    report.deadline_missed = states.deadline_missed() + tubes.deadline_missed();
-    report.detail = was_stale ? "stale input: bounded brake" : "";
-    health.update(report, stamp, next_k);
+    common.report.dropped = common.drops.total();
+    common.report.deadline_missed = states.deadline_missed() + tubes.deadline_missed();
+    common.report.detail = was_stale ? "stale input: bounded brake" : "";
+    common.health.update(common.report, stamp, next_k);
   }
-  health.finish(report, code, stamp, next_k);
+  common.health.finish(common.report, code, stamp, next_k);
   log.info(
       "published {} commands ({} with the stale brake), dropped {} messages; requested-deadline "
       "misses: plant state {}, tube {}",
-      report.processed, report.stale, drops.total(), states.deadline_missed(),
+      common.report.processed, common.report.stale, common.drops.total(), states.deadline_missed(),
       tubes.deadline_missed());
   return code;
 }

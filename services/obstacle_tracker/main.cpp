@@ -29,22 +29,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
   Writer<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType> estimates(
       participant, kObstacleEstimatesTopic,
       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kWriter));
-  SimEventReader events(participant, kSimEventsTopic,
-                        QosProfileName(kSimEventsTopic, rt, Endpoint::kReader),
-                        SimEventReader::Mode::kQueue);
-  HealthPublisher health(participant, kObstacleTrackerNode, o.health_period);
-  DropCounter drops;
-  HealthReport report;
-
-  health.update(report, 0, 0, true);
-  const std::string unmatched = WaitForMatches({{&measurements, 1}, {&estimates, 1}, {&events, 1}},
-                                               o.match_timeout, StopFlag());
-  if (!unmatched.empty()) {
-    log.error("{}", unmatched);
-    return StopRequested() ? kExitOk : kExitFault;
-  }
-  AnnounceReady(kObstacleTrackerNode, o.out, "matched");
-  log.info("matched: measurements, estimates, sim events");
+  StageCommon common(participant, kObstacleTrackerNode, o);
+  if (!common.join({{&measurements, 1}, {&estimates, 1}}, "measurements, estimates", log))
+    return common.failed_start_code();
 
   const stt::TrackerStage stage(scenario);
   stt::TrackerState tracks;
@@ -57,9 +44,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
 
   // Step one batch and write its estimates with the batch's header.
   auto process = [&](const msg::ObstacleMeasurements& m) {
-    const auto in = FromMsg(m, n, drops);
+    const auto in = FromMsg(m, n, common.drops);
     if (!in) {
-      log.warn("dropped a measurement batch: {}", drops.last_reason());
+      log.warn("dropped a measurement batch: {}", common.drops.last_reason());
       return;
     }
     stt::TrackerStage::Result result = stage.Step(tracks, in->value.measurements, in->value.t);
@@ -69,13 +56,13 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
     if (!estimates.write(out)) log.warn("estimates for step {} not written", in->meta.seq);
     stamp = in->meta.stamp_ns;
     seq = in->meta.seq;
-    ++report.processed;
+    ++common.report.processed;
     idle.fed();
   };
 
   int code = kExitOk;
   while (!StopRequested()) {
-    if (TakeRunEnded(events, drops, log)) break;
+    if (TakeRunEnded(common.events, common.drops, log)) break;
     if (rt) {
       std::this_thread::sleep_until(next_tick);
       next_tick += period;
@@ -93,15 +80,15 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
       code = kExitFault;
       break;
     }
-    report.state = HealthState::kRunning;
-    report.dropped = drops.total();
-    report.deadline_missed = measurements.deadline_missed();
-    report.input_age = idle.idle_s();
-    report.detail = "tracks " + std::to_string(tracks.tracks.size());
-    health.update(report, stamp, seq);
+    common.report.state = HealthState::kRunning;
+    common.report.dropped = common.drops.total();
+    common.report.deadline_missed = measurements.deadline_missed();
+    common.report.input_age = idle.idle_s();
+    common.report.detail = "tracks " + std::to_string(tracks.tracks.size());
+    common.health.update(common.report, stamp, seq);
   }
-  health.finish(report, code, stamp, seq);
-  log.info("processed {} batches, dropped {}", report.processed, drops.total());
+  common.health.finish(common.report, code, stamp, seq);
+  log.info("processed {} batches, dropped {}", common.report.processed, common.drops.total());
   return code;
 }
 

@@ -142,14 +142,15 @@ class PlantSimulator {
       const std::vector<stt::Obstacle> truth = sense(state);
       // Read the newest command and tube (zero-order hold; never blocks).
       std::optional<stt::ControlOutput> control = io_.fresh_command(o_.stale, s_.dimension);
-      note_staleness(command_stale_, !control, "command", "plant applies the bounded brake",
-                     state.t);
+      io_.note_staleness(stack_, command_stale_, !control, "command",
+                         "plant applies the bounded brake", o_.stale, k_, state.t);
       if (!control) {
         control = brake_.BrakeOutput(state.v);
         ++stack_.stale_commands;
       }
       if (const auto stale = io_.tube_stale(o_.stale, s_.dimension, last_tube_)) {
-        note_staleness(tube_stale_, *stale, "tube", "tube generator not answering", state.t);
+        io_.note_staleness(stack_, tube_stale_, *stale, "tube", "tube generator not answering",
+                           o_.stale, k_, state.t);
       }
       health_.stale = stack_.stale_commands;
       health_.state =
@@ -158,23 +159,9 @@ class PlantSimulator {
     }
   }
 
-  // Logs (and reports as a fault event) the moment an input turns stale or fresh again.
-  void note_staleness(bool& was, bool stale, const char* input, const char* consequence, double t) {
-    if (stale == was) return;
-    was = stale;
-    if (!stale) return log_.info("{} fresh again at t = {:.3f} s", input, t);
-    const std::string what = std::string(input) + " stale (older than " + std::to_string(o_.stale) +
-                             " s): " + consequence;
-    stack_.fault_log.push_back("t = " + std::to_string(t) + " s: " + what);
-    log_.warn("FAULT {}", what);
-    io_.publish_event(SimEventKind::kFault, k_, t, 0.0, what);
-  }
-
   void fault(const std::string& what) {
     fault_ = what;
-    stack_.fault_log.push_back(what);
-    log_.error("FAULT {}", what);
-    io_.publish_event(SimEventKind::kFault, k_, stt::StepTime(k_, s_.sim.dt), 0.0, what);
+    io_.fault(stack_, k_, stt::StepTime(k_, s_.sim.dt), what);
     health_.state = HealthState::kFault;
     health_.detail = what;
   }

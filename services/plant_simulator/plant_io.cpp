@@ -61,6 +61,22 @@ void PlantIo::health_tick(HealthReport& report, std::int64_t stamp_ns, std::int6
   health_.update(report, stamp_ns, k, force);
 }
 
+void PlantIo::fault(StackReport& report, std::int64_t k, double t, const std::string& what) {
+  report.fault_log.push_back("t = " + std::to_string(t) + " s: " + what);
+  log_.warn("FAULT {}", what);
+  publish_event(SimEventKind::kFault, k, t, 0.0, what);
+}
+
+void PlantIo::note_staleness(StackReport& report, bool& was, bool stale, const char* input,
+                             const char* consequence, double stale_s, std::int64_t k, double t) {
+  if (stale == was) return;
+  was = stale;
+  if (!stale) return log_.info("{} fresh again at t = {:.3f} s", input, t);
+  fault(
+      report, k, t,
+      std::string(input) + " stale (older than " + std::to_string(stale_s) + " s): " + consequence);
+}
+
 std::optional<ControlOutput> PlantIo::fresh_command(double stale_s, int dimension) {
   const Latest<stt_msgs::msg::Command>* c = commands.latest();
   if (c == nullptr) return std::nullopt;

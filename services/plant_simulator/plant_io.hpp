@@ -36,6 +36,13 @@ class PlantIo {
                      const std::string& detail);
   // Takes the other processes' health and publishes this one's when its period has passed.
   void health_tick(HealthReport& report, std::int64_t stamp_ns, std::int64_t k, bool force = false);
+  // A fault of the run: logged, kept with its sim time in `report.fault_log`, published as an
+  // event.
+  void fault(StackReport& report, std::int64_t k, double t, const std::string& what);
+  // Logs the moment `input` turns stale (older than `stale_s`: a fault, `consequence` says what
+  // follows) or fresh again; `was` holds the input's state. Builds no string unless it changed.
+  void note_staleness(StackReport& report, bool& was, bool stale, const char* input,
+                      const char* consequence, double stale_s, std::int64_t k, double t);
   // Realtime read (never blocks): the newest command when it is at most `stale_s` old and
   // valid; samples the sense-to-act latency.
   std::optional<ControlOutput> fresh_command(double stale_s, int dimension);

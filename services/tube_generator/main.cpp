@@ -40,27 +40,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
                       rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue);
   Writer<msg::Tube, msg::TubePubSubType> tubes(participant, kTubeTopic,
                                                QosProfileName(kTubeTopic, rt, Endpoint::kWriter));
-  SimEventReader events(participant, kSimEventsTopic,
-                        QosProfileName(kSimEventsTopic, rt, Endpoint::kReader),
-                        SimEventReader::Mode::kQueue);
-  HealthPublisher health(participant, kTubeGeneratorNode, o.health_period);
-  DropCounter drops;
-  HealthReport report;
-
-  health.update(report, 0, 0, true);
-  // The tube goes to the controller and to the plant simulator (recording).
-  const std::string unmatched = WaitForMatches(
-      {{&states, 1}, {&estimates, 1}, {&tubes, 2}, {&events, 1}}, o.match_timeout, StopFlag());
-  if (!unmatched.empty()) {
-    log.error("{}", unmatched);
-    return StopRequested() ? kExitOk : kExitFault;
-  }
-  AnnounceReady(kTubeGeneratorNode, o.out, "matched");
-  log.info("matched: plant state, estimates, tube (2 readers), sim events");
+  StageCommon common(participant, kTubeGeneratorNode, o);
+  if (!common.join({{&states, 1}, {&estimates, 1}, {&tubes, 2}},
+                   "plant state, estimates, tube (controller and plant simulator)", log))
+    return common.failed_start_code();
 
   const stt::TubeStage stage(scenario);
   stt::TubeState tube_state = stage.InitialState();
-  LockstepInputs<StateReader, EstReader> lockstep(states, estimates, n, drops, log);
+  LockstepInputs<StateReader, EstReader> lockstep(states, estimates, n, common.drops, log);
   IdleWatchdog idle(opt.idle_timeout_s);
   std::int64_t next_k = 0, stamp = 0;
   std::uint64_t last_state_count = 0;
@@ -72,13 +59,13 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   auto publish = [&](const stt::TubeSample& sample, std::int64_t seq, std::int64_t ns) {
     msg::Tube m = ToMsg(sample, Meta{ns, seq, kTubeGeneratorNode});
     if (!tubes.write(m)) log.warn("tube for step {} not written", seq);
-    ++report.processed;
+    ++common.report.processed;
     stamp = ns;
   };
 
   int code = kExitOk;
   while (!StopRequested()) {
-    if (TakeRunEnded(events, drops, log)) break;
+    if (TakeRunEnded(common.events, common.drops, log)) break;
     if (!rt) {
       // Read -> step -> write, one step at a time, in order.
       while (auto in = lockstep.next(next_k, 0.05)) {
@@ -95,7 +82,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
         code = kExitFault;
         break;
       }
-      report.input_age = idle.idle_s();
+      common.report.input_age = idle.idle_s();
     } else {
       std::this_thread::sleep_until(next_tick);
       next_tick += period;
@@ -104,8 +91,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
       const Latest<msg::ObstacleEstimates>* est = estimates.latest();
       if (state && est && state->count != last_state_count) {
         last_state_count = state->count;
-        const auto s = FromMsg(state->msg, n, drops);
-        const auto e = FromMsg(est->msg, n, drops);
+        const auto s = FromMsg(state->msg, n, common.drops);
+        const auto e = FromMsg(est->msg, n, common.drops);
         if (s && e) {
           const double t = s->value.t;
           if (!last_sample && t > opt.resume_after_s) {
@@ -122,16 +109,18 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
           last_sample = sample;
         }
       }
-      report.input_age = state ? Seconds(now - state->arrival) : 1e300;
-      if (est) report.input_age = std::max(report.input_age, Seconds(now - est->arrival));
+      common.report.input_age = state ? Seconds(now - state->arrival) : 1e300;
+      if (est)
+        common.report.input_age = std::max(common.report.input_age, Seconds(now - est->arrival));
     }
-    report.state = HealthState::kRunning;
-    report.dropped = drops.total();
-    report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
-    health.update(report, stamp, next_k);
+    common.report.state = HealthState::kRunning;
+    common.report.dropped = common.drops.total();
+    common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
+    common.health.update(common.report, stamp, next_k);
   }
-  health.finish(report, code, stamp, next_k);
-  log.info("published {} tube samples, dropped {} messages", report.processed, drops.total());
+  common.health.finish(common.report, code, stamp, next_k);
+  log.info("published {} tube samples, dropped {} messages", common.report.processed,
+           common.drops.total());
   return code;
 }
 

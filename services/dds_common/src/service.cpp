@@ -178,6 +178,30 @@ bool TakeRunEnded(SimEventReader& events, DropCounter& drops, spdlog::logger& lo
   return ended;
 }
 
+StageCommon::StageCommon(Participant& participant, const std::string& node_name,
+                         const ServiceOptions& o)
+    : node(node_name),
+      options(o),
+      events(participant, kSimEventsTopic,
+             QosProfileName(kSimEventsTopic, o.realtime, Endpoint::kReader),
+             SimEventReader::Mode::kQueue),
+      health(participant, node_name, o.health_period) {}
+
+bool StageCommon::join(const std::vector<MatchRequirement>& endpoints, const std::string& what,
+                       spdlog::logger& log) {
+  health.update(report, 0, 0, true);
+  std::vector<MatchRequirement> all = endpoints;
+  all.push_back({&events, 1});
+  const std::string unmatched = WaitForMatches(all, options.match_timeout, StopFlag());
+  if (!unmatched.empty()) {
+    log.error("{}", unmatched);
+    return false;
+  }
+  AnnounceReady(node, options.out, "matched");
+  log.info("matched: {}, sim events", what);
+  return true;
+}
+
 HealthPublisher::HealthPublisher(Participant& participant, std::string node, double period_s)
     : writer_(participant, kHealthTopic, QosProfileName(kHealthTopic, false, Endpoint::kWriter)),
       node_(std::move(node)),

@@ -139,6 +139,25 @@ class HealthPublisher {
   std::uint64_t failed_writes_ = 0;
 };
 
+// What every computing stage has besides its own topics: the end-of-run events it leaves on, its
+// health message and the counter of the inputs it dropped.
+struct StageCommon {
+  StageCommon(Participant& participant, const std::string& node, const ServiceOptions& options);
+  // The start of a stage: the first health message, then waiting until `endpoints` (and the
+  // events reader) matched, then the readiness file. False, logged, when they did not (a stop
+  // request or --match-timeout); the stage then exits with failed_start_code().
+  bool join(const std::vector<MatchRequirement>& endpoints, const std::string& what,
+            spdlog::logger& log);
+  int failed_start_code() const { return StopRequested() ? kExitOk : kExitFault; }
+
+  std::string node;
+  const ServiceOptions& options;
+  SimEventReader events;
+  HealthPublisher health;
+  DropCounter drops;
+  HealthReport report;
+};
+
 // Lockstep: a stage that has started gives up after `limit_s` of wall time without input (its
 // upstream is gone); before the first input it waits for the run to start.
 class IdleWatchdog {
