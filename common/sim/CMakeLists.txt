@@ -8,7 +8,7 @@ set_target_properties(stt_stages PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # What a run is (record, verdict, exit codes, output files) and the simulated world around the
 # plant (true obstacles, measurements). No Bullet.
 find_package(nlohmann_json 3 REQUIRED)
-add_library(stt_run src/run.cpp src/run_outputs.cpp src/world.cpp)
+add_library(stt_run src/certificate_monitor.cpp src/run.cpp src/run_outputs.cpp src/world.cpp)
 target_include_directories(stt_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stt_run PUBLIC stt_core stt_scenario nlohmann_json::nlohmann_json
                               PRIVATE stt_warnings)

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "stt/certificate_monitor.hpp"
 #include "stt/closed_loop.hpp"
 #include "stt/feasibility.hpp"
 #include "stt/run.hpp"
@@ -93,12 +94,13 @@ int main(int argc, char** argv) {
     if (progress) std::fprintf(stderr, "\n");
     std::printf(
         "%s: %s; reached %s at %.3f s, max |tau|/tau_max %.4f, tube exits %lld, "
-        "collisions %lld, min clearance %.4f, %lld steps in %.2f s wall (%.1fx real time)\n",
+        "collisions %lld, min clearance %.4f, %lld steps in %.2f s wall (%.1fx real time); %s\n",
         scenario.name.c_str(), stt::ToString(summary.outcome), summary.reached ? "yes" : "no",
         summary.reach_time, summary.max_tau_ratio, static_cast<long long>(summary.tube_exits),
         static_cast<long long>(summary.collisions), summary.min_clearance,
         static_cast<long long>(summary.steps), summary.wall_time,
-        summary.sim_time / std::max(summary.wall_time, 1e-9));
+        summary.sim_time / std::max(summary.wall_time, 1e-9),
+        stt::CertificateOneLine(summary.certificate).c_str());
     return ExitCode(summary.outcome);
   } catch (const std::invalid_argument& e) {
     std::cerr << "stt-sim: " << path << ": " << e.what() << "\n";

@@ -8,10 +8,6 @@
 namespace stt {
 namespace {
 
-// Error flags (as opposed to the informative outside-tube/outside-funnel ones).
-constexpr std::uint32_t kErrorFlags =
-    kControlNonFiniteState | kControlNonFiniteTube | kControlDimensionMismatch | kControlStaleInput;
-
 bool Inside(const Ball& ball, const Vec& x) { return (x - ball.center).norm() <= ball.radius; }
 
 }  // namespace
@@ -45,6 +41,7 @@ std::vector<std::string> UnmetCriteria(const RunSummary& s) {
   if (s.collisions > 0) unmet.push_back("collision");
   // The input bound is part of the task for every method: the baseline's excess fails it too.
   if (!(s.max_tau_ratio <= 1.0)) unmet.push_back("|tau| > tau_max");
+  for (std::string& exceeded : s.certificate.exceeded()) unmet.push_back(std::move(exceeded));
   return unmet;
 }
 
@@ -63,7 +60,7 @@ std::int64_t LastStep(const Scenario& scenario) {
 }
 
 SummaryAccumulator::SummaryAccumulator(const Scenario& scenario, const FeasibilityReport& report)
-    : target_(scenario.target_set) {
+    : monitor_(scenario, report), target_(scenario.target_set) {
   s_.scenario = scenario.name;
   s_.method = ToString(scenario.method);
   s_.feasible = report.feasible();
@@ -97,7 +94,8 @@ void SummaryAccumulator::add(const StepRecord& r) {
   if (r.tube.merges > 0) ++s_.merged_steps;
   if (r.tube.crowded > 0) ++s_.crowded_steps;
   if (r.tube.lambda_clamped) ++s_.clamped_steps;
-  if (r.control.flags & kErrorFlags) ++s_.flagged_commands;
+  if (r.control.flags & kControlErrorFlags) ++s_.flagged_commands;
+  monitor_.add(r);
 
   const bool inside = Inside(target_, r.state.x);
   if (inside && !in_target_) entered_target_at_ = t;
@@ -107,6 +105,7 @@ void SummaryAccumulator::add(const StepRecord& r) {
 RunSummary SummaryAccumulator::finish(double wall_time_s) const {
   RunSummary out = s_;
   out.wall_time = wall_time_s;
+  out.certificate = monitor_.report();
   out.reached = in_target_;
   out.reach_time = in_target_ ? entered_target_at_ : -1.0;
   return out;

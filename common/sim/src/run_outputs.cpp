@@ -30,6 +30,16 @@ std::filesystem::path CreatedFolder(const std::string& directory) {
   return std::filesystem::path(directory);
 }
 
+nlohmann::ordered_json ExtremeToJson(const CertificateExtreme& x, double ratio) {
+  nlohmann::ordered_json j;
+  j["observed"] = JsonNumber(x.observed);
+  j["ratio"] = JsonNumber(ratio);
+  j["t"] = x.samples > 0 ? JsonNumber(x.t) : nullptr;
+  j["samples"] = x.samples;
+  j["exceedances"] = x.exceedances;
+  return j;
+}
+
 }  // namespace
 
 OutputFile::OutputFile(std::filesystem::path path) : path_(std::move(path)) {
@@ -151,6 +161,36 @@ void RunOutputWriter::write_step(const StepRecord& r, const std::vector<Obstacle
   }
 }
 
+nlohmann::ordered_json CertificateToJson(const CertificateReport& c) {
+  nlohmann::ordered_json j;
+  j["certified"] = c.certified;
+  j["relative_tolerance"] = c.relative_tolerance;
+  j["outside_steps"] = c.outside_steps;
+  j["tube_pairs"] = c.tube_pairs;
+  j["reference_pairs"] = c.reference_pairs;
+  j["flagged_pairs"] = c.flagged_pairs;
+  j["held_samples"] = c.held_samples;
+  for (const CertificateEntry& e : c.entries) {
+    nlohmann::ordered_json entry;
+    entry["observed"] = JsonNumber(e.inside.observed);
+    entry["bound"] = JsonNumber(e.bound);
+    entry["ratio"] = JsonNumber(e.ratio());
+    entry["holds"] = e.holds();
+    entry["kind"] = e.lower_bound ? "lower" : "upper";
+    entry["judged"] = e.judged;
+    entry["t"] = e.inside.samples > 0 ? JsonNumber(e.inside.t) : nullptr;
+    entry["samples"] = e.inside.samples;
+    entry["exceedances"] = e.inside.exceedances;
+    if (!std::isnan(e.analytic)) {
+      entry["analytic"] = JsonNumber(e.analytic);
+      entry["analytic_ratio"] = JsonNumber(e.analytic / e.bound);
+    }
+    entry["outside"] = ExtremeToJson(e.outside, e.outside_ratio());
+    j[ToString(e.quantity)] = std::move(entry);
+  }
+  return j;
+}
+
 nlohmann::ordered_json SummaryToJson(const RunSummary& s, const OutputOptions& options) {
   nlohmann::ordered_json j;
   j["scenario"] = s.scenario;
@@ -177,6 +217,7 @@ nlohmann::ordered_json SummaryToJson(const RunSummary& s, const OutputOptions& o
   j["merged_steps"] = s.merged_steps;
   j["crowded_steps"] = s.crowded_steps;
   j["clamped_steps"] = s.clamped_steps;
+  j["certificate"] = CertificateToJson(s.certificate);
   j["trace_decimation"] = options.trace_every;
   j["obstacles_decimation"] = options.obstacles_every;
   j["task_met"] = s.outcome == RunOutcome::kTaskMet;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "stt/scenario.hpp"
@@ -57,6 +58,84 @@ TEST(ClosedLoop, KeepsEveryGuaranteeAtEveryStepOverRandomObstacleFields) {
     EXPECT_LT(summary.max_funnel_ratio, 1.0);
   }
   EXPECT_GE(runs, 10);
+}
+
+// Every bound the certificate states, measured by the run's certificate monitor, over many
+// short runs of the shipped 2-D and quadrotor case studies with random obstacle fields and
+// disturbances: nothing observed beyond its bound, inside or outside Assumption 4.
+void ExpectCertificateHeld(const RunSummary& summary, std::uint64_t seed) {
+  const CertificateReport& c = summary.certificate;
+  EXPECT_TRUE(c.certified) << "seed " << seed;
+  EXPECT_GT(c.tube_pairs, 0) << "seed " << seed;
+  EXPECT_EQ(c.reference_pairs, summary.steps - 1) << "seed " << seed;
+  for (const CertificateEntry& e : c.entries) {
+    EXPECT_EQ(e.inside.exceedances, 0)
+        << summary.scenario << " seed " << seed << ": " << ToString(e.quantity) << " observed "
+        << e.inside.observed << " at t " << e.inside.t << ", bound " << e.bound;
+    EXPECT_EQ(e.outside.exceedances, 0)
+        << summary.scenario << " seed " << seed << ": " << ToString(e.quantity)
+        << " outside Assumption 4, observed " << e.outside.observed << " at t " << e.outside.t
+        << ", bound " << e.bound;
+    EXPECT_GT(e.inside.samples + e.outside.samples, 0) << ToString(e.quantity);
+  }
+  EXPECT_TRUE(c.exceeded().empty()) << "seed " << seed;
+}
+
+// One obstacle in the tube's way: `ahead` units from the start along the line to the target,
+// shifted sideways by up to its radius, coming at the tube at the speed bound v_o from within
+// 1 rad of head-on (random per seed), so every run works the avoidance branch.
+ExplicitObstacle InTheWay(const Scenario& s, double ahead, double radius, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Vec line = (s.target_set.center - s.initial_set.center).normalized();
+  Vec side = line;  // horizontal, perpendicular to the line
+  side[0] = -line[1];
+  side[1] = line[0];
+  if (s.dimension == 3) side[2] = 0.0;
+  side /= std::hypot(line[0], line[1]);
+  ExplicitObstacle o;
+  o.radius = radius;
+  o.center = s.initial_set.center + ahead * line + unit(rng) * radius * side;
+  const double angle = unit(rng);
+  o.velocity = (-std::cos(angle) * line + std::sin(angle) * side) * s.obstacles.speed_bound;
+  return o;
+}
+
+TEST(CertificateMonitor, SeesEveryBoundHoldOverManyShortRandom2dRuns) {
+  Scenario base = LoadScenario(ScenarioPath("mobile_robot_2d.yaml"));
+  base.sim.duration = 30.0;
+  int runs = 0;
+  for (std::uint64_t seed = 300; runs < 12 && seed < 400; ++seed) {
+    Scenario s = base;
+    s.obstacles.list = {InTheWay(s, 1.4, 0.2, seed)};
+    s.obstacles.random->seed = seed;
+    s.obstacles.random->count = 8;
+    s.plant.disturbance.seed = seed;
+    const FeasibilityReport report = Check(s);
+    if (!report.feasible()) continue;  // a draw too close to the start: not a valid task
+    ++runs;
+    RunRecorder recorder(s, report, "");
+    ExpectCertificateHeld(RunClosedLoop(s, recorder), seed);
+  }
+  EXPECT_GE(runs, 10);
+}
+
+TEST(CertificateMonitor, SeesEveryBoundHoldOverManyShortRandomQuadrotorRuns) {
+  Scenario base = LoadScenario(ScenarioPath("quadrotor_3d.yaml"));
+  base.sim.duration = 15.0;
+  int runs = 0;
+  for (std::uint64_t seed = 500; runs < 8 && seed < 600; ++seed) {
+    Scenario s = base;
+    s.obstacles.list = {InTheWay(s, 2.5, 0.4, seed)};
+    s.obstacles.random->seed = seed;
+    s.plant.disturbance.seed = seed;
+    const FeasibilityReport report = Check(s);
+    if (!report.feasible()) continue;
+    ++runs;
+    RunRecorder recorder(s, report, "");
+    ExpectCertificateHeld(RunClosedLoop(s, recorder), seed);
+  }
+  EXPECT_GE(runs, 6);
 }
 
 TEST(ClosedLoop, IsDeterministicForAScenario) {

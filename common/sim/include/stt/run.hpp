@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "stt/certificate_monitor.hpp"
 #include "stt/controller.hpp"
 #include "stt/feasibility.hpp"
 #include "stt/scenario.hpp"
@@ -33,6 +34,12 @@ struct RunOutcomeInfo {
 const std::vector<RunOutcomeInfo>& RunOutcomeTable();
 const char* ToString(RunOutcome outcome);
 constexpr int ExitCode(RunOutcome outcome) { return static_cast<int>(outcome); }
+
+// The ControlFlag bits that say a command is not the control law's output: an unusable input
+// (ZeroControlOutput or the brake) or the stale brake (as opposed to the informative
+// outside-tube/outside-funnel flags).
+inline constexpr std::uint32_t kControlErrorFlags =
+    kControlNonFiniteState | kControlNonFiniteTube | kControlDimensionMismatch | kControlStaleInput;
 
 // One lockstep step, everything the trace needs.
 struct StepRecord {
@@ -72,13 +79,16 @@ struct RunSummary {
   std::int64_t merged_steps = 0;   // a merge of overlapping acting sets
   std::int64_t crowded_steps = 0;  // acting sets closer than 2 r_a, not merged
   std::int64_t clamped_steps = 0;  // lambda clamped: centre inside the r_min margin
+  // What the certificate bounds, measured, beside each bound (stt/certificate_monitor.hpp).
+  CertificateReport certificate;
   // The verdict (JudgeRun):
   RunOutcome outcome = RunOutcome::kTaskNotMet;
   std::vector<std::string> unmet;  // the task criteria the run missed, or the fault
 };
 
 // The task criteria of a finished run: "not reached", "left the tube", "collision",
-// "|tau| > tau_max". Empty when the task was met.
+// "|tau| > tau_max", then "certificate exceeded: <name>" for every bound of a certified run the
+// monitor saw exceeded (CertificateReport::exceeded). Empty when the task was met.
 std::vector<std::string> UnmetCriteria(const RunSummary& summary);
 // Sets summary.outcome and summary.unmet: kFault with the fault when `fault` is not empty,
 // otherwise kTaskMet or kTaskNotMet from UnmetCriteria.
@@ -97,6 +107,7 @@ class SummaryAccumulator {
 
  private:
   RunSummary s_;
+  CertificateMonitor monitor_;
   Ball target_;
   bool in_target_ = false;
   double entered_target_at_ = -1.0;

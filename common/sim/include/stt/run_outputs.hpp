@@ -64,6 +64,10 @@ class RunOutputWriter {
   std::string line_;  // reused row buffer
 };
 
+// The "certificate" block of summary.json (docs/RUN.md): the monitor's report, deterministic
+// (no wall-clock value), so the stack's summary equals stt-sim's.
+nlohmann::ordered_json CertificateToJson(const CertificateReport& certificate);
+
 // summary.json as a document (keys of the contract first, then the extras, then the verdict).
 nlohmann::ordered_json SummaryToJson(const RunSummary& summary, const OutputOptions& options);
 
