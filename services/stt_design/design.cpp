@@ -112,8 +112,9 @@ class Problem {
     // The tube's reach time of the input design sets the scale of the objective and the cap of
     // every tube run: a candidate slower than twice the input is of no interest.
     const TubeRun tube = RunTube(input, dt_, input.sim.duration);
-    cap_ = tube.reached ? std::min(input.sim.duration, 2.0 * tube.reach_time) : input.sim.duration;
-    scale_ = tube.reached ? tube.reach_time : input.sim.duration;
+    const bool in = tube.center_in_target;
+    cap_ = in ? std::min(input.sim.duration, 2.0 * tube.center_entry_time) : input.sim.duration;
+    scale_ = in ? std::max(tube.center_entry_time, input.sim.dt) : input.sim.duration;
   }
 
   void Configure(Goal goal, std::vector<int> free, std::vector<double> base,
@@ -198,14 +199,16 @@ class Problem {
         tube.distance_left = (input_.tube.start - input_.tube.target).norm();
       }
       ++tube_runs_;
-      c.tube_reach_time = tube.reached ? tube.reach_time : -1.0;
+      c.tube_reach_time = tube.reach_time;
+      c.reach_estimate = tube.center_in_target ? tube.center_entry_time : -1.0;
       // Not reached within the cap: the cap plus the time the goal speed k1 would still need,
       // so that slower candidates stay comparable.
-      last_objective_ =
-          (tube.reached ? tube.reach_time : cap_ + tube.distance_left / c.tuning.k1) / scale_;
-      if (passes && tube.reached) {
+      last_objective_ = (tube.center_in_target ? tube.center_entry_time
+                                               : cap_ + tube.distance_left / c.tuning.k1) /
+                        scale_;
+      if (passes && tube.center_in_target) {
         certified_.push_back(c);
-        if (best_ < 0.0 || tube.reach_time < best_) best_ = tube.reach_time;
+        if (best_ < 0.0 || c.reach_estimate < best_) best_ = c.reach_estimate;
       }
     }
     if (options_.on_evaluation) {
@@ -265,7 +268,7 @@ double ObjectiveThunk(const std::vector<double>& x, std::vector<double>& gradien
     const bool widest = phase.problem->goal() == Goal::kWidestTube;
     p.evaluations = widest ? phase.problem->certificate_evaluations() : phase.problem->tube_runs();
     p.budget = phase.budget;
-    p.best_tube_reach_time = phase.problem->best();
+    p.best_reach_estimate = phase.problem->best();
     if (widest && !phase.problem->widest().empty()) {
       p.widest_k1 = std::max_element(phase.problem->widest().begin(), phase.problem->widest().end(),
                                      [](const Candidate& a, const Candidate& b) {
@@ -306,8 +309,9 @@ std::string RunPhase(nlopt::algorithm algorithm, Phase& phase, std::vector<doubl
   opt.add_inequality_mconstraint(ConstraintThunk, &phase, tolerances);
   opt.set_maxeval(std::max(1, max_evaluations));
   opt.set_xtol_abs(1e-4);  // ln units: 0.01 % of a value
-  // The widest tube's c_bar to 1e-5 (its last digits buy nothing); reach times to 1e-6.
-  opt.set_ftol_rel(problem.goal() == Goal::kWidestTube ? 1e-5 : 1e-6);
+  // Reach times to 1e-6; the widest tube by xtol only (COBYLA stops on ftol while still
+  // infeasible when it starts outside the certified set).
+  if (problem.goal() == Goal::kFastestTube) opt.set_ftol_rel(1e-6);
   if (algorithm == nlopt::LN_COBYLA) opt.set_initial_step(step);
   if (algorithm == nlopt::GN_ISRES) {
     // A small population, so that a few hundred evaluations are many generations.
@@ -470,6 +474,10 @@ TubeRun RunTube(const Scenario& scenario, double dt_s, double cap_s) {
     const TubeSample sample = tube.Evaluate(state, t, tracked.estimates);
     out.steps = k + 1;
     out.distance_left = (sample.center - scenario.tube.target).norm();
+    const bool inside = out.distance_left <= scenario.target_set.radius;
+    if (inside && !out.center_in_target) out.center_entry_time = t;
+    if (!inside) out.center_entry_time = -1.0;
+    out.center_in_target = inside;
     if (sample.reached) {
       out.reached = true;
       out.reach_time = t;
@@ -494,6 +502,13 @@ CertificateFigures Certify(const Scenario& scenario) {
     }
   }
   out.binding_margin = smallest;
+  std::vector<std::pair<double, std::string>> active;
+  for (const FeasibilityCondition& c : out.report.conditions) {
+    const double m = RelativeMargin(c);
+    if (m < kActiveMargin) active.emplace_back(m, c.name);
+  }
+  std::sort(active.begin(), active.end());
+  for (const auto& a : active) out.active.push_back(a.second);
   return out;
 }
 
@@ -609,7 +624,7 @@ SearchResult SearchDesign(const Scenario& input, const SearchOptions& options) {
   if (!problem.certified().empty()) {
     start = std::min_element(problem.certified().begin(), problem.certified().end(),
                              [](const Candidate& a, const Candidate& b) {
-                               return a.tube_reach_time < b.tube_reach_time;
+                               return a.reach_estimate < b.reach_estimate;
                              })
                 ->x;
   }
@@ -624,7 +639,7 @@ SearchResult SearchDesign(const Scenario& input, const SearchOptions& options) {
   result.candidates = problem.certified();
   std::stable_sort(
       result.candidates.begin(), result.candidates.end(),
-      [](const Candidate& a, const Candidate& b) { return a.tube_reach_time < b.tube_reach_time; });
+      [](const Candidate& a, const Candidate& b) { return a.reach_estimate < b.reach_estimate; });
   return result;
 }
 

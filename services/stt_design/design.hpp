@@ -63,13 +63,22 @@ SearchSpace MakeSearchSpace(const Scenario& input, double spread = 100.0);
 // The tube alone, as the closed loop computes it: the true obstacles measured (with the
 // scenario's noise and seed), tracked, and fed to the tube law, Euler-stepped by dt. The tube
 // never sees the plant, so this is the closed loop's tube exactly when dt is the scenario's.
+// It runs until the tube lies inside T or until cap_s.
 struct TubeRun {
-  bool reached = false;        // the tube lay inside T (TubeSample::reached) before the cap
-  double reach_time = -1.0;    // s, first sample with reached; -1 when not reached
-  double distance_left = 0.0;  // ||c - eta|| at the end (units)
+  bool reached = false;      // the tube lay inside T (TubeSample::reached) before the cap
+  double reach_time = -1.0;  // s, first sample with reached; -1 when not reached
+  // The run's reach time is when the STATE last entered T; the state follows the centre inside
+  // the tube, so the centre's last entry estimates it (and the tube may settle next to an unsafe
+  // set near T without ever lying inside T, as the shipped spacecraft's does, while the state is
+  // in T: the tube's own reach time would miss that).
+  bool center_in_target = false;    // ||c - eta|| <= radius of T at the end
+  double center_entry_time = -1.0;  // s, the centre's last entry into T; -1 when outside
+  double distance_left = 0.0;       // ||c - eta|| at the end (units)
   std::int64_t steps = 0;
 };
 TubeRun RunTube(const Scenario& scenario, double dt_s, double cap_s);
+// A condition this close to its edge (margin / size) is "active" at an optimum.
+inline constexpr double kActiveMargin = 1e-3;
 
 // The certificate's verdict on one design, as the optimizer sees it.
 struct CertificateFigures {
@@ -78,6 +87,8 @@ struct CertificateFigures {
   // (margin / max(|required|, |available|); < 0 when it fails).
   std::string binding;
   double binding_margin = 0.0;
+  // Every condition within kActiveMargin of its edge (relative margin), smallest first.
+  std::vector<std::string> active;
   std::string failure;  // FeasibilityReport::failure_message(), "" when feasible
   FeasibilityReport report;
 };
@@ -106,7 +117,10 @@ std::vector<FeasibilityCondition> CheckLimits(const Scenario& scenario,
 struct Candidate {
   std::vector<double> x;  // the search vector (SearchSpace::TuningAt(x) == tuning)
   Tuning tuning;
-  double tube_reach_time = -1.0;  // s (RunTube at the search dt); -1 when the cap was hit
+  // s, TubeRun::center_entry_time at the search dt (the objective): the estimate of the closed
+  // loop's reach time; -1 when the centre was outside T at the cap.
+  double reach_estimate = -1.0;
+  double tube_reach_time = -1.0;  // s, TubeRun::reach_time; -1 when the tube never lay inside T
   CertificateFigures certificate;
   std::vector<FeasibilityCondition> limits;  // CheckLimits
   bool within_limits = true;                 // every row of `limits` holds
@@ -116,8 +130,8 @@ struct Progress {
   const char* phase = "";  // "widest" (certificate only), "global" or "local" (tube runs)
   int evaluations = 0;     // of this kind: certificate evaluations or tube runs
   int budget = 0;
-  double best_tube_reach_time = -1.0;  // s, of the best certified candidate so far; -1 if none
-  double widest_k1 = -1.0;             // phase "widest": the largest certified c_bar so far
+  double best_reach_estimate = -1.0;  // s, of the best certified candidate so far; -1 if none
+  double widest_k1 = -1.0;            // phase "widest": the largest certified c_bar so far
 };
 
 struct SearchOptions {

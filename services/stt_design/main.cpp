@@ -44,6 +44,12 @@ std::string VecText(const stt::Vec& v) {
   return out + "]";
 }
 
+std::string Join(const std::vector<std::string>& parts, const char* separator) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : separator) + p;
+  return out;
+}
+
 std::string ReachText(const stt::RunSummary& run) {
   return run.reached ? Fixed(run.reach_time, 3) + " s" : "not reached";
 }
@@ -77,10 +83,10 @@ void DrawProgress(const stt::design::Progress& p) {
                  p.phase, p.evaluations, p.budget,
                  p.widest_k1 < 0.0 ? "none yet" : stt::design::ShortestText(p.widest_k1).c_str());
   } else {
-    std::fprintf(stderr, "\r%-6s %5d / %d tube runs, best certified tube reach time %s          ",
+    std::fprintf(stderr, "\r%-6s %5d / %d tube runs, best certified reach estimate %s          ",
                  p.phase, p.evaluations, p.budget,
-                 p.best_tube_reach_time < 0.0 ? "none yet"
-                                              : (Fixed(p.best_tube_reach_time, 3) + " s").c_str());
+                 p.best_reach_estimate < 0.0 ? "none yet"
+                                             : (Fixed(p.best_reach_estimate, 3) + " s").c_str());
   }
   std::fflush(stderr);
 }
@@ -169,7 +175,7 @@ int main(int argc, char** argv) {
       return kBadInput;
     }
     log << "phase,k1,k2,k3,epsilon,nu,v_max,mu_v,p_v0,q_v0,psi_a,certified,within_limits,"
-           "tube_reach_time,objective,binding,binding_margin\n";
+           "reach_estimate,tube_reach_time,objective,binding,binding_margin\n";
     options.on_evaluation = [&log](const char* phase, const stt::design::Candidate& c,
                                    double objective) {
       using stt::design::ShortestText;
@@ -178,9 +184,9 @@ int main(int argc, char** argv) {
           << ShortestText(t.k3) << ',' << ShortestText(t.epsilon) << ',' << ShortestText(t.nu)
           << ',' << ShortestText(t.v_max) << ',' << ShortestText(t.mu_v) << ','
           << ShortestText(t.p_v[0]) << ',' << ShortestText(t.q_v[0]) << ',' << ShortestText(t.psi_a)
-          << ',' << c.certificate.feasible << ',' << c.within_limits << ',' << c.tube_reach_time
-          << ',' << objective << ',' << c.certificate.binding << ',' << c.certificate.binding_margin
-          << '\n';
+          << ',' << c.certificate.feasible << ',' << c.within_limits << ',' << c.reach_estimate
+          << ',' << c.tube_reach_time << ',' << objective << ',' << c.certificate.binding << ','
+          << c.certificate.binding_margin << '\n';
     };
   }
 
@@ -215,10 +221,10 @@ int main(int argc, char** argv) {
     std::cerr << "stt-design: " << path << ": " << e.what() << "\n";
     return kBadInput;
   }
-  std::printf("input: tube reach time %s, stt-sim %s (%s)\n",
-              result.input.tube_reach_time < 0
+  std::printf("input: reach estimate %s, stt-sim %s (%s)\n",
+              result.input.reach_estimate < 0
                   ? "not reached"
-                  : (Fixed(result.input.tube_reach_time, 3) + " s").c_str(),
+                  : (Fixed(result.input.reach_estimate, 3) + " s").c_str(),
               ReachText(before.run).c_str(), before.passed ? "task met" : before.failure.c_str());
 
   // Re-check the best candidates, best first, until one passes the certificate and the loop.
@@ -229,12 +235,12 @@ int main(int argc, char** argv) {
   double last_time = -1.0;
   for (const stt::design::Candidate& c : result.candidates) {
     if (tried >= verify) break;
-    if (c.tube_reach_time == last_time) continue;  // the same tube, most likely the same point
-    last_time = c.tube_reach_time;
+    if (c.reach_estimate == last_time) continue;  // the same tube, most likely the same point
+    last_time = c.reach_estimate;
     ++tried;
     stt::design::Verification v =
         stt::design::VerifyDesign(stt::design::WithTuning(input, c.tuning), options.limits);
-    std::printf("candidate %d: tube reach time %.3f s, stt-sim %s: %s\n", tried, c.tube_reach_time,
+    std::printf("candidate %d: reach estimate %.3f s, stt-sim %s: %s\n", tried, c.reach_estimate,
                 ReachText(v.run).c_str(), v.passed ? "certified, task met" : v.failure.c_str());
     if (v.passed) {
       chosen = &c;
@@ -304,7 +310,11 @@ int main(int argc, char** argv) {
           std::to_string(after.run.crowded_steps) + " / " + std::to_string(after.run.merged_steps) +
           " / " + std::to_string(after.run.clamped_steps) + " of " +
           std::to_string(after.run.steps) + ".",
-      "Binding constraint (smallest relative margin): " + binding + ".",
+      "Binding constraint (smallest relative margin): " + binding + "; active (within " +
+          stt::design::ShortestText(100.0 * stt::design::kActiveMargin) + " % of the edge): " +
+          (after.certificate.active.empty() ? std::string("none")
+                                            : Join(after.certificate.active, ", ")) +
+          ".",
       "Largest certified speed v_max + ||p_v|| = " + Fixed(speed, 4) + " units/s" +
           (options.limits.max_speed > 0
                ? " (limit " + stt::design::ShortestText(options.limits.max_speed) + ")."
