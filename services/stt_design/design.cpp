@@ -656,10 +656,14 @@ Verification VerifyDesign(const Scenario& scenario, const DesignLimits& limits) 
         << c.available << " (margin " << c.margin << "); " << c.description;
     failures.push_back(out.str());
   }
-  RunRecorder recorder(scenario, v.certificate.report, "");
-  v.run = RunClosedLoop(scenario, recorder);
-  v.ran = true;
-  if (v.run.outcome != RunOutcome::kTaskMet) {
+  try {
+    RunRecorder recorder(scenario, v.certificate.report, "");
+    v.run = RunClosedLoop(scenario, recorder);
+    v.ran = true;
+  } catch (const std::invalid_argument& e) {  // the tube law or the controller refused it
+    failures.push_back(std::string("closed loop: cannot run: ") + e.what());
+  }
+  if (v.ran && v.run.outcome != RunOutcome::kTaskMet) {
     std::ostringstream out;
     out << "closed loop (stt-sim at dt = " << scenario.sim.dt << " s): " << ToString(v.run.outcome)
         << ": " << Join(v.run.unmet, ", ") << " (tube exits " << v.run.tube_exits << ", collisions "
