@@ -6,3 +6,9 @@ add_test(NAME stt_design_tool
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/design_tool.sh $<TARGET_FILE:stt_design_tool>
                  $<TARGET_FILE:stt_check_tool> $<TARGET_FILE:stt_sim_tool> ${PROJECT_SOURCE_DIR})
 set_tests_properties(stt_design_tool PROPERTIES TIMEOUT 600)
+
+# The shipped designs: certified, task met, and safe with other seeds.
+add_test(NAME stt_designed_scenarios
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/designed_scenarios.sh
+                 $<TARGET_FILE:stt_check_tool> $<TARGET_FILE:stt_sim_tool> ${PROJECT_SOURCE_DIR})
+set_tests_properties(stt_designed_scenarios PROPERTIES TIMEOUT 900)
