@@ -207,10 +207,11 @@ int main(int argc, char** argv) {
       stt::design::ShortestText(std::max(input.tube.k1, std::hypot(input.tube.k2, input.tube.k3)))
           .c_str());
   std::printf(
-      "fastest tube: %d tube runs (GN_ISRES: %s; LN_COBYLA: %s), %d certificate "
+      "fastest tube: %d tube runs (%s: %s; LN_COBYLA: %s), %d certificate "
       "evaluations in all, %zu certified candidates\n",
-      result.evaluations, result.global_status.c_str(), result.local_status.c_str(),
-      result.certificate_evaluations, result.candidates.size());
+      result.evaluations, options.global_algorithm == "direct" ? "GN_ORIG_DIRECT_L" : "GN_ISRES",
+      result.global_status.c_str(), result.local_status.c_str(), result.certificate_evaluations,
+      result.candidates.size());
 
   // The input, as it is: the "before" of the header.
   stt::design::Verification before;
@@ -300,7 +301,8 @@ int main(int argc, char** argv) {
           (options.limits.sampled_funnel ? ", sampled_funnel" : "") + "):",
       "  LN_COBYLA, the widest certified tube rate c_bar over nu and the controller keys (" +
           std::to_string(result.widest_evaluations) + " certificate evaluations);",
-      "  GN_ISRES then LN_COBYLA, the earliest entry of the tube's centre into T over k1, k2, k3,",
+      std::string("  ") + (options.global_algorithm == "direct" ? "GN_ORIG_DIRECT_L" : "GN_ISRES") +
+          " then LN_COBYLA, the earliest entry of the tube's centre into T over k1, k2, k3,",
       "  epsilon (" + std::to_string(result.evaluations) +
           " tube runs). bounds.*, task, obstacles and sim are the input's.",
       "Reach time (stt-sim, dt = " + stt::design::ShortestText(input.sim.dt) + " s): before " +
