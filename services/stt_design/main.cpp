@@ -81,7 +81,7 @@ void DrawProgress(const stt::design::Progress& p) {
   if (std::string(p.phase) == "widest") {
     std::fprintf(stderr, "\r%-6s %5d / %d certificate evaluations, widest certified c_bar %s   ",
                  p.phase, p.evaluations, p.budget,
-                 p.widest_k1 < 0.0 ? "none yet" : stt::design::ShortestText(p.widest_k1).c_str());
+                 p.widest_k1 < 0.0 ? "none yet" : (Fixed(p.widest_k1, 6) + " units/s").c_str());
   } else {
     std::fprintf(stderr, "\r%-6s %5d / %d tube runs, best certified reach estimate %s          ",
                  p.phase, p.evaluations, p.budget,
