@@ -109,8 +109,8 @@ class Problem {
     for (const FeasibilityCondition& c : CheckLimits(input, at_input.report, options.limits)) {
       rows_.push_back({c.name, Scale(c.required, c.available)});
     }
-    // The tube's reach time of the input design sets the scale of the objective and the cap of
-    // every tube run: a candidate slower than twice the input is of no interest.
+    // The input's reach estimate sets the scale of the objective and the cap of every tube run:
+    // a candidate slower than twice the input is of no interest.
     const TubeRun tube = RunTube(input, dt_, input.sim.duration);
     const bool in = tube.center_in_target;
     cap_ = in ? std::min(input.sim.duration, 2.0 * tube.center_entry_time) : input.sim.duration;
@@ -164,7 +164,7 @@ class Problem {
   }
 
   // The candidate at the full vector x, evaluated once.
-  Candidate Evaluate(const std::vector<double>& x, bool run_tube = true) {
+  Candidate Evaluate(const std::vector<double>& x) {
     if (has_last_ && x == last_x_) return last_candidate_;
     Candidate c;
     c.x = x;
@@ -187,10 +187,10 @@ class Problem {
       last_constraints_[i] += kConstraintSafety;
     }
     const bool passes = c.certificate.feasible && c.within_limits;
-    if (goal_ == Goal::kWidestTube || !run_tube) {
+    if (goal_ == Goal::kWidestTube) {
       // Maximize k1 relative to the input's.
       last_objective_ = -c.tuning.k1 / space_.input.k1;
-      if (passes && goal_ == Goal::kWidestTube) widest_.push_back(c);
+      if (passes) widest_.push_back(c);
     } else {
       TubeRun tube;
       try {
