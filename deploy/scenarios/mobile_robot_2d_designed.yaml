@@ -4,17 +4,17 @@
 # Search (NLopt, log space; constraints: the sound certificate's conditions, v_max + ||p_v|| <= --max-speed, sampled_funnel):
 #   LN_COBYLA, the widest certified tube rate c_bar over nu and the controller keys (255 certificate evaluations);
 #   GN_ISRES then LN_COBYLA, the earliest entry of the tube's centre into T over k1, k2, k3,
-#   epsilon (271 tube runs). bounds.*, task, obstacles and sim are the input's.
-# Reach time (stt-sim, dt = 0.001 s): before 108.423 s, after 34.596 s; peak |tau|/tau_max 0.0130 before, 0.1138 after.
-# After: certified (sound), task met, tube exits 0, collisions 0, samples crowded / merged / clamped 11281 / 0 / 0 of 41664.
+#   epsilon (255 tube runs). bounds.*, task, obstacles and sim are the input's.
+# Reach time (stt-sim, dt = 0.001 s): before 116.609 s, after 23.296 s; peak |tau|/tau_max 0.0130 before, 0.1298 after.
+# After: certified (sound), task met, tube exits 0, collisions 0, samples crowded / merged / clamped 0 / 0 / 0 of 29327.
 # Binding constraint (smallest relative margin): v_bar: required 0.526587, available 0.526587 (margin 2.50192e-07, 4.75121e-05 %).
 # Within 0.1 % of the edge: v_bar, tau_bar[0], tau_bar[1], q_v<p_v[0], q_v<p_v[1]; design limits: sampled_funnel[0], sampled_funnel[1].
 # Largest certified speed v_max + ||p_v|| = 0.5337 units/s (limit 1.0).
 # Tuned keys (input -> designed):
 #   tube.k1: 0.06 -> 0.24725593700086987
-#   tube.k2: 0.03 -> 0.04574486005691325
-#   tube.k3: 0.03 -> 0.111959796639545
-#   tube.epsilon: 0.1 -> 0.027955713194515112
+#   tube.k2: 0.03 -> 0.18676398260815025
+#   tube.k3: 0.03 -> 0.014362287744744358
+#   tube.epsilon: 0.1 -> 0.042214914802867015
 #   tube.nu: 50.0 -> 129.15338716246458
 #   controller.v_max: 0.25 -> 0.5265870074278866
 #   controller.mu_v: 0.5 -> 0.6184971029668542
@@ -41,9 +41,9 @@ task:
   target: {center: [3.0, 3.0], radius: 0.8}
 tube:
   k1: 0.24725593700086987
-  k2: 0.04574486005691325
-  k3: 0.111959796639545
-  epsilon: 0.027955713194515112
+  k2: 0.18676398260815025
+  k3: 0.014362287744744358
+  epsilon: 0.042214914802867015
   acting_radius: 0.5
   r_max: 0.45
   r_min: 0.4
@@ -56,7 +56,7 @@ controller:
   psi_a: 0.8820704300965923
 obstacles:
   speed_bound: 0.025
-  random: {count: 20, seed: 3, radius: [0.1, 0.25], region: {min: [-1.5, -1.5], max: [5.0, 5.0]}, min_gap: 1.0}
+  random: {count: 20, seed: 3, radius: [0.1, 0.25], region: {min: [-1.5, -1.5], max: [5.0, 5.0]}, min_gap: 1.0, gap_horizon: 400.0}
 sim:
   dt: 0.001
   duration: 400.0

@@ -13,7 +13,7 @@ fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 
 # name: the seeds to try besides the shipped one
 declare -A seeds=(
-  [mobile_robot_2d]="2 4 5 6 8"
+  [mobile_robot_2d]="5 29 33"  # the other seeds up to 40 cannot place 20 obstacles 2 r_a apart for 400 s
   [quadrotor_3d]="1 2 3 4"
   [comparison_input_constrained]="1 2"
   [spacecraft_attitude]="1"
