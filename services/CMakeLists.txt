@@ -1,5 +1,6 @@
 add_subdirectory(stt_check)
 add_subdirectory(stt_sim)
+add_subdirectory(stt_campaign)
 if(STT_BUILD_DDS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/dds_services.cmake)
 endif()
