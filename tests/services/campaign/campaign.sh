@@ -119,6 +119,10 @@ gap)
   python3 - "$out/runs.csv" <<'PY' || fail "a violation the sampled-data index does not explain"
 import csv, sys
 for r in csv.DictReader(open(sys.argv[1])):
+    # The campaign's verdict is the rows' figures: a violation is any of these.
+    violated = (int(r["tube_exits"]) > 0 or int(r["collisions"]) > 0 or
+                float(r["max_tau_ratio"]) > 1.0 or float(r["max_funnel_ratio"]) >= 1.0)
+    assert (r["violation"] == "1") == violated, r
     if r["violation"] == "1":
         assert float(r["sampled_data_index"]) >= 1.0, r
         assert r["tube_exits"] == "0" and r["collisions"] == "0", r
