@@ -85,6 +85,8 @@ struct Executed {
   RunSummary summary;
   std::string fault;
   double max_abs_psi = 0.0;
+  double final_center_distance = 0.0;  // ||c - eta|| at the last step
+  double final_center_speed = 0.0;     // ||dc/dt|| at the last step
 };
 
 Executed Execute(const Scenario& scenario, const FeasibilityReport& report) {
@@ -92,11 +94,13 @@ Executed Execute(const Scenario& scenario, const FeasibilityReport& report) {
   RunRecorder recorder(scenario, report, "");
   ClosedLoopCallbacks callbacks;
   const bool spacecraft = scenario.plant.model == PlantModel::kSpacecraft;
-  if (spacecraft) {
-    callbacks.on_step = [&out](const StepRecord& r, const std::vector<Obstacle>&) {
-      out.max_abs_psi = std::max(out.max_abs_psi, std::fabs(r.state.x(2)));
-    };
-  }
+  const Vec target = scenario.target_set.center;
+  callbacks.on_step = [&out, spacecraft, &target](const StepRecord& r,
+                                                  const std::vector<Obstacle>&) {
+    if (spacecraft) out.max_abs_psi = std::max(out.max_abs_psi, std::fabs(r.state.x(2)));
+    out.final_center_distance = (r.tube.center - target).norm();
+    out.final_center_speed = r.tube.center_rate.norm();
+  };
   const auto start = std::chrono::steady_clock::now();
   try {
     out.summary = RunClosedLoop(scenario, recorder, callbacks);
@@ -139,6 +143,8 @@ RunResult RunOne(const CampaignOptions& options, std::int64_t index) {
   r.summary = run.summary;
   r.fault = run.fault;
   r.max_abs_psi = run.max_abs_psi;
+  r.final_center_distance = run.final_center_distance;
+  r.final_center_speed = run.final_center_speed;
   r.tube_exit = r.summary.tube_exits > 0;
   r.collision = r.summary.collisions > 0;
   r.input_excess = !(r.summary.max_tau_ratio <= 1.0);
@@ -187,7 +193,10 @@ CampaignTotals Summarize(const std::vector<RunResult>& results) {
     for (const auto& [reason, count] : r.draw.refusals) t.refusals[reason] += count;
     t.obstacle_redraws += r.draw.obstacle_redraws;
     if (r.summary.outcome == RunOutcome::kTaskMet && !r.violation()) ++t.task_met;
-    if (r.duration_capped()) ++t.duration_capped;
+    if (r.duration_capped()) {
+      ++t.duration_capped;
+      if (r.stalled()) ++t.stalled;
+    }
     t.tube_exit_runs += r.tube_exit;
     t.collision_runs += r.collision;
     t.input_excess_runs += r.input_excess;
@@ -218,7 +227,8 @@ void WriteRunsCsv(const CampaignOptions& options, const std::vector<RunResult>& 
       "required_v,mu_v,psi_a,p_v_norm,mass_or_max_inertia,tau_margin,step_ratio,sampled_data_index,"
       "outcome,unmet,reached,"
       "reach_time,max_tau_ratio,max_funnel_ratio,tube_exits,collisions,min_clearance,min_radius,"
-      "crowded_steps,merged_steps,clamped_steps,steps,sim_time,max_abs_psi,violation,"
+      "crowded_steps,merged_steps,clamped_steps,steps,sim_time,max_abs_psi,final_center_distance,"
+      "final_center_speed,violation,"
       "failure_file,wall_time\n";
   for (const RunResult& r : results) {
     const Scenario& s = r.draw.scenario;
@@ -267,6 +277,8 @@ void WriteRunsCsv(const CampaignOptions& options, const std::vector<RunResult>& 
         std::to_string(m.steps),
         Num(m.sim_time),
         Num(r.max_abs_psi),
+        Num(r.final_center_distance),
+        Num(r.final_center_speed),
         r.violation() ? "1" : "0",
         r.failure_file,
         Num(m.wall_time),
@@ -342,6 +354,7 @@ void WriteReports(const CampaignOptions& o, const std::vector<RunResult>& result
                 {"obstacle_redraws", t.obstacle_redraws}};
   j["outcomes"] = {{"task_met", t.task_met},
                    {"not_reached_by_duration_cap", t.duration_capped},
+                   {"of_which_tube_at_rest", t.stalled},
                    {"violation_runs", t.violation_runs}};
   j["violations"] = {{"tube_exit_runs", t.tube_exit_runs},
                      {"collision_runs", t.collision_runs},
@@ -405,6 +418,8 @@ void WriteReports(const CampaignOptions& o, const std::vector<RunResult>& result
   md << "| | runs |\n| --- | --- |\n";
   md << "| task met | " << t.task_met << " |\n";
   md << "| not reached by the duration cap (no violation) | " << t.duration_capped << " |\n";
+  md << "| - of which the tube centre was at rest outside T at the end (abs(dc/dt) < k1 / 100) | "
+     << t.stalled << " |\n";
   md << "| **violations** (any of the below) | **" << t.violation_runs << "** |\n";
   md << "| - left the tube | " << t.tube_exit_runs << " |\n";
   md << "| - collision | " << t.collision_runs << " |\n";

@@ -36,7 +36,9 @@ struct RunResult {
   RunSummary summary;
   std::string fault;         // an exception from the run; "" when it ran to its end
   double max_abs_psi = 0.0;  // rad, spacecraft: max |x_2| over the run (premise |psi| <= limit)
-  double sampled_data_index = 0.0;  // SampledDataIndex of the scenario
+  double final_center_distance = 0.0;  // u, ||c - eta|| at the last step
+  double final_center_speed = 0.0;     // u/s, ||dc/dt|| at the last step
+  double sampled_data_index = 0.0;     // SampledDataIndex of the scenario
   // Certificate violations: any of these makes the campaign fail.
   bool tube_exit = false;       // ||x - c|| > r in some step
   bool collision = false;       // clearance <= 0 in some step
@@ -48,6 +50,12 @@ struct RunResult {
   }
   // Not reached when the duration cap ended the run, and nothing else went wrong.
   bool duration_capped() const { return !violation() && !summary.reached; }
+  // The tube had come to rest outside T: the goal and avoidance terms of eqn:cen_dyn balance
+  // (Assumption 5 does not hold within the cap), as opposed to a tube still on its way.
+  bool stalled() const {
+    return final_center_speed < 0.01 * draw.scenario.tube.k1 &&
+           final_center_distance > draw.scenario.target_set.radius;
+  }
   bool failed() const { return violation(); }
   // Set for written failures: re-loading failures/<index>.yaml and running it again gave the
   // same summary (steps, exits, collisions, reach time, tau and funnel peaks, clearance, bit for
@@ -72,6 +80,7 @@ struct CampaignTotals {
   std::int64_t obstacle_redraws = 0;
   std::int64_t task_met = 0;
   std::int64_t duration_capped = 0;
+  std::int64_t stalled = 0;  // duration-capped runs whose tube had come to rest outside T
   std::int64_t tube_exit_runs = 0, collision_runs = 0, input_excess_runs = 0, funnel_exit_runs = 0,
                fault_runs = 0, violation_runs = 0, premise_breach_runs = 0;
   std::map<std::string, std::int64_t> unmet;  // by criterion (RunSummary::unmet)
