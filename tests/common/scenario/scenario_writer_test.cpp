@@ -121,6 +121,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
     ExpectSameVec(ra.region_min, rb.region_min, "obstacles.random.region.min");
     ExpectSameVec(ra.region_max, rb.region_max, "obstacles.random.region.max");
     EXPECT_SAME_DOUBLE(ra.min_gap, rb.min_gap, "obstacles.random.min_gap");
+    EXPECT_SAME_DOUBLE(ra.gap_horizon, rb.gap_horizon, "obstacles.random.gap_horizon");
   }
   EXPECT_SAME_DOUBLE(oa.measurement_noise, ob.measurement_noise, "obstacles.measurement_noise");
   EXPECT_EQ(oa.measurement_seed, ob.measurement_seed);
@@ -304,6 +305,7 @@ class RandomScenarioMaker {
         r.region_max(i) = r.region_min(i) + Uniform(1e-3, 1e3);
       }
       r.min_gap = NonNegative();
+      r.gap_horizon = NonNegative();
       o.random = r;
     }
     o.measurement_noise = NonNegative();

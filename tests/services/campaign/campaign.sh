@@ -131,8 +131,12 @@ PY
   if (( rc == 3 )); then
     first=$(ls "$out"/failures/*.yaml | head -1)
     index=$(basename "$first" .yaml)
-    "$sim" "$first" --out "$work/sim" --quiet >/dev/null 2>"$work/sim.err" ||
-      fail "stt-sim $first exited $?"
+    # The run fails in stt-sim too: its certificate monitor sees |eps_v| >= 1 (exit 3).
+    sim_rc=0
+    "$sim" "$first" --out "$work/sim" --quiet >/dev/null 2>"$work/sim.err" || sim_rc=$?
+    (( sim_rc == 3 )) || fail "stt-sim $first exited $sim_rc, expected 3 (task not met)"
+    grep -q '"certificate exceeded: funnel"' "$work/sim/summary.json" ||
+      fail "stt-sim's summary does not name the funnel exceedance"
     same_as_row "$out/runs.csv" "$index" "$work/sim/summary.json" || fail "stt-sim differs"
   fi
   echo "plain certificate campaign exit $rc"
