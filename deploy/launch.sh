@@ -1,9 +1,18 @@
 #!/usr/bin/env bash
-# Runs the distributed STT stack: stt-obstacle-tracker, stt-tube-generator, stt-controller and
-# stt-plant-sim, over Fast DDS with the loopback profile by default.
+# Runs the distributed STT stack: the stages stt-obstacle-tracker, stt-tube-generator and
+# stt-controller, the obstacle source stt-world, and a plant (docs/BRIDGE.md), over Fast DDS with
+# the loopback profile by default.
 #
-#   deploy/launch.sh SCENARIO [--realtime] [--out DIR] [--profile XML] [--domain ID]
-#                    [--timeout S] [-- EXTRA ARGS FOR EVERY PROCESS]
+#   deploy/launch.sh SCENARIO [--plant PLANT] [--realtime] [--out DIR] [--profile XML]
+#                    [--domain ID] [--timeout S] [-- EXTRA ARGS FOR EVERY PROCESS]
+#
+# --plant: sim (default) the Bullet simulator stt-plant-sim, which ends the run and writes its
+# outputs; none: only the stages and the world, for a plant started elsewhere (runs until
+# interrupted); diffdrive: stt-diffdrive-bridge for a ROS 2 differential-drive robot on
+# rt/cmd_vel and rt/odom; diffdrive-sim: that bridge and the Bullet robot stt-diffdrive-sim; any
+# other value is a command line run as the plant (with --scenario, --profile, --domain, --out
+# appended; its exit code is the run's). Without the simulator the run ends when the plant
+# process exits (Ctrl-C to stop it).
 #
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
@@ -27,6 +36,7 @@ out=""
 realtime=()
 timeout=5
 extra=()
+plant=sim
 
 usage() { sed -n '2,/^[^#]/s/^# \{0,1\}//p' "${BASH_SOURCE[0]}" >&2; exit "$EXIT_CONFIG"; }
 (( $# >= 1 )) || usage
@@ -34,6 +44,7 @@ scenario=""
 while (( $# )); do
   case $1 in
     --realtime) realtime=(--realtime); shift ;;
+    --plant) plant=${2:?--plant needs sim, none, diffdrive, diffdrive-sim or a command}; shift 2 ;;
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --profile) profile=${2:?--profile needs a file}; shift 2 ;;
     --domain) domain=${2:?--domain needs an id}; shift 2 ;;
@@ -47,7 +58,18 @@ done
 [[ -n $scenario ]] || usage
 [[ -f $scenario ]] || { echo "launch.sh: scenario '$scenario' not found" >&2; exit "$EXIT_CONFIG"; }
 [[ -f $profile ]] || { echo "launch.sh: DDS profile '$profile' not found" >&2; exit "$EXIT_CONFIG"; }
-names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
+# The stack's processes (each writes <out>/<name>.ready once matched) and the one whose exit ends
+# the run (`main`; empty: none, the run lasts until interrupted).
+names=(stt-world stt-obstacle-tracker stt-tube-generator stt-controller)
+plant_cmd=()
+wait_longer=()  # --plant none: the stages wait for the external plant as long as it takes
+case $plant in
+  sim) names+=(stt-plant-sim); main=stt-plant-sim ;;
+  none) main=""; wait_longer=(--match-timeout 1e9) ;;
+  diffdrive) names+=(stt-diffdrive-bridge); main=stt-diffdrive-bridge ;;
+  diffdrive-sim) names+=(stt-diffdrive-sim stt-diffdrive-bridge); main=stt-diffdrive-bridge ;;
+  *) read -r -a plant_cmd <<<"$plant"; main=plant ;;
+esac
 for n in "${names[@]}"; do
   [[ -x $bin_dir/$n ]] || { echo "launch.sh: $bin_dir/$n missing (build it or set STT_BIN_DIR)" >&2; exit "$EXIT_CONFIG"; }
 done
@@ -67,7 +89,8 @@ declare -A pid_of=()
 start() {
   local name=$1
   spawn "$out/$name.console.log" "$bin_dir/$name" --scenario "$scenario" --profile "$profile" \
-    --domain "$domain" --out "$out" --timeout "$timeout" "${realtime[@]}" "${extra[@]}"
+    --domain "$domain" --out "$out" --timeout "$timeout" "${realtime[@]}" "${wait_longer[@]}" \
+    "${extra[@]}"
   pid_of[$name]=$SPAWNED_PID
 }
 
@@ -89,8 +112,14 @@ stop_interrupted() {
   exit "$EXIT_INTERRUPTED"
 }
 
-for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
-echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out"
+for n in "${names[@]}"; do start "$n"; done
+if (( ${#plant_cmd[@]} )); then
+  # A foreign plant: started like a stage; it need not write a readiness file.
+  spawn "$out/plant.console.log" "${plant_cmd[@]}" --scenario "$scenario" --profile "$profile" \
+    --domain "$domain" --out "$out" "${realtime[@]}"
+  pid_of[plant]=$SPAWNED_PID
+fi
+echo "launch.sh: started ${names[*]} ${plant_cmd[*]} (pids ${SPAWNED_PIDS[*]}), plant $plant, domain $domain, profile $profile, out $out"
 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).
 ready_deadline=$((SECONDS + 40))
@@ -99,7 +128,7 @@ while :; do
   missing=()
   for n in "${names[@]}"; do [[ -f $out/$n.ready ]] || missing+=("$n"); done
   (( ${#missing[@]} == 0 )) && break
-  for n in "${names[@]}"; do
+  for n in "${names[@]}" ${plant_cmd[0]:+plant}; do
     if ! kill -0 "${pid_of[$n]}" 2>/dev/null; then
       wait "${pid_of[$n]}"; rc=$?
       (( interrupted )) && stop_interrupted
@@ -110,17 +139,36 @@ while :; do
       exit $rc
     fi
   done
-  (( SECONDS > ready_deadline )) && { echo "launch.sh: not ready: ${missing[*]}" >&2; stop_all; exit "$EXIT_FAULT"; }
+  [[ -n $main ]] && (( SECONDS > ready_deadline )) && { echo "launch.sh: not ready: ${missing[*]}" >&2; stop_all; exit "$EXIT_FAULT"; }
   sleep 0.1
 done
 echo "launch.sh: all processes matched"
 
-# Run to the end: the plant simulator decides. Progress every 10 s from the trace's last row.
-plant=${pid_of[stt-plant-sim]}
+if [[ -z $main ]]; then
+  # --plant none: the stages wait for an external plant; the run lasts until interrupted or
+  # until a stage exits (the plant's run control ended the run, or a fault).
+  echo "launch.sh: waiting for an external plant on domain $domain (Ctrl-C to stop)"
+  while :; do
+    (( interrupted )) && stop_interrupted
+    for n in "${names[@]}"; do
+      if ! kill -0 "${pid_of[$n]}" 2>/dev/null; then
+        wait "${pid_of[$n]}"; rc=$?
+        (( interrupted )) && stop_interrupted
+        echo "launch.sh: $n exited with $rc; stopping the stack"
+        stop_all
+        exit $rc
+      fi
+    done
+    sleep 0.2
+  done
+fi
+
+# Run to the end: the plant decides. Progress every 10 s from the trace's last row.
+plant_pid=${pid_of[$main]}
 duration=$(sed -nE 's/^  duration:[[:space:]]*([0-9.eE+-]+).*/\1/p' "$scenario" | head -n 1)
 started=$SECONDS
 next_report=$((SECONDS + 10))
-while kill -0 "$plant" 2>/dev/null; do
+while kill -0 "$plant_pid" 2>/dev/null; do
   (( interrupted )) && stop_interrupted
   if (( SECONDS >= next_report )); then
     t=$(tail -n 1 "$out/trace.csv" 2>/dev/null | cut -d, -f1)
@@ -130,13 +178,13 @@ while kill -0 "$plant" 2>/dev/null; do
   fi
   sleep 0.1
 done
-wait "$plant"; rc=$?
+wait "$plant_pid"; rc=$?
 (( interrupted )) && stop_interrupted
-# The stages leave on the run-finished event; give them a moment, then stop what is left.
+# The stages leave on the run-finished run control; give them a moment, then stop what is left.
 deadline=$((SECONDS + 3))
-for n in stt-obstacle-tracker stt-tube-generator stt-controller; do
+for n in stt-world stt-obstacle-tracker stt-tube-generator stt-controller; do
   while kill -0 "${pid_of[$n]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
 done
 stop_all
-echo "launch.sh: stt-plant-sim exited with $rc ($( ((rc == EXIT_TASK_MET)) && echo "task met" || echo "see $out/stt-plant-sim.log"))"
+echo "launch.sh: $main exited with $rc ($( ((rc == EXIT_TASK_MET)) && echo "task met" || echo "see $out/$main.log"))"
 exit $rc

@@ -6,7 +6,7 @@ find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN_EXECUTABLE fastddsgen REQUIRED)
 
 set(STT_MSGS_IDLS Header PlantState ObstacleMeasurements ObstacleEstimates Tube Command
-                  SimEvents Health)
+                  SimEvents Health RunControl)
 set(STT_MSGS_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(STT_MSGS_INCLUDE_DIR ${STT_MSGS_GEN_DIR}/include)
 set(STT_MSGS_OUT_DIR ${STT_MSGS_INCLUDE_DIR}/stt_msgs/msg)
@@ -42,3 +42,4 @@ target_include_directories(stt_msgs SYSTEM PUBLIC $<BUILD_INTERFACE:${STT_MSGS_I
                                                   $<BUILD_INTERFACE:${STT_MSGS_OUT_DIR}>)
 target_link_libraries(stt_msgs PUBLIC fastrtps fastcdr)
 set_target_properties(stt_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+

@@ -56,6 +56,10 @@
          sim_events: RELIABLE + KEEP_LAST 100 + TRANSIENT_LOCAL: rare, must not be lost, and a
            late joiner (a restarted stage) still learns that the run has finished or aborted.
          health: RELIABLE + KEEP_LAST 10 + VOLATILE: periodic (1 Hz), keep-last never blocks.
+         run_control: as sim_events (the plant's start/end/fault of a run; docs/BRIDGE.md).
+         cmd_vel, odom (ROS 2 topics of a diff-drive base): writers RELIABLE + KEEP_LAST 1 (a
+           ROS 2 subscriber with the default QoS matches), readers BEST_EFFORT + KEEP_LAST 1
+           (match a reliable or a best-effort ROS 2 publisher); only the newest sample counts.
     -->
     <data_writer profile_name="stt.plant_state.lockstep.writer">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
@@ -144,6 +148,30 @@
     <data_reader profile_name="stt.sim_events.reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_reader>
+    <data_writer profile_name="stt.run_control.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="stt.run_control.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_reader>
+    <data_writer profile_name="stt.cmd_vel.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>10000000</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="stt.cmd_vel.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_reader>
+    <data_writer profile_name="stt.odom.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>10000000</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="stt.odom.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_reader>
     <data_writer profile_name="stt.health.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>

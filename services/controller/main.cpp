@@ -4,6 +4,7 @@
 // commands the bounded brake (|tau_i| <= tau_max_i) and sets kControlStaleInput; the count is
 // published in health. In both modes the command's header carries the seq and stamp of the plant
 // state it was computed from (the plant simulator matches them to measure sense-to-act latency).
+// The funnel is a function of the time since the run's start (stt::RunTimeBase: any epoch).
 #include <chrono>
 #include <thread>
 
@@ -45,6 +46,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   IdleWatchdog idle(opt.idle_timeout_s);
   std::int64_t next_k = 0, stamp = 0;
   bool was_stale = false;
+  stt::RunTimeBase time_base;
+  // The state on the run's time (the funnel rho_v(t) starts at the run's start).
+  auto relative = [&time_base](stt::PlantState s) {
+    s.t = time_base.relative(s.t);
+    return s;
+  };
   const auto period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.rate_hz));
   auto next_tick = Clock::now();
@@ -60,12 +67,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
 
   int code = kExitOk;
   while (!StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log)) break;
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
     if (!rt) {
       // Read -> step -> write, one step at a time, in order.
       while (auto in = lockstep.next(next_k, 0.05)) {
         const stt::PlantState& s = in->first.value;
-        publish(stage.Step(s, in->second.value), s.t, next_k, TimeToNs(s.t));
+        publish(stage.Step(relative(s), in->second.value), s.t, next_k, TimeToNs(s.t));
         ++next_k;
         idle.fed();
       }
@@ -92,7 +99,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
       if (s) {
         // Step: the control law, replaced by the bounded brake when an input is stale.
         const bool stale = state_age > o.stale || tube_age > o.stale || !t;
-        stt::ControlOutput u = t ? stage.Step(s->value, t->value) : stt::ControlOutput{};
+        stt::ControlOutput u = t ? stage.Step(relative(s->value), t->value) : stt::ControlOutput{};
         if (!t) u.v_r = u.e_v = u.rho_v = u.eps_v = u.tau = stt::Vec::Zero(n);
         if (stale) {
           u.tau = stage.BrakeTau(s->value.v);
@@ -134,7 +141,7 @@ int main(int argc, char** argv) {
   return RunService<ControllerOptions>(
       argc, argv, kControllerNode, "Input-constrained controller of the STT stack (Fast DDS)",
       ServiceEndpoints{{kCommandTopic, kHealthTopic},
-                       {kPlantStateTopic, kTubeTopic, kSimEventsTopic}},
+                       {kPlantStateTopic, kTubeTopic, kRunControlTopic}},
       [](CLI::App& app, ControllerOptions& o) {
         AddStageOptions(app, o, "realtime: control rate");
       },

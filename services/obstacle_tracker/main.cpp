@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   return RunService<TrackerOptions>(
       argc, argv, kObstacleTrackerNode, "Obstacle tracker of the STT stack (Fast DDS)",
       ServiceEndpoints{{kObstacleEstimatesTopic, kHealthTopic},
-                       {kObstacleMeasurementsTopic, kSimEventsTopic}},
+                       {kObstacleMeasurementsTopic, kRunControlTopic}},
       [](CLI::App& app, TrackerOptions& o) {
         AddStageOptions(app, o, "realtime: polling rate of the measurements");
       },

@@ -1,7 +1,9 @@
-// stt-plant-sim: the simulated "unknown" plant (stt::plant, Bullet) and its world (the true
-// moving obstacles and their noisy measurements), and the owner of the run's outputs through the
-// one stt::RunRecorder that stt-sim uses too. Publishes the plant state and the measurements of
-// step k, applies the command for step k, reports Bullet contacts as sim events.
+// stt-plant-sim: the simulated "unknown" plant (stt::plant, Bullet), one plant of the contract
+// (docs/BRIDGE.md), and the owner of the run's outputs through the one stt::RunRecorder that
+// stt-sim uses too. Publishes the plant state of step k, applies the command for step k, reports
+// Bullet contacts as sim events and the run's start, faults and end as run control. The
+// obstacles' measurements are stt-world's; the simulator computes the same true obstacles (the
+// world is a deterministic function of the scenario and t) for its record and contact test.
 // Lockstep: the plant steps only once the command (and the tube) for step k arrived; a stage that
 // does not answer within --timeout is a fault, not a hang.
 // Realtime: steps at 1/dt on wall time; a missing or stale command is replaced by the bounded
@@ -47,7 +49,7 @@ class PlantSimulator {
       return kExitFault;
     }
     AnnounceReady(kPlantSimNode, o_.out, "matched");
-    io_.publish_event(SimEventKind::kRunStarted, 0, 0.0, 0.0, "run started");
+    io_.publish_run_control(RunControlKind::kStarted, 0, 0.0, "run started");
     const auto wall_start = Clock::now();
     o_.realtime ? run_realtime() : run_lockstep();
     const stt::RunSummary summary = recorder_.Finish(Seconds(Clock::now() - wall_start), fault_);
@@ -66,17 +68,13 @@ class PlantSimulator {
   }
 
  private:
-  // Read the plant, write state k and the measurements of step k; returns the truth at t_k.
+  // Read the plant, write state k; returns the true obstacles at t_k (stt-world measures them).
   std::vector<stt::Obstacle> sense(stt::PlantState& state) {
     state = plant_->state();
     state.t = stt::StepTime(k_, s_.sim.dt);
     std::vector<stt::Obstacle> truth = stt::TrueObstaclesAt(initial_, state.t);
     stamp_ = stt::StepStampNs(k_, s_.sim.dt);
-    io_.publish_step(
-        k_, stamp_, state,
-        MeasurementBatch{state.t,
-                         stt::MeasureObstacles(truth, state.t, k_, s_.obstacles.measurement_noise,
-                                               s_.obstacles.measurement_seed)});
+    io_.publish_step(k_, stamp_, state);
     return truth;
   }
 
@@ -141,7 +139,8 @@ class PlantSimulator {
       stt::PlantState state;
       const std::vector<stt::Obstacle> truth = sense(state);
       // Read the newest command and tube (zero-order hold; never blocks).
-      std::optional<stt::ControlOutput> control = io_.fresh_command(o_.stale, s_.dimension);
+      std::optional<stt::ControlOutput> control =
+          io_.fresh_command(o_.stale, s_.dimension, s_.controller.tau_max);
       io_.note_staleness(stack_, command_stale_, !control, "command",
                          "plant applies the bounded brake", o_.stale, k_, state.t);
       if (!control) {
@@ -201,9 +200,8 @@ int main(int argc, char** argv) {
   return RunService<PlantOptions>(
       argc, argv, kPlantSimNode,
       "Plant simulator (Bullet) of the STT stack (Fast DDS); writes the run outputs",
-      ServiceEndpoints{
-          {kPlantStateTopic, kObstacleMeasurementsTopic, kSimEventsTopic, kHealthTopic},
-          {kCommandTopic, kTubeTopic, kHealthTopic}},
+      ServiceEndpoints{{kPlantStateTopic, kSimEventsTopic, kRunControlTopic, kHealthTopic},
+                       {kCommandTopic, kTubeTopic, kHealthTopic}},
       [](CLI::App& app, PlantOptions& o) {
         app.add_flag("--allow-infeasible", o.allow_infeasible,
                      "run even when the feasibility check fails");

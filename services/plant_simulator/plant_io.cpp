@@ -22,27 +22,25 @@ PlantIo::PlantIo(const ServiceOptions& o, spdlog::logger& log)
             o.realtime ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue),
       state_writer_(participant_, kPlantStateTopic,
                     Profile(kPlantStateTopic, o.realtime, Endpoint::kWriter)),
-      meas_writer_(participant_, kObstacleMeasurementsTopic,
-                   Profile(kObstacleMeasurementsTopic, o.realtime, Endpoint::kWriter)),
       event_writer_(participant_, kSimEventsTopic,
                     Profile(kSimEventsTopic, o.realtime, Endpoint::kWriter)),
+      run_control_writer_(participant_, kRunControlTopic,
+                          Profile(kRunControlTopic, o.realtime, Endpoint::kWriter)),
       health_in_(participant_, kHealthTopic, Profile(kHealthTopic, o.realtime, Endpoint::kReader),
                  HealthMonitor::HealthReader::Mode::kQueue),
       health_(participant_, kPlantSimNode, o.health_period) {}
 
 std::string PlantIo::wait_for_stack(double timeout_s) {
-  // State: tube generator + controller; events: the three stages.
+  // State: world + tube generator + controller; run control: the three stages (the simulator
+  // ends the run, so it waits for them; a bridge need not).
   return WaitForMatches(
-      {{&state_writer_, 2}, {&meas_writer_, 1}, {&event_writer_, 3}, {&commands, 1}, {&tubes, 1}},
-      timeout_s, StopFlag());
+      {{&state_writer_, 3}, {&run_control_writer_, 3}, {&commands, 1}, {&tubes, 1}}, timeout_s,
+      StopFlag());
 }
 
-void PlantIo::publish_step(std::int64_t k, std::int64_t stamp_ns, const PlantState& state,
-                           const MeasurementBatch& measurements) {
+void PlantIo::publish_step(std::int64_t k, std::int64_t stamp_ns, const PlantState& state) {
   const Meta meta{stamp_ns, k, kPlantSimNode};
-  stt_msgs::msg::ObstacleMeasurements mm = ToMsg(measurements, meta);
   stt_msgs::msg::PlantState sm = ToMsg(state, meta);
-  if (!meas_writer_.write(mm)) log_.warn("measurements for step {} not written", k);
   latency.state_sent(k, std::chrono::steady_clock::now());
   if (!state_writer_.write(sm)) log_.warn("state for step {} not written", k);
 }
@@ -52,6 +50,13 @@ void PlantIo::publish_event(SimEventKind kind, std::int64_t k, double t, double 
   stt_msgs::msg::SimEvent m =
       ToMsg(SimEvent{t, kind, -1, value, detail}, Meta{TimeToNs(t), k, kPlantSimNode});
   if (!event_writer_.write(m)) log_.error("sim event '{}' not written", detail);
+}
+
+void PlantIo::publish_run_control(RunControlKind kind, std::int64_t k, double t,
+                                  const std::string& detail) {
+  stt_msgs::msg::RunControl m =
+      ToMsg(RunControlEvent{t, kind, detail}, Meta{TimeToNs(t), k, kPlantSimNode});
+  if (!run_control_writer_.write(m)) log_.error("run control '{}' not written", detail);
 }
 
 void PlantIo::health_tick(HealthReport& report, std::int64_t stamp_ns, std::int64_t k, bool force) {
@@ -64,7 +69,7 @@ void PlantIo::health_tick(HealthReport& report, std::int64_t stamp_ns, std::int6
 void PlantIo::fault(StackReport& report, std::int64_t k, double t, const std::string& what) {
   report.fault_log.push_back("t = " + std::to_string(t) + " s: " + what);
   log_.warn("FAULT {}", what);
-  publish_event(SimEventKind::kFault, k, t, 0.0, what);
+  publish_run_control(RunControlKind::kFault, k, t, what);
 }
 
 void PlantIo::note_staleness(StackReport& report, bool& was, bool stale, const char* input,
@@ -77,14 +82,28 @@ void PlantIo::note_staleness(StackReport& report, bool& was, bool stale, const c
       std::string(input) + " stale (older than " + std::to_string(stale_s) + " s): " + consequence);
 }
 
-std::optional<ControlOutput> PlantIo::fresh_command(double stale_s, int dimension) {
+std::optional<ControlOutput> PlantIo::fresh_command(double stale_s, int dimension,
+                                                    const Vec& tau_max) {
   const Latest<stt_msgs::msg::Command>* c = commands.latest();
   if (c == nullptr) return std::nullopt;
   latency.command_seen(*c);
   if (Seconds(std::chrono::steady_clock::now() - c->arrival) > stale_s) return std::nullopt;
-  auto in = FromMsg(c->msg, dimension, drops);
-  if (!in) return std::nullopt;
-  return in->value.control;
+  if (c->count != last_command_count_) {
+    last_command_count_ = c->count;
+    last_command_ok_ = false;
+    auto in = FromMsg(c->msg, dimension, drops);
+    if (!in) return std::nullopt;
+    // Beyond the input bound: the stack never sends it, so it is garbage (contract item 2).
+    if ((in->value.control.tau.array().abs() > tau_max.array() * (1.0 + 1e-9)).any()) {
+      drops.drop(kCommandTopic, "tau beyond tau_max");
+      log_.warn("dropped a command with tau beyond tau_max (seq {})", in->meta.seq);
+      return std::nullopt;
+    }
+    last_command_ = in->value.control;
+    last_command_ok_ = true;
+  }
+  if (!last_command_ok_) return std::nullopt;
+  return last_command_;
 }
 
 std::optional<bool> PlantIo::tube_stale(double stale_s, int dimension, TubeSample& tube) {
@@ -103,9 +122,9 @@ bool PlantIo::end_run(const RunSummary& summary, StackReport& report, const std:
     WriteStackReport(out_dir + "/stack_report.json", report, summary, others, latency);
   }
   const bool aborted = summary.outcome == RunOutcome::kFault;
-  publish_event(aborted ? SimEventKind::kRunAborted : SimEventKind::kRunFinished, k,
-                summary.sim_time, 0.0, ToString(summary.outcome));
-  return event_writer_.wait_for_acknowledgments(ack_timeout_s);
+  publish_run_control(aborted ? RunControlKind::kAborted : RunControlKind::kFinished, k,
+                      summary.sim_time, ToString(summary.outcome));
+  return run_control_writer_.wait_for_acknowledgments(ack_timeout_s);
 }
 
 }  // namespace stt::dds

@@ -2,7 +2,9 @@
 // Lockstep: for each step k (state k and estimates k both in), evaluate the tube at the state's
 // time, publish it with seq k, then advance the tube state by dt: exactly stt::RunClosedLoop's
 // order. Realtime: at --rate-hz, evaluate at the newest state's time with the newest estimates,
-// after advancing the centre by the time elapsed since the last sample.
+// after advancing the centre by the time elapsed since the last sample. The tube is a function of
+// the time since the run's start (stt::RunTimeBase: any epoch of the plant's clock); the samples
+// carry the plant's time.
 #include <chrono>
 #include <optional>
 #include <thread>
@@ -41,8 +43,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   Writer<msg::Tube, msg::TubePubSubType> tubes(participant, kTubeTopic,
                                                QosProfileName(kTubeTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kTubeGeneratorNode, o);
-  if (!common.join({{&states, 1}, {&estimates, 1}, {&tubes, 2}},
-                   "plant state, estimates, tube (controller and plant simulator)", log))
+  // The tube's reader is the controller; a plant may read it too, but need not (docs/BRIDGE.md).
+  if (!common.join({{&states, 1}, {&estimates, 1}, {&tubes, 1}},
+                   "plant state, estimates, tube (controller)", log))
     return common.failed_start_code();
 
   const stt::TubeStage stage(scenario);
@@ -52,11 +55,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   std::int64_t next_k = 0, stamp = 0;
   std::uint64_t last_state_count = 0;
   std::optional<stt::TubeSample> last_sample;
+  stt::RunTimeBase time_base;
   const auto period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.rate_hz));
   auto next_tick = Clock::now();
 
-  auto publish = [&](const stt::TubeSample& sample, std::int64_t seq, std::int64_t ns) {
+  // Write: the sample of relative time sample.t, stamped with the plant's time `t_plant`.
+  auto publish = [&](stt::TubeSample sample, double t_plant, std::int64_t seq, std::int64_t ns) {
+    sample.t = t_plant;
     msg::Tube m = ToMsg(sample, Meta{ns, seq, kTubeGeneratorNode});
     if (!tubes.write(m)) log.warn("tube for step {} not written", seq);
     ++common.report.processed;
@@ -65,13 +71,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
 
   int code = kExitOk;
   while (!StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log)) break;
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
     if (!rt) {
       // Read -> step -> write, one step at a time, in order.
       while (auto in = lockstep.next(next_k, 0.05)) {
-        const double t = in->first.value.t;
+        const double t_plant = in->first.value.t;
+        const double t = time_base.relative(t_plant);
         const stt::TubeSample sample = stage.Evaluate(tube_state, t, in->second.value.output);
-        publish(sample, next_k, TimeToNs(t));
+        publish(sample, t_plant, next_k, TimeToNs(t_plant));
         tube_state.t = t;
         tube_state = stage.Advance(tube_state, sample, dt);
         ++next_k;
@@ -94,10 +101,11 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
         const auto s = FromMsg(state->msg, n, common.drops);
         const auto e = FromMsg(est->msg, n, common.drops);
         if (s && e) {
-          const double t = s->value.t;
+          const double t = time_base.relative(s->value.t);
           if (!last_sample && t > opt.resume_after_s) {
-            // A (re)start in the middle of a run has lost the tube's state: resume with the
-            // centre on the plant's configuration (e1 = 0) at the plant's time.
+            // A (re)start in the middle of a run (its start announced by run control earlier
+            // than the first state) has lost the tube's state: resume with the centre on the
+            // plant's configuration (e1 = 0) at the plant's time.
             tube_state = stt::TubeState{t, s->value.x};
             log.warn("resuming a run in progress at t = {:.3f} s: tube centre set to x", t);
           } else if (last_sample && t > tube_state.t) {
@@ -105,7 +113,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
           }
           tube_state.t = t;
           const stt::TubeSample sample = stage.Evaluate(tube_state, t, e->value.output);
-          publish(sample, s->meta.seq, s->meta.stamp_ns);
+          publish(sample, s->value.t, s->meta.seq, s->meta.stamp_ns);
           last_sample = sample;
         }
       }
@@ -130,12 +138,13 @@ int main(int argc, char** argv) {
   return RunService<TubeGeneratorOptions>(
       argc, argv, kTubeGeneratorNode, "Spatiotemporal tube generator of the STT stack (Fast DDS)",
       ServiceEndpoints{{kTubeTopic, kHealthTopic},
-                       {kPlantStateTopic, kObstacleEstimatesTopic, kSimEventsTopic}},
+                       {kPlantStateTopic, kObstacleEstimatesTopic, kRunControlTopic}},
       [](CLI::App& app, TubeGeneratorOptions& o) {
         AddStageOptions(app, o, "realtime: tube update rate");
         app.add_option("--resume-after", o.resume_after_s,
-                       "realtime: a first plant state later than this (s) means a restart in a "
-                       "running run; the tube then resumes on the plant's configuration")
+                       "realtime: a first plant state later than this (s after the run's start "
+                       "announced by run control) means a restart in a running run; the tube then "
+                       "resumes on the plant's configuration")
             ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
       },

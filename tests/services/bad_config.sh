@@ -14,7 +14,7 @@ expect_code() {  # expect_code RC EXPECTED WHAT LOG
   (( $1 == $2 )) || { cat "$4" >&2; fail "$3 exited $1 ($(exit_name "$1")), expected $2 ($(exit_name "$2"))"; }
 }
 
-for b in stt-plant-sim stt-obstacle-tracker stt-tube-generator stt-controller; do
+for b in stt-plant-sim stt-world stt-obstacle-tracker stt-tube-generator stt-controller; do
   # Bad scenario: the key named.
   spawn "$WORK/$b.scenario.log" "$STT_BIN_DIR/$b" --scenario "$bad" --domain "$domain"
   rc=0; wait_pid "$SPAWNED_PID" 30 || rc=$?

@@ -17,9 +17,9 @@ start() {
   spawn "$out/$1.console.log" "$STT_BIN_DIR/$1" "${args[@]}"
   pid[$1]=$SPAWNED_PID
 }
-for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
+for n in stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
 deadline=$((SECONDS + 40))
-for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
+for n in stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
   until [[ -f $out/$n.ready ]]; do
     (( SECONDS > deadline )) && fail "$n not ready"
     kill -0 "${pid[$n]}" 2>/dev/null || { cat "$out/$n.console.log" >&2; fail "$n died before ready"; }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Multi-host profile (deploy/profiles/multihost_discovery_server.xml) between two network
 # namespaces that this test creates and deletes: "host A" (192.168.50.1, the address the profile
-# names for the server) runs `fastdds discovery -i 0 -l 192.168.50.1 -p 11811`, stt-plant-sim and
+# names for the server) runs `fastdds discovery -i 0 -l 192.168.50.1 -p 11811`, stt-plant-sim, stt-world and
 # stt-obstacle-tracker; "host B" (192.168.50.2) runs stt-tube-generator and stt-controller. The
 # two are joined by one veth pair and nothing else (no route out), so the traffic cannot leave
 # them. Lockstep run of a short scenario; the plant must run to the end (EXIT_TASK_MET or
@@ -82,7 +82,7 @@ command -v fastdds >/dev/null || skip "the Fast DDS CLI 'fastdds' is not install
 command -v setsid >/dev/null || skip "'setsid' (util-linux) is not installed"
 (( EUID == 0 )) || skip "network namespaces need root (running as uid $EUID)"
 ip netns list >/dev/null 2>&1 || skip "'ip netns' is not usable here"
-for n in stt-sim stt-plant-sim stt-obstacle-tracker stt-tube-generator stt-controller; do
+for n in stt-sim stt-plant-sim stt-world stt-obstacle-tracker stt-tube-generator stt-controller; do
   [[ -x $STT_BIN_DIR/$n ]] || fail "$STT_BIN_DIR/$n missing"
 done
 [[ -f $scenario ]] || fail "scenario $scenario not found"
@@ -188,8 +188,9 @@ start() {  # start NAMESPACE OUT NAME   (ip netns exec execs the binary: the PID
 start "$ns_a" "$out_a" stt-obstacle-tracker
 start "$ns_b" "$out_b" stt-tube-generator
 start "$ns_b" "$out_b" stt-controller
+start "$ns_a" "$out_a" stt-world
 start "$ns_a" "$out_a" stt-plant-sim
-names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
+names=(stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
 
 deadline=$((SECONDS + 60))
 while :; do

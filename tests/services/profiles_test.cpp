@@ -24,7 +24,10 @@ const char* kTopics[] = {kPlantStateTopic,
                          kTubeTopic,
                          kCommandTopic,
                          kSimEventsTopic,
-                         kHealthTopic};
+                         kHealthTopic,
+                         kRunControlTopic,
+                         kCmdVelTopic,
+                         kOdomTopic};
 
 std::string Profile(const std::string& name) {
   return std::string(STT_SOURCE_DIR) + "/deploy/profiles/" + name;
@@ -59,6 +62,9 @@ TEST_F(Profiles, NamesFollowTheConvention) {
   EXPECT_EQ(QosProfileName(kTubeTopic, false, Endpoint::kWriter), "stt.tube.lockstep.writer");
   EXPECT_EQ(QosProfileName(kCommandTopic, true, Endpoint::kReader), "stt.command.realtime.reader");
   EXPECT_EQ(QosProfileName(kHealthTopic, true, Endpoint::kWriter), "stt.health.writer");
+  EXPECT_EQ(QosProfileName(kRunControlTopic, false, Endpoint::kReader), "stt.run_control.reader");
+  EXPECT_EQ(QosProfileName(kCmdVelTopic, true, Endpoint::kWriter), "stt.cmd_vel.writer");
+  EXPECT_EQ(QosProfileName(kOdomTopic, false, Endpoint::kReader), "stt.odom.reader");
 }
 
 TEST_F(Profiles, LoopbackDefinesEverything) {

@@ -203,6 +203,15 @@ msg::SimEvent ToMsg(const SimEvent& e, const Meta& meta) {
   return m;
 }
 
+msg::RunControl ToMsg(const RunControlEvent& e, const Meta& meta) {
+  msg::RunControl m;
+  m.header(ToHeader(meta));
+  m.t(e.t);
+  m.kind(static_cast<std::uint8_t>(e.kind));
+  m.detail(e.detail);
+  return m;
+}
+
 msg::Health ToMsg(const HealthReport& h, const Meta& meta) {
   msg::Health m;
   m.header(ToHeader(meta));
@@ -327,6 +336,19 @@ std::optional<Received<SimEvent>> FromMsg(const msg::SimEvent& m, DropCounter& d
   r.value.kind = static_cast<SimEventKind>(m.kind());
   r.value.obstacle_id = m.obstacle_id();
   r.value.value = c.not_nan(m.value(), "value");
+  r.value.detail = m.detail();
+  if (!c.done(drops)) return std::nullopt;
+  return r;
+}
+
+std::optional<Received<RunControlEvent>> FromMsg(const msg::RunControl& m, DropCounter& drops) {
+  Check c(kRunControlTopic);
+  c.header(m.header());
+  Received<RunControlEvent> r{FromHeader(m.header()), {}};
+  r.value.t = c.finite(m.t(), "t");
+  c.require(m.kind() >= stt_msgs::msg::RUN_STARTED && m.kind() <= stt_msgs::msg::RUN_ABORTED,
+            "kind " + std::to_string(m.kind()) + " is not a RUN_*");
+  r.value.kind = static_cast<RunControlKind>(m.kind());
   r.value.detail = m.detail();
   if (!c.done(drops)) return std::nullopt;
   return r;

@@ -40,8 +40,11 @@ std::string QosProfileName(const std::string& topic, bool realtime, Endpoint end
   std::string key = topic;
   const std::string prefix = "rt/stt/";
   if (key.rfind(prefix, 0) == 0) key = key.substr(prefix.size());
+  if (topic == kCmdVelTopic || topic == kOdomTopic) key = topic.substr(3);  // without "rt/"
   const char* end = endpoint == Endpoint::kWriter ? "writer" : "reader";
-  if (topic == kSimEventsTopic || topic == kHealthTopic) return "stt." + key + "." + end;
+  if (topic == kSimEventsTopic || topic == kHealthTopic || topic == kRunControlTopic ||
+      topic == kCmdVelTopic || topic == kOdomTopic)
+    return "stt." + key + "." + end;
   return "stt." + key + (realtime ? ".realtime." : ".lockstep.") + end;
 }
 

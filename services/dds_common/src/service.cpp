@@ -162,15 +162,19 @@ void AnnounceReady(const std::string& node, const std::string& out_dir, const st
   std::cout << "READY " << node << " " << detail << std::endl;
 }
 
-bool TakeRunEnded(SimEventReader& events, DropCounter& drops, spdlog::logger& log) {
-  stt_msgs::msg::SimEvent ev;
+bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::logger& log,
+                  RunTimeBase* time_base) {
+  stt_msgs::msg::RunControl m;
   bool ended = false;
-  while (events.take(ev)) {
-    const auto e = FromMsg(ev, drops);
-    if (e && (e->value.kind == SimEventKind::kRunFinished ||
-              e->value.kind == SimEventKind::kRunAborted)) {
+  while (run_control.take(m)) {
+    const auto e = FromMsg(m, drops);
+    if (!e) continue;
+    if (e->value.kind == RunControlKind::kStarted && time_base != nullptr) {
+      time_base->announce_start(e->value.t);
+    } else if (e->value.kind == RunControlKind::kFinished ||
+               e->value.kind == RunControlKind::kAborted) {
       log.info("run ended ({}): {}",
-               e->value.kind == SimEventKind::kRunFinished ? "finished" : "aborted",
+               e->value.kind == RunControlKind::kFinished ? "finished" : "aborted",
                e->value.detail);
       ended = true;
     }
@@ -182,23 +186,29 @@ StageCommon::StageCommon(Participant& participant, const std::string& node_name,
                          const ServiceOptions& o)
     : node(node_name),
       options(o),
-      events(participant, kSimEventsTopic,
-             QosProfileName(kSimEventsTopic, o.realtime, Endpoint::kReader),
-             SimEventReader::Mode::kQueue),
+      events(participant, kRunControlTopic,
+             QosProfileName(kRunControlTopic, o.realtime, Endpoint::kReader),
+             RunControlReader::Mode::kQueue),
       health(participant, node_name, o.health_period) {}
 
 bool StageCommon::join(const std::vector<MatchRequirement>& endpoints, const std::string& what,
                        spdlog::logger& log) {
   health.update(report, 0, 0, true);
-  std::vector<MatchRequirement> all = endpoints;
-  all.push_back({&events, 1});
-  const std::string unmatched = WaitForMatches(all, options.match_timeout, StopFlag());
+  const std::string unmatched = WaitForMatches(endpoints, options.match_timeout, StopFlag());
   if (!unmatched.empty()) {
     log.error("{}", unmatched);
     return false;
   }
+  // Run control is optional; when the plant publishes it, a stage that joins a run in progress
+  // must see its RUN_STARTED (transient-local history) before the first state, or it would take
+  // that state's time as the run's origin. Short waits: a plant without it costs 1 s at start.
+  if (WaitForMatches({{&events, 1}}, 1.0, StopFlag()).empty()) {
+    static_cast<void>(events.wait(0.2));
+  } else {
+    log.info("no run control from the plant: time origin = the first plant state");
+  }
   AnnounceReady(node, options.out, "matched");
-  log.info("matched: {}, sim events", what);
+  log.info("matched: {}", what);
   return true;
 }
 

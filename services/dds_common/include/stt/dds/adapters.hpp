@@ -19,6 +19,7 @@
 #include "stt_msgs/msg/ObstacleEstimates.h"
 #include "stt_msgs/msg/ObstacleMeasurements.h"
 #include "stt_msgs/msg/PlantState.h"
+#include "stt_msgs/msg/RunControl.h"
 #include "stt_msgs/msg/SimEvents.h"
 #include "stt_msgs/msg/Tube.h"
 
@@ -84,6 +85,20 @@ struct SimEvent {
   std::string detail;
 };
 
+// Run control (rt/stt/run_control): the run's start, end and faults, from the plant (optional).
+enum class RunControlKind : std::uint8_t {
+  kStarted = stt_msgs::msg::RUN_STARTED,
+  kFinished = stt_msgs::msg::RUN_FINISHED,
+  kFault = stt_msgs::msg::RUN_FAULT,
+  kAborted = stt_msgs::msg::RUN_ABORTED,
+};
+
+struct RunControlEvent {
+  double t = 0.0;  // s, plant time of the event (any epoch)
+  RunControlKind kind = RunControlKind::kStarted;
+  std::string detail;
+};
+
 enum class HealthState : std::uint8_t {
   kStarting = stt_msgs::msg::HEALTH_STARTING,
   kReady = stt_msgs::msg::HEALTH_READY,
@@ -116,6 +131,7 @@ stt_msgs::msg::ObstacleEstimates ToMsg(const EstimateBatch& b, const Meta& meta)
 stt_msgs::msg::Tube ToMsg(const TubeSample& s, const Meta& meta);
 stt_msgs::msg::Command ToMsg(const CommandSample& c, const Meta& meta);
 stt_msgs::msg::SimEvent ToMsg(const SimEvent& e, const Meta& meta);
+stt_msgs::msg::RunControl ToMsg(const RunControlEvent& e, const Meta& meta);
 stt_msgs::msg::Health ToMsg(const HealthReport& h, const Meta& meta);
 
 // --- incoming: nullopt (and one count in `drops`) when malformed; n = the scenario's dimension ---
@@ -130,6 +146,8 @@ std::optional<Received<TubeSample>> FromMsg(const stt_msgs::msg::Tube& m, int n,
 std::optional<Received<CommandSample>> FromMsg(const stt_msgs::msg::Command& m, int n,
                                                DropCounter& drops);
 std::optional<Received<SimEvent>> FromMsg(const stt_msgs::msg::SimEvent& m, DropCounter& drops);
+std::optional<Received<RunControlEvent>> FromMsg(const stt_msgs::msg::RunControl& m,
+                                                 DropCounter& drops);
 std::optional<Received<HealthReport>> FromMsg(const stt_msgs::msg::Health& m, DropCounter& drops);
 
 }  // namespace stt::dds

@@ -21,9 +21,11 @@
 #include "stt/dds/participant.hpp"
 #include "stt/dds/seq_join.hpp"
 #include "stt/run.hpp"
+#include "stt/run_time_base.hpp"
 #include "stt/scenario.hpp"
 #include "stt/step_clock.hpp"
 #include "stt_msgs/msg/HealthPubSubTypes.h"
+#include "stt_msgs/msg/RunControlPubSubTypes.h"
 #include "stt_msgs/msg/SimEventsPubSubTypes.h"
 
 namespace stt::dds {
@@ -108,9 +110,12 @@ void AddStageOptions(CLI::App& app, StageOptions& options, const std::string& ra
 void AnnounceReady(const std::string& node, const std::string& out_dir, const std::string& detail);
 
 using SimEventReader = Reader<stt_msgs::msg::SimEvent, stt_msgs::msg::SimEventPubSubType>;
-// Takes every pending sim event and logs the one that ends the run; true when the run finished
-// or was aborted (every stage leaves its loop then).
-bool TakeRunEnded(SimEventReader& events, DropCounter& drops, spdlog::logger& log);
+using RunControlReader = Reader<stt_msgs::msg::RunControl, stt_msgs::msg::RunControlPubSubType>;
+// Takes every pending run-control message (the plant's, optional: none may ever come) and logs
+// the one that ends the run; true when the run finished or was aborted (every stage leaves its
+// loop then). A RUN_STARTED announces the run's time origin to `time_base` (when given).
+bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::logger& log,
+                  RunTimeBase* time_base = nullptr);
 
 // The sim time of step k, exactly as stt::RunClosedLoop computes it (stt/step_clock.hpp).
 using ::stt::StepStampNs;
@@ -139,20 +144,20 @@ class HealthPublisher {
   std::uint64_t failed_writes_ = 0;
 };
 
-// What every computing stage has besides its own topics: the end-of-run events it leaves on, its
-// health message and the counter of the inputs it dropped.
+// What every computing stage has besides its own topics: the run control it leaves on (optional:
+// a plant need not publish it), its health message and the counter of the inputs it dropped.
 struct StageCommon {
   StageCommon(Participant& participant, const std::string& node, const ServiceOptions& options);
-  // The start of a stage: the first health message, then waiting until `endpoints` (and the
-  // events reader) matched, then the readiness file. False, logged, when they did not (a stop
-  // request or --match-timeout); the stage then exits with failed_start_code().
+  // The start of a stage: the first health message, then waiting until `endpoints` matched (not
+  // run control: a plant need not publish it), then the readiness file. False, logged, when they
+  // did not (a stop request or --match-timeout); the stage then exits with failed_start_code().
   bool join(const std::vector<MatchRequirement>& endpoints, const std::string& what,
             spdlog::logger& log);
   int failed_start_code() const { return StopRequested() ? kExitOk : kExitFault; }
 
   std::string node;
   const ServiceOptions& options;
-  SimEventReader events;
+  RunControlReader events;
   HealthPublisher health;
   DropCounter drops;
   HealthReport report;

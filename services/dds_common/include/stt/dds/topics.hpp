@@ -13,6 +13,10 @@ inline constexpr const char kTubeTopic[] = "rt/stt/tube";
 inline constexpr const char kCommandTopic[] = "rt/stt/command";
 inline constexpr const char kSimEventsTopic[] = "rt/stt/sim_events";
 inline constexpr const char kHealthTopic[] = "rt/stt/health";
+inline constexpr const char kRunControlTopic[] = "rt/stt/run_control";
+// The standard ROS 2 topics of a differential-drive base (docs/BRIDGE.md).
+inline constexpr const char kCmdVelTopic[] = "rt/cmd_vel";
+inline constexpr const char kOdomTopic[] = "rt/odom";
 
 // The participant profile every profile file must define.
 inline constexpr const char kParticipantProfile[] = "stt_participant";
@@ -20,7 +24,8 @@ inline constexpr const char kParticipantProfile[] = "stt_participant";
 enum class Endpoint { kWriter, kReader };
 
 // "stt.<key>.<lockstep|realtime>.<writer|reader>" for the per-step topics (key is the topic name
-// without "rt/stt/"), "stt.<key>.<writer|reader>" for sim_events and health.
+// without "rt/stt/"), "stt.<key>.<writer|reader>" for sim_events, health, run_control and the ROS 2
+// topics cmd_vel and odom (key without "rt/").
 std::string QosProfileName(const std::string& topic, bool realtime, Endpoint endpoint);
 
 // Process names (also the source_id of their messages and the stem of their log/ready files).
@@ -28,5 +33,9 @@ inline constexpr const char kPlantSimNode[] = "stt-plant-sim";
 inline constexpr const char kObstacleTrackerNode[] = "stt-obstacle-tracker";
 inline constexpr const char kTubeGeneratorNode[] = "stt-tube-generator";
 inline constexpr const char kControllerNode[] = "stt-controller";
+inline constexpr const char kWorldNode[] = "stt-world";
+inline constexpr const char kDiffDriveBridgeNode[] = "stt-diffdrive-bridge";
+inline constexpr const char kDiffDriveSimNode[] = "stt-diffdrive-sim";
+inline constexpr const char kPlantCheckNode[] = "stt-plant-check";
 
 }  // namespace stt::dds

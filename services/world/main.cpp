@@ -1,0 +1,120 @@
+// stt-world: the obstacle source of a simulated setup (docs/BRIDGE.md): the scenario's true moving
+// obstacles and their noisy measurements (stt/world.hpp, the same numbers as stt-sim), published
+// on rt/stt/obstacle_measurements on the plant's clock. A robot setup replaces it by motion
+// capture or perception on the same topic.
+// Lockstep: one batch per plant state, with the state's seq and stamp (the lockstep join of the
+// stack includes this step: the tracker, hence the tube of step k, waits for it). Realtime: one
+// batch for every new plant state the loop sees (polled at --rate-hz).
+// The obstacles move from the run's time origin (stt::RunTimeBase: any epoch of the plant's
+// clock); the noise of a batch is keyed by its seq, as stt-sim keys it by the step k.
+#include <chrono>
+#include <thread>
+
+#include "stt/dds/service.hpp"
+#include "stt/dds/topics.hpp"
+#include "stt/world.hpp"
+#include "stt_msgs/msg/ObstacleMeasurementsPubSubTypes.h"
+#include "stt_msgs/msg/PlantStatePubSubTypes.h"
+
+namespace {
+
+using namespace stt::dds;
+namespace msg = stt_msgs::msg;
+using Clock = std::chrono::steady_clock;
+
+using WorldOptions = StageOptions;
+
+int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptions& opt,
+        spdlog::logger& log) {
+  const bool rt = o.realtime;
+  const int n = scenario.dimension;
+  using StateReader = Reader<msg::PlantState, msg::PlantStatePubSubType>;
+  Participant participant(kWorldNode, o.domain);
+  StateReader states(participant, kPlantStateTopic,
+                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader),
+                     rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue);
+  Writer<msg::ObstacleMeasurements, msg::ObstacleMeasurementsPubSubType> measurements(
+      participant, kObstacleMeasurementsTopic,
+      QosProfileName(kObstacleMeasurementsTopic, rt, Endpoint::kWriter));
+  StageCommon common(participant, kWorldNode, o);
+  if (!common.join({{&states, 1}, {&measurements, 1}}, "plant state, measurements (tracker)", log))
+    return common.failed_start_code();
+
+  const std::vector<stt::Obstacle> initial = stt::InitialObstacles(scenario);
+  const double sigma = scenario.obstacles.measurement_noise;
+  const std::uint64_t seed = scenario.obstacles.measurement_seed;
+  stt::RunTimeBase time_base;
+  IdleWatchdog idle(opt.idle_timeout_s);
+  std::uint64_t last_count = 0;
+  std::int64_t stamp = 0, seq = 0;
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.rate_hz));
+  auto next_tick = Clock::now();
+
+  // Step: the true obstacles at the state's run time, measured; write with the state's header.
+  auto process = [&](const msg::PlantState& m) {
+    const auto in = FromMsg(m, n, common.drops);
+    if (!in) {
+      log.warn("dropped a plant state: {}", common.drops.last_reason());
+      return;
+    }
+    const double t_plant = in->value.t;
+    const double t = time_base.relative(t_plant);
+    const std::vector<stt::Obstacle> truth = stt::TrueObstaclesAt(initial, t);
+    std::vector<stt::ObstacleMeasurement> batch =
+        stt::MeasureObstacles(truth, t, in->meta.seq, sigma, seed);
+    for (stt::ObstacleMeasurement& z : batch) z.t = t_plant;
+    msg::ObstacleMeasurements out = ToMsg(MeasurementBatch{t_plant, std::move(batch)},
+                                          Meta{in->meta.stamp_ns, in->meta.seq, kWorldNode});
+    if (!measurements.write(out)) log.warn("measurements for step {} not written", in->meta.seq);
+    stamp = in->meta.stamp_ns;
+    seq = in->meta.seq;
+    ++common.report.processed;
+    idle.fed();
+  };
+
+  int code = kExitOk;
+  while (!StopRequested()) {
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
+    if (rt) {
+      std::this_thread::sleep_until(next_tick);
+      next_tick += period;
+      const Latest<msg::PlantState>* latest = states.latest();
+      if (latest && latest->count != last_count) {
+        last_count = latest->count;
+        process(latest->msg);
+      }
+    } else if (states.wait(0.05)) {
+      msg::PlantState m;
+      while (states.take(m)) process(m);
+    }
+    if (!rt && idle.expired()) {
+      log.error("fault: no plant state for {:.1f} s (plant gone?)", idle.idle_s());
+      code = kExitFault;
+      break;
+    }
+    common.report.state = HealthState::kRunning;
+    common.report.dropped = common.drops.total();
+    common.report.deadline_missed = states.deadline_missed();
+    common.report.input_age = idle.idle_s();
+    common.health.update(common.report, stamp, seq);
+  }
+  common.health.finish(common.report, code, stamp, seq);
+  log.info("published {} measurement batches, dropped {}", common.report.processed,
+           common.drops.total());
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return RunService<WorldOptions>(
+      argc, argv, kWorldNode,
+      "Obstacle source of the STT stack (Fast DDS): the scenario's moving obstacles, measured",
+      ServiceEndpoints{{kObstacleMeasurementsTopic, kHealthTopic},
+                       {kPlantStateTopic, kRunControlTopic}},
+      [](CLI::App& app, WorldOptions& o) {
+        AddStageOptions(app, o, "realtime: polling rate of the plant state");
+      },
+      Run);
+}
