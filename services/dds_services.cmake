@@ -5,3 +5,6 @@ add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/obstacle_tracker ${CMAKE_CURRENT_BINA
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/tube_generator ${CMAKE_CURRENT_BINARY_DIR}/tube_generator)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/controller ${CMAKE_CURRENT_BINARY_DIR}/controller)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/world ${CMAKE_CURRENT_BINARY_DIR}/world)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/diffdrive_bridge ${CMAKE_CURRENT_BINARY_DIR}/diffdrive_bridge)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/diffdrive_sim ${CMAKE_CURRENT_BINARY_DIR}/diffdrive_sim)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/plant_check ${CMAKE_CURRENT_BINARY_DIR}/plant_check)

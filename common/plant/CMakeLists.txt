@@ -16,7 +16,8 @@ endforeach()
 add_library(stt_plant
   src/disturbance.cpp
   src/euler.cpp
-  src/plants.cpp)
+  src/plants.cpp
+  src/diff_drive_robot.cpp)
 target_include_directories(stt_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(stt_plant SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_compile_definitions(stt_plant PRIVATE BT_USE_DOUBLE_PRECISION)

@@ -320,6 +320,46 @@ std::vector<Parameter> MakeTable() {
           .Above(0)
           .Unit("s")
           .Optional("5", 5.0));
+
+  add(Section("bridge",
+              "A differential-drive robot behind stt-diffdrive-bridge (docs/BRIDGE.md): the "
+              "2-D point the stack controls is a virtual control point ahead of the axle.")
+          .Optional("none (the plant is a point mass)"));
+  add(Number("bridge.offset", "Distance L of the control point ahead of the axle midpoint.")
+          .Above(0)
+          .Unit("m"));
+  add(Number("bridge.virtual_mass",
+             "Virtual mass m the bridge integrates the controller's force through "
+             "(u += tau / m dt); the point mass the stack controls.")
+          .Above(0)
+          .Unit("kg"));
+  add(Number("bridge.v_max", "The robot's forward speed limit |v|.").Above(0).Unit("m/s"));
+  add(Number("bridge.omega_max", "The robot's yaw-rate limit |omega|.").Above(0).Unit("rad/s"));
+  add(Number("bridge.a_max", "The robot's forward acceleration limit |dv/dt|.")
+          .Above(0)
+          .Unit("m/s^2"));
+  add(Number("bridge.alpha_max", "The robot's yaw acceleration limit |domega/dt|.")
+          .Above(0)
+          .Unit("rad/s^2"));
+  add(Number("bridge.watchdog_time",
+             "No valid command for this long: the bridge brakes to a stop within the limits.")
+          .Above(0)
+          .Unit("s")
+          .Optional("0.1", 0.1));
+  add(Number("bridge.tracking_error_bound",
+             "Bound on the robot's velocity-tracking error |dp/dt - u| that the disturbance "
+             "bound covers; the bridge reports every exceedance.")
+          .Above(0)
+          .Unit("m/s"));
+  add(Number("bridge.odom_jump",
+             "Odometry whose position moved more than v_max dt plus this is rejected as a jump.")
+          .Above(0)
+          .Unit("m")
+          .Optional("0.05", 0.05));
+  add(Number("bridge.command_rate", "Rate of the bridge's rt/cmd_vel commands.")
+          .Above(0)
+          .Unit("Hz")
+          .Optional("100", 100.0));
   return t;
 }
 

@@ -196,6 +196,7 @@ class Parser {
   ExplicitObstacle ParseExplicitObstacle(const Field& f, double speed_bound) const;
   RandomObstacles ParseRandomObstacles(const Field& f) const;
   void ParseSim(const Field& f, Scenario& s) const;
+  void ParseBridge(const MapView& top, Scenario& s) const;
   Ball ParseBall(const Field& f) const;
 
   std::string source_;
@@ -581,6 +582,33 @@ void Parser::ParseObstacles(const Field& f, Scenario& s) const {
   }
 }
 
+void Parser::ParseBridge(const MapView& top, Scenario& s) const {
+  const auto bridge = top.Optional("bridge");
+  if (!bridge) return;
+  if (s.dimension != 2) {
+    Fail(*bridge, "a differential-drive robot controls a 2-D point, but the task has dimension " +
+                      std::to_string(s.dimension));
+  }
+  const MapView map(*this, *bridge);
+  Scenario::Bridge b;
+  DiffDriveParameters& r = b.robot;
+  r.offset = Number(map.Required("offset"));
+  r.virtual_mass = Number(map.Required("virtual_mass"));
+  r.limits.v_max = Number(map.Required("v_max"));
+  r.limits.omega_max = Number(map.Required("omega_max"));
+  r.limits.a_max = Number(map.Required("a_max"));
+  r.limits.alpha_max = Number(map.Required("alpha_max"));
+  r.tracking_error_bound = Number(map.Required("tracking_error_bound"));
+  auto optional_number = [&](const char* key, const char* full_key) {
+    const auto v = map.Optional(key);
+    return v ? Number(*v) : params::Get(full_key).default_value;
+  };
+  r.watchdog_time = optional_number("watchdog_time", "bridge.watchdog_time");
+  r.odom_jump = optional_number("odom_jump", "bridge.odom_jump");
+  b.command_rate_hz = optional_number("command_rate", "bridge.command_rate");
+  s.bridge = b;
+}
+
 void Parser::ParseSim(const Field& f, Scenario& s) const {
   const MapView sim(*this, f);
   SimConfig& c = s.sim;
@@ -611,6 +639,7 @@ Scenario Parser::Parse(const YAML::Node& root) {
   ParseRtStt(top, s);
   ParseObstacles(top.Required("obstacles"), s);
   ParseSim(top.Required("sim"), s);
+  ParseBridge(top, s);
   return s;
 }
 

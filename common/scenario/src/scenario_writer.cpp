@@ -240,6 +240,23 @@ void WriteSim(Writer& w, const SimConfig& c) {
   w.out() << YAML::EndMap;
 }
 
+void WriteBridge(Writer& w, const Scenario::Bridge& b) {
+  const DiffDriveParameters& r = b.robot;
+  w.Key("bridge");
+  w.out() << YAML::BeginMap;
+  w.NumberEntry("bridge", "offset", r.offset);
+  w.NumberEntry("bridge", "virtual_mass", r.virtual_mass);
+  w.NumberEntry("bridge", "v_max", r.limits.v_max);
+  w.NumberEntry("bridge", "omega_max", r.limits.omega_max);
+  w.NumberEntry("bridge", "a_max", r.limits.a_max);
+  w.NumberEntry("bridge", "alpha_max", r.limits.alpha_max);
+  w.NumberEntry("bridge", "watchdog_time", r.watchdog_time);
+  w.NumberEntry("bridge", "tracking_error_bound", r.tracking_error_bound);
+  w.NumberEntry("bridge", "odom_jump", r.odom_jump);
+  w.NumberEntry("bridge", "command_rate", b.command_rate_hz);
+  w.out() << YAML::EndMap;
+}
+
 std::string CommentLines(const std::string& comment) {
   if (comment.empty()) return "";
   std::string text;
@@ -276,6 +293,7 @@ std::string ScenarioToYaml(const Scenario& s, const std::string& comment) {
   WriteRtStt(w, s);
   WriteObstacles(w, s.obstacles);
   WriteSim(w, s.sim);
+  if (s.bridge) WriteBridge(w, *s.bridge);
   w.out() << YAML::EndMap;
   if (!w.out().good()) {
     throw std::logic_error("yaml-cpp emitter error: " + w.out().GetLastError());

@@ -36,8 +36,15 @@ std::string Text(double value) {
   return out.str();
 }
 
-// The valid base scenario that holds `key`: the 3-D RT-STT spacecraft for its own keys.
+// The valid base scenario that holds `key`: the 3-D RT-STT spacecraft for its own keys, the 2-D
+// one with a differential-drive bridge for the bridge's.
 const std::string& BaseFor(const std::string& key) {
+  static const std::string with_bridge =
+      test::kValid2d +
+      "bridge: {offset: 0.1, virtual_mass: 4.0, v_max: 0.5, omega_max: 4.0, a_max: 1.0, "
+      "alpha_max: 8.0, watchdog_time: 0.1, tracking_error_bound: 0.05, odom_jump: 0.05, "
+      "command_rate: 100.0}\n";
+  if (key.rfind("bridge", 0) == 0) return with_bridge;
   const bool spacecraft = key.rfind("rt_stt", 0) == 0 || key == "plant.inertia";
   return spacecraft ? test::kValid3dRtStt : test::kValid2d;
 }

@@ -391,6 +391,8 @@ TEST(WrittenScenarios, HoldEveryKeyOfTheParameterTableAndNoOther) {
   Scenario planar = ParseScenario(test::kValid2d);
   planar.method = Method::kRtStt;
   planar.rt_stt = RtSttParameters{100.0, 2.0};
+  planar.bridge = Scenario::Bridge{
+      DiffDriveParameters{0.2, 4.0, DiffDriveLimits{0.5, 2.0, 1.0, 4.0}, 0.1, 0.05, 0.05}, 100.0};
   const Scenario spacecraft = ParseScenario(test::kValid3dRtStt);
   std::set<std::string> written;
   for (const Scenario* s : std::vector<const Scenario*>{&planar, &spacecraft}) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "stt/controller.hpp"
+#include "stt/diff_drive.hpp"
 #include "stt/enum_names.hpp"
 #include "stt/feasibility.hpp"
 #include "stt/obstacle_tracker.hpp"
@@ -77,6 +78,12 @@ struct Scenario {
   std::optional<RtSttParameters> rt_stt;
   ObstacleConfig obstacles;
   SimConfig sim;
+  // The differential-drive robot behind stt-diffdrive-bridge (scenario section `bridge`).
+  struct Bridge {
+    DiffDriveParameters robot;
+    double command_rate_hz = 100.0;
+  };
+  std::optional<Bridge> bridge;
 };
 
 // A malformed scenario. what() names the key, the offending value and the allowed range.

@@ -126,6 +126,17 @@ struct Latest {
   std::uint64_t count = 0;  // samples received so far (a new one when it changes)
 };
 
+// The header seq of an stt_msgs message; 0 for a message without one (the ROS 2 standard types:
+// std_msgs/Header has no seq, Twist no header).
+template <class M>
+auto HeaderSeq(const M& m, int) -> decltype(static_cast<std::int64_t>(m.header().seq())) {
+  return m.header().seq();
+}
+template <class M>
+std::int64_t HeaderSeq(const M& /*m*/, long) {
+  return 0;
+}
+
 template <class Msg, class PubSubType>
 class Reader final : public Matchable, private eprosima::fastdds::dds::DataReaderListener {
  public:
@@ -181,7 +192,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
       const auto now = std::chrono::steady_clock::now();
-      const std::int64_t seq = scratch_.msg.header().seq();
+      const std::int64_t seq = HeaderSeq(scratch_.msg, 0);
       if (scratch_.count == 0 || seq != scratch_seq_) scratch_.first_arrival = now;
       scratch_seq_ = seq;
       scratch_.arrival = now;

@@ -1,0 +1,3 @@
+add_executable(stt_diffdrive_sim main.cpp)
+set_target_properties(stt_diffdrive_sim PROPERTIES OUTPUT_NAME stt-diffdrive-sim RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(stt_diffdrive_sim PRIVATE stt_dds ros_std_msgs stt_plant stt_warnings)

@@ -1,0 +1,166 @@
+// stt-diffdrive-sim: the robot behind stt-diffdrive-bridge, as a real base driver would be: a
+// Bullet differential-drive robot (stt/plant/diff_drive_robot.hpp) that takes
+// geometry_msgs/Twist on rt/cmd_vel and publishes nav_msgs/Odometry on rt/odom at its own rate
+// (--odom-rate), on its own clock (epoch --clock-epoch, to show the stack needs none). Like a
+// base driver it stops the wheels when cmd_vel stops for --cmd-timeout. It knows the scenario's
+// true obstacles (the world is a deterministic function of the scenario and the run's time) only
+// to test the chassis against them with Bullet; every contact is logged and counted in
+// <out>/stt-diffdrive-sim.json. Realtime only; runs until stopped.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include "geometry_msgs/msg/TwistPubSubTypes.h"
+#include "nav_msgs/msg/OdometryPubSubTypes.h"
+#include "stt/dds/service.hpp"
+#include "stt/dds/topics.hpp"
+#include "stt/plant/diff_drive_robot.hpp"
+#include "stt/world.hpp"
+
+namespace {
+
+using namespace stt::dds;
+using Clock = std::chrono::steady_clock;
+
+struct SimOptions {
+  double odom_rate_hz = 50.0;
+  double clock_epoch_s = 1000.0;
+  double cmd_timeout_s = 0.5;
+  double contact_period_s = 0.01;
+};
+
+nav_msgs::msg::Odometry ToOdometry(double t, const stt::UnicyclePose& pose,
+                                   const stt::UnicycleTwist& twist) {
+  nav_msgs::msg::Odometry m;
+  const double whole = std::floor(t);
+  m.header().stamp().sec(static_cast<std::int32_t>(whole));
+  m.header().stamp().nanosec(std::min<std::uint32_t>(
+      static_cast<std::uint32_t>(std::llround((t - whole) * 1e9)), 999999999u));
+  m.header().frame_id("odom");
+  m.child_frame_id("base_link");
+  m.pose().pose().position().x(pose.x);
+  m.pose().pose().position().y(pose.y);
+  m.pose().pose().orientation().z(std::sin(pose.theta / 2));
+  m.pose().pose().orientation().w(std::cos(pose.theta / 2));
+  m.twist().twist().linear().x(twist.v);
+  m.twist().twist().angular().z(twist.omega);
+  return m;
+}
+
+int Run(const stt::Scenario& scenario, const ServiceOptions& o, const SimOptions& opt,
+        spdlog::logger& log) {
+  if (!scenario.bridge || scenario.dimension != 2) {
+    log.error("scenario '{}' has no bridge section (the control point offset)", scenario.name);
+    return kExitConfig;
+  }
+  const double offset = scenario.bridge->robot.offset;
+  const stt::Vec p0 = scenario.plant.x0;
+  const stt::Vec to_target = scenario.target_set.center - p0;
+  const double heading = std::atan2(to_target[1], to_target[0]);
+  const stt::UnicyclePose start_pose{p0[0] - offset * std::cos(heading),
+                                     p0[1] - offset * std::sin(heading), heading};
+  stt::plant::DiffDriveRobotParameters robot_params;
+  stt::plant::DiffDriveRobot robot(robot_params, start_pose);
+  const std::vector<stt::Obstacle> initial = stt::InitialObstacles(scenario);
+
+  using TwistReader = Reader<geometry_msgs::msg::Twist, geometry_msgs::msg::TwistPubSubType>;
+  Participant participant(kDiffDriveSimNode, o.domain);
+  TwistReader cmd_vel(participant, kCmdVelTopic,
+                      QosProfileName(kCmdVelTopic, true, Endpoint::kReader),
+                      TwistReader::Mode::kMailbox);
+  Writer<nav_msgs::msg::Odometry, nav_msgs::msg::OdometryPubSubType> odom(
+      participant, kOdomTopic, QosProfileName(kOdomTopic, true, Endpoint::kWriter));
+  HealthPublisher health(participant, kDiffDriveSimNode, o.health_period);
+  HealthReport report;
+  if (const std::string unmatched =
+          WaitForMatches({{&cmd_vel, 1}, {&odom, 1}}, o.match_timeout, StopFlag());
+      !unmatched.empty()) {
+    log.error("{}", unmatched);
+    return StopRequested() ? kExitOk : kExitFault;
+  }
+  AnnounceReady(kDiffDriveSimNode, o.out, "matched");
+
+  const double dt = robot_params.physics_dt;
+  const auto odom_every = std::max<long>(1, std::lround(1.0 / (opt.odom_rate_hz * dt)));
+  const auto contact_every = std::max<long>(1, std::lround(opt.contact_period_s / dt));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt));
+  const auto start = Clock::now();
+  std::uint64_t contacts = 0, commands = 0, timeouts = 0;
+  bool in_contact = false, timed_out = true;
+  double min_clearance = 1e300;
+  for (long k = 0; !StopRequested(); ++k) {
+    std::this_thread::sleep_until(start + k * period);
+    const double t_run = static_cast<double>(k) * dt;
+    stt::UnicycleTwist command;
+    const auto* latest = cmd_vel.latest();
+    if (latest && Seconds(Clock::now() - latest->arrival) <= opt.cmd_timeout_s) {
+      command = stt::UnicycleTwist{latest->msg.linear().x(), latest->msg.angular().z()};
+      if (!std::isfinite(command.v) || !std::isfinite(command.omega)) command = {};
+      if (latest->count != commands) commands = latest->count;
+      timed_out = false;
+    } else if (!timed_out) {
+      timed_out = true;
+      ++timeouts;
+      log.warn("no cmd_vel for {:.3f} s: wheels stopped", opt.cmd_timeout_s);
+    }
+    robot.step(command, dt);
+    if (k % odom_every == 0) {
+      nav_msgs::msg::Odometry m =
+          ToOdometry(opt.clock_epoch_s + t_run, robot.pose(), robot.twist());
+      if (!odom.write(m)) log.warn("odometry not written");
+      ++report.processed;
+    }
+    if (k % contact_every == 0) {
+      std::vector<stt::Ball> balls;
+      for (const stt::Obstacle& ob : stt::TrueObstaclesAt(initial, t_run)) {
+        balls.push_back(stt::Ball{ob.center, ob.radius});
+      }
+      const stt::UnicyclePose pose = robot.pose();
+      stt::Vec axle = stt::Vec::Zero(2);
+      axle[0] = pose.x;
+      axle[1] = pose.y;
+      min_clearance =
+          std::min(min_clearance, stt::Clearance(axle, stt::TrueObstaclesAt(initial, t_run)));
+      const bool touching = robot.chassis_touches(balls);
+      if (touching && !in_contact) {
+        ++contacts;
+        log.warn("chassis in contact with an obstacle at t = {:.3f} s (Bullet)", t_run);
+      }
+      in_contact = touching;
+    }
+    report.state = timed_out ? HealthState::kDegraded : HealthState::kRunning;
+    report.detail = "contacts " + std::to_string(contacts);
+    health.update(report, 0, k);
+  }
+  if (!o.out.empty()) {
+    std::ofstream(o.out + "/stt-diffdrive-sim.json")
+        << "{\"contacts\": " << contacts << ", \"cmd_vel_timeouts\": " << timeouts
+        << ", \"min_axle_clearance\": " << min_clearance << "}\n";
+  }
+  log.info("stopped: {} chassis contacts, {} cmd_vel timeouts", contacts, timeouts);
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return RunService<SimOptions>(
+      argc, argv, kDiffDriveSimNode,
+      "Bullet differential-drive robot: rt/cmd_vel in, rt/odom out (a base driver stand-in)",
+      ServiceEndpoints{{kOdomTopic, kHealthTopic}, {kCmdVelTopic}},
+      [](CLI::App& app, SimOptions& o) {
+        app.add_option("--odom-rate", o.odom_rate_hz, "Hz of rt/odom")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+        app.add_option("--clock-epoch", o.clock_epoch_s, "s, the robot clock at the start")
+            ->check(CLI::NonNegativeNumber)
+            ->capture_default_str();
+        app.add_option("--cmd-timeout", o.cmd_timeout_s, "s without cmd_vel before the wheels stop")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+      },
+      Run);
+}
