@@ -1,44 +1,103 @@
-# IDL types of the distributed stack (one file per topic family), generated at build time with
-# fastddsgen (-typeros2: ROS 2 type names stt_msgs::msg::dds_::<Type>_). Nothing generated is
-# committed; the sources land in ${CMAKE_CURRENT_BINARY_DIR}/generated.
+# stt_msgs: the stack's messages as a ROS 2 interface package (package.xml, msg/<Struct>.idl). One
+# set of IDL files serves two builds:
+#  - colcon/ament (this folder is the top-level project and ament_cmake is found): rosidl generates
+#    the ROS 2 type supports, against ROS 2's own std_msgs and builtin_interfaces;
+#  - our build (add_subdirectory from the repository's top level, or standalone without ament):
+#    fastddsgen generates Fast DDS types (-typeros2: ROS 2 type names stt_msgs::msg::dds_::<T>_),
+#    with the two standard types taken from std/ (same layout as ROS 2's).
+# Nothing generated is committed; everything lands under ${CMAKE_CURRENT_BINARY_DIR}.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.16)
+  project(stt_msgs CXX)
+  find_package(ament_cmake QUIET)
+endif()
+
+# Every message of msg/, one struct per file named after it (tests/idl/package_test.py checks
+# that this list and msg/ agree).
+set(STT_MSGS_TYPES
+    PlantState
+    ObstacleMeasurement
+    ObstacleMeasurements
+    ObstacleEstimate
+    ObstacleEstimates
+    Tube
+    Command
+    SimEvent
+    Health)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR AND ament_cmake_FOUND)
+  find_package(rosidl_default_generators REQUIRED)
+  find_package(std_msgs REQUIRED)
+  find_package(builtin_interfaces REQUIRED)
+  set(interface_files)
+  foreach(name IN LISTS STT_MSGS_TYPES)
+    list(APPEND interface_files msg/${name}.idl)
+  endforeach()
+  rosidl_generate_interfaces(${PROJECT_NAME} ${interface_files}
+                             DEPENDENCIES std_msgs builtin_interfaces)
+  ament_export_dependencies(rosidl_default_runtime)
+  ament_package()
+  return()
+endif()
+
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN_EXECUTABLE fastddsgen REQUIRED)
 
-set(STT_MSGS_IDLS Header PlantState ObstacleMeasurements ObstacleEstimates Tube Command
-                  SimEvents Health)
+# The messages include each other as "stt_msgs/msg/X.idl" (the form rosidl resolves), so fastddsgen
+# reads copies staged under a folder named after the package.
+set(STT_MSGS_STAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/idl_include)
+set(STT_MSGS_STD_IDL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/std)
 set(STT_MSGS_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(STT_MSGS_INCLUDE_DIR ${STT_MSGS_GEN_DIR}/include)
 set(STT_MSGS_OUT_DIR ${STT_MSGS_INCLUDE_DIR}/stt_msgs/msg)
+set(STD_MSGS_OUT_DIR ${STT_MSGS_INCLUDE_DIR}/std_msgs/msg)
+set(BUILTIN_INTERFACES_OUT_DIR ${STT_MSGS_INCLUDE_DIR}/builtin_interfaces/msg)
 
 set(idl_files)
-set(generated_sources)
-set(generated_headers)
-foreach(name IN LISTS STT_MSGS_IDLS)
-  list(APPEND idl_files ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
-  list(APPEND generated_sources ${STT_MSGS_OUT_DIR}/${name}.cxx
-                                ${STT_MSGS_OUT_DIR}/${name}PubSubTypes.cxx)
-  list(APPEND generated_headers ${STT_MSGS_OUT_DIR}/${name}.h
-                                ${STT_MSGS_OUT_DIR}/${name}PubSubTypes.h)
+set(staged_idl_files)
+set(generated_files)
+foreach(name IN LISTS STT_MSGS_TYPES)
+  list(APPEND idl_files ${CMAKE_CURRENT_SOURCE_DIR}/msg/${name}.idl)
+  list(APPEND staged_idl_files ${STT_MSGS_STAGE_DIR}/stt_msgs/msg/${name}.idl)
+  foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx)
+    list(APPEND generated_files ${STT_MSGS_OUT_DIR}/${name}${suffix})
+  endforeach()
+endforeach()
+set(std_idl_files ${STT_MSGS_STD_IDL_DIR}/std_msgs/msg/Header.idl
+                  ${STT_MSGS_STD_IDL_DIR}/builtin_interfaces/msg/Time.idl)
+# fastddsgen -d writes every type of an IDL's includes into the one output folder; the standard
+# types are moved to their package's folder afterwards, so the generated
+# #include "std_msgs/msg/Header.h" resolves.
+set(move_std_commands)
+foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx)
+  list(APPEND generated_files ${STD_MSGS_OUT_DIR}/Header${suffix}
+                              ${BUILTIN_INTERFACES_OUT_DIR}/Time${suffix})
+  list(APPEND move_std_commands
+       COMMAND ${CMAKE_COMMAND} -E rename ${STT_MSGS_OUT_DIR}/Header${suffix}
+               ${STD_MSGS_OUT_DIR}/Header${suffix}
+       COMMAND ${CMAKE_COMMAND} -E rename ${STT_MSGS_OUT_DIR}/Time${suffix}
+               ${BUILTIN_INTERFACES_OUT_DIR}/Time${suffix})
 endforeach()
 
-# One fastddsgen call for all files: an IDL's includes (Header.idl) are regenerated with it, so
-# separate calls per file would write the same outputs concurrently in a parallel build.
+# One fastddsgen call for all files: an IDL's includes are regenerated with it, so separate calls
+# per file would write the same outputs concurrently in a parallel build.
 add_custom_command(
-  OUTPUT ${generated_sources} ${generated_headers}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${STT_MSGS_OUT_DIR}
-  COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -typeros2 -I ${CMAKE_CURRENT_SOURCE_DIR}
-          -d ${STT_MSGS_OUT_DIR} ${idl_files}
-  DEPENDS ${idl_files}
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  COMMENT "fastddsgen: generating stt_msgs from ${CMAKE_CURRENT_SOURCE_DIR}/*.idl"
+  OUTPUT ${generated_files}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${STT_MSGS_STAGE_DIR}/stt_msgs/msg ${STT_MSGS_OUT_DIR}
+          ${STD_MSGS_OUT_DIR} ${BUILTIN_INTERFACES_OUT_DIR}
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${idl_files} ${STT_MSGS_STAGE_DIR}/stt_msgs/msg
+  COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -typeros2 -I ${STT_MSGS_STD_IDL_DIR} -I
+          ${STT_MSGS_STAGE_DIR} -d ${STT_MSGS_OUT_DIR} ${staged_idl_files}
+  ${move_std_commands}
+  DEPENDS ${idl_files} ${std_idl_files}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMENT "fastddsgen: generating stt_msgs from ${CMAKE_CURRENT_SOURCE_DIR}/msg/*.idl"
   VERBATIM)
 
 # Generated code: no stt_warnings (it is not ours and does not build warning-free).
-add_library(stt_msgs ${generated_sources} ${generated_headers})
-# Consumers include "stt_msgs/msg/PlantStatePubSubTypes.h"; the generated files include each
-# other by bare name ("Header.h"), hence the second directory.
-target_include_directories(stt_msgs SYSTEM PUBLIC $<BUILD_INTERFACE:${STT_MSGS_INCLUDE_DIR}>
-                                                  $<BUILD_INTERFACE:${STT_MSGS_OUT_DIR}>)
+add_library(stt_msgs ${generated_files})
+# Consumers include "stt_msgs/msg/PlantStatePubSubTypes.h", "std_msgs/msg/HeaderPubSubTypes.h".
+target_include_directories(stt_msgs SYSTEM PUBLIC $<BUILD_INTERFACE:${STT_MSGS_INCLUDE_DIR}>)
 target_link_libraries(stt_msgs PUBLIC fastrtps fastcdr)
 set_target_properties(stt_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -2,7 +2,7 @@
 // Lockstep: for each step k (state k and tube k both in), compute and publish with seq k.
 // Realtime: at --rate-hz with the newest state and tube; when either is older than --stale,
 // commands the bounded brake (|tau_i| <= tau_max_i) and sets kControlStaleInput; the count is
-// published in health. In both modes the command's header carries the seq and stamp of the plant
+// published in health. In both modes the command carries the seq and header stamp of the plant
 // state it was computed from (the plant simulator matches them to measure sense-to-act latency).
 #include <chrono>
 #include <thread>
@@ -49,7 +49,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.rate_hz));
   auto next_tick = Clock::now();
 
-  // Write: the command of the state with header (seq, stamp_ns).
+  // Write: the command of the state, with its seq and header stamp.
   auto publish = [&](const stt::ControlOutput& u, double t, std::int64_t seq, std::int64_t ns) {
     msg::Command m = ToMsg(CommandSample{t, u}, Meta{ns, seq, kControllerNode});
     if (!commands.write(m)) log.warn("command for step {} not written", seq);

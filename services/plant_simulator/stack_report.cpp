@@ -12,7 +12,7 @@ void LatencyProbe::state_sent(std::int64_t seq, Clock::time_point sent) {
 }
 
 void LatencyProbe::command_seen(const Latest<stt_msgs::msg::Command>& c) {
-  const std::int64_t seq = c.msg.header().seq();
+  const std::int64_t seq = c.msg.seq();
   if (seq <= last_seq_) return;
   last_seq_ = seq;
   const Sent& p = sent_[static_cast<std::size_t>(seq) % sent_.size()];

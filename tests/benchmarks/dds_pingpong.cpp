@@ -7,10 +7,10 @@
 // shortcut. The pinger publishes stt_msgs::msg::PlantState on rt/stt_bench/ping with the stack's
 // plant_state realtime writer profile, at --rate-hz like the plant simulator; the ponger's
 // listener answers each one at once with a stt_msgs::msg::Command on rt/stt_bench/pong (command
-// realtime profiles), header.seq = the ping's seq and header.stamp_ns = the ponger's steady_clock
+// realtime profiles), seq = the ping's seq and header.stamp = the ponger's steady_clock
 // reception time. Both messages have the stack's size for n = --dim (same sequence lengths and
-// source_id strings). steady_clock is CLOCK_MONOTONIC, one clock for every process of the host,
-// so the pinger computes:
+// source_id and frame_id strings). steady_clock is CLOCK_MONOTONIC, one clock for every process of
+// the host, so the pinger computes:
 //   rtt           pong received (listener) - ping handed to DataWriter::write
 //   rtt/2         half of it
 //   one-way ping  ponger reception - ping write  (what the stack's state hop costs)
@@ -101,7 +101,8 @@ class ListenedReader final : public stt::dds::Matchable {
 
 msg::PlantState MakePing(int dim) {
   msg::PlantState m;
-  m.header().source_id(stt::dds::kPlantSimNode);
+  m.source_id(stt::dds::kPlantSimNode);
+  m.header().frame_id(stt::dds::kWorldFrame);
   m.x(std::vector<double>(static_cast<std::size_t>(dim), 0.5));
   m.v(std::vector<double>(static_cast<std::size_t>(dim), 0.1));
   return m;
@@ -110,7 +111,8 @@ msg::PlantState MakePing(int dim) {
 msg::Command MakePong(int dim) {
   const std::vector<double> z(static_cast<std::size_t>(dim), 0.25);
   msg::Command m;
-  m.header().source_id(stt::dds::kControllerNode);
+  m.source_id(stt::dds::kControllerNode);
+  m.header().frame_id(stt::dds::kWorldFrame);
   m.tau(z);
   m.v_r(z);
   m.e_v(z);
@@ -136,8 +138,8 @@ class Ponger final : public fdds::DataReaderListener {
     while (reader->take_next_sample(&ping_, &info) == ReturnCode::RETCODE_OK) {
       const std::int64_t now = NowNs();
       if (!info.valid_data) continue;
-      pong_.header().seq(ping_.header().seq());
-      pong_.header().stamp_ns(now);
+      pong_.seq(ping_.seq());
+      pong_.header().stamp(stt::dds::StampFromNs(now));
       pong_.t(ping_.t());
       if (writer_.write(pong_)) ++answered_;  // a refused pong shows as a lost sample
     }
@@ -191,14 +193,15 @@ class Pinger final : public fdds::DataReaderListener {
     while (reader->take_next_sample(&pong_, &info) == ReturnCode::RETCODE_OK) {
       const std::int64_t now = NowNs();
       if (!info.valid_data) continue;
-      const std::int64_t seq = pong_.header().seq();
+      const std::int64_t seq = pong_.seq();
       if (seq < 0 || static_cast<std::size_t>(seq) >= sent_.size()) continue;
       const auto i = static_cast<std::size_t>(seq);
       const std::int64_t sent = sent_[i].load();
       if (sent < 0 || rtt_[i] >= 0) continue;
       rtt_[i] = now - sent;
-      ping_way_[i] = pong_.header().stamp_ns() - sent;
-      pong_way_[i] = now - pong_.header().stamp_ns();
+      const std::int64_t ponged = stt::dds::NsFromStamp(pong_.header().stamp());
+      ping_way_[i] = ponged - sent;
+      pong_way_[i] = now - ponged;
       ++received_;
     }
   }
@@ -285,8 +288,8 @@ int RunPing(const Options& o) {
       const auto start = Clock::now();
       for (std::size_t i = 0; i < n && !stt::dds::StopRequested(); ++i) {
         std::this_thread::sleep_until(start + static_cast<Clock::rep>(i) * period);
-        ping.header().seq(static_cast<std::int64_t>(i));
-        ping.header().stamp_ns(static_cast<std::int64_t>(i) * 1000000);
+        ping.seq(static_cast<std::int64_t>(i));
+        ping.header().stamp(stt::dds::StampFromNs(static_cast<std::int64_t>(i) * 1000000));
         ping.t(static_cast<double>(i) * 1e-3);
         const std::int64_t now = NowNs();
         pinger.mark_sent(i, now);

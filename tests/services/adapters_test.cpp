@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <stdexcept>
 
 #include "stt/dds/adapters.hpp"
+#include "stt/dds/topics.hpp"
 
 namespace {
 
@@ -50,7 +53,7 @@ TEST(Adapters, PlantStateDropsNonFiniteAndWrongDimension) {
   EXPECT_FALSE(FromMsg(ToMsg(s, kMeta), 2, drops));
   EXPECT_EQ(drops.total(), 3u);
   stt_msgs::msg::PlantState m = ToMsg(stt::PlantState{1.0, V({1, 2}), V({0, 0})}, kMeta);
-  m.header().seq(-1);
+  m.seq(-1);
   EXPECT_FALSE(FromMsg(m, 2, drops));
   EXPECT_EQ(drops.total(), 4u);
 }
@@ -198,6 +201,75 @@ TEST(Adapters, EventsAndHealth) {
   h.input_age = kNaN;
   EXPECT_FALSE(FromMsg(ToMsg(h, kMeta), drops));
   EXPECT_EQ(drops.total(), 2u);
+}
+
+TEST(Adapters, HeaderCarriesStampFrameSeqAndSource) {
+  const stt_msgs::msg::PlantState m = ToMsg(stt::PlantState{1.0, V({1, 2}), V({0, 0})}, kMeta);
+  EXPECT_EQ(m.header().stamp().sec(), 1);
+  EXPECT_EQ(m.header().stamp().nanosec(), 234567890u);
+  EXPECT_EQ(m.header().frame_id(), kWorldFrame);
+  EXPECT_EQ(m.seq(), 42);
+  EXPECT_EQ(m.source_id(), "test");
+  EXPECT_EQ(ToMsg(HealthReport{}, kMeta).header().frame_id(), kNoFrame);
+}
+
+TEST(Adapters, MessagesInAnotherFrameOrWithABadStampAreDropped) {
+  DropCounter drops;
+  stt_msgs::msg::PlantState m = ToMsg(stt::PlantState{1.0, V({1, 2}), V({0, 0})}, kMeta);
+  m.header().frame_id(kBodyFrame);
+  EXPECT_FALSE(FromMsg(m, 2, drops));
+  EXPECT_NE(drops.last_reason().find("frame_id"), std::string::npos) << drops.last_reason();
+  m.header().frame_id(kWorldFrame);
+  m.header().stamp().nanosec(1000000000u);
+  EXPECT_FALSE(FromMsg(m, 2, drops));
+  m.header().stamp().nanosec(0u);
+  m.header().stamp().sec(-1);
+  EXPECT_FALSE(FromMsg(m, 2, drops));
+  EXPECT_NE(drops.last_reason().find("header.stamp"), std::string::npos) << drops.last_reason();
+  EXPECT_EQ(drops.total(), 3u);
+}
+
+TEST(Stamps, NanosecondsRoundTripThroughTheStampUpToItsLastSecond) {
+  for (std::int64_t ns :
+       {std::int64_t{0}, std::int64_t{1}, std::int64_t{999999999}, std::int64_t{1000000000},
+        std::int64_t{1234567890123}, kMaxStampSeconds * 1000000000 + 999999999}) {
+    const builtin_interfaces::msg::Time stamp = StampFromNs(ns);
+    EXPECT_LT(stamp.nanosec(), 1000000000u);
+    EXPECT_EQ(NsFromStamp(stamp), ns);
+  }
+  const builtin_interfaces::msg::Time last = StampFromNs(kMaxStampSeconds * 1000000000);
+  EXPECT_EQ(last.sec(), std::numeric_limits<std::int32_t>::max());
+  EXPECT_EQ(last.nanosec(), 0u);
+}
+
+TEST(Stamps, NegativeOrTooLargeTimesThrowInsteadOfWrapping) {
+  EXPECT_THROW(StampFromNs(-1), std::out_of_range);
+  EXPECT_THROW(StampFromNs((kMaxStampSeconds + 1) * 1000000000), std::out_of_range);
+  EXPECT_THROW(StampFromNs(std::numeric_limits<std::int64_t>::max()), std::out_of_range);
+  EXPECT_THROW(StampFromNs(std::numeric_limits<std::int64_t>::min()), std::out_of_range);
+  builtin_interfaces::msg::Time bad;
+  bad.sec(-1);
+  EXPECT_THROW(NsFromStamp(bad), std::out_of_range);
+  bad.sec(0);
+  bad.nanosec(1000000000u);
+  EXPECT_THROW(NsFromStamp(bad), std::out_of_range);
+  bad.sec(std::numeric_limits<std::int32_t>::max());
+  bad.nanosec(999999999u);
+  EXPECT_EQ(NsFromStamp(bad), kMaxStampSeconds * 1000000000 + 999999999);
+}
+
+TEST(Stamps, SecondsConvertToTheNearestNanosecondAndBadSecondsThrow) {
+  EXPECT_EQ(TimeToNs(0.0), 0);
+  EXPECT_EQ(TimeToNs(1.2345678904), 1234567890);
+  EXPECT_EQ(TimeToNs(1.2345678906), 1234567891);
+  EXPECT_EQ(TimeToNs(0.001 * 3), 3000000);
+  EXPECT_NO_THROW(StampFromNs(TimeToNs(std::nextafter(2147483648.0, 0.0))));
+  EXPECT_THROW(TimeToNs(-1e-9), std::out_of_range);
+  EXPECT_THROW(TimeToNs(2147483648.0), std::out_of_range);
+  EXPECT_THROW(TimeToNs(1e300), std::out_of_range);
+  EXPECT_THROW(TimeToNs(kNaN), std::out_of_range);
+  EXPECT_THROW(TimeToNs(kInf), std::out_of_range);
+  EXPECT_THROW(TimeToNs(-kInf), std::out_of_range);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "stt/dds/adapters.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "stt/dds/topics.hpp"
 
@@ -13,15 +15,16 @@ std::vector<double> ToSeq(const Vec& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
-msg::MessageHeader ToHeader(const Meta& meta) {
-  msg::MessageHeader h;
-  h.stamp_ns(meta.stamp_ns);
-  h.seq(meta.seq);
-  h.source_id(meta.source);
-  return h;
-}
+constexpr std::int64_t kNsPerSecond = 1000000000;
 
-Meta FromHeader(const msg::MessageHeader& h) { return Meta{h.stamp_ns(), h.seq(), h.source_id()}; }
+// Header, seq and source_id of an outgoing message (every message has the three).
+template <class Message>
+void SetHeader(Message& m, const Meta& meta, const char* frame_id) {
+  m.header().stamp(StampFromNs(meta.stamp_ns));
+  m.header().frame_id(frame_id);
+  m.seq(meta.seq);
+  m.source_id(meta.source);
+}
 
 // Collects the first problem of a message; converts sequences to Vec.
 class Check {
@@ -66,7 +69,20 @@ class Check {
   void require(bool condition, const std::string& what) {
     if (ok() && !condition) fail(what);
   }
-  void header(const msg::MessageHeader& h) { require(h.seq() >= 0, "header.seq is negative"); }
+  // Checks header, seq and frame_id; returns the header's fields (stamp 0 when invalid).
+  template <class Message>
+  Meta header(const Message& m, const char* frame_id) {
+    Meta meta{0, m.seq(), m.source_id()};
+    require(m.seq() >= 0, "seq is negative");
+    require(m.header().frame_id() == frame_id,
+            "header.frame_id is \"" + m.header().frame_id() + "\", expected \"" + frame_id + "\"");
+    try {
+      meta.stamp_ns = NsFromStamp(m.header().stamp());
+    } catch (const std::out_of_range& e) {
+      require(false, std::string("header.stamp: ") + e.what());
+    }
+    return meta;
+  }
   bool ok() const { return error_.empty(); }
   // True when the message is usable; otherwise counts the drop.
   bool done(DropCounter& drops) const {
@@ -112,13 +128,41 @@ const char* ToString(HealthState s) {
   return "unknown";
 }
 
-std::int64_t TimeToNs(double t) { return std::llround(t * 1e9); }
+std::int64_t TimeToNs(double t) {
+  // The bound is checked in double before llround, whose overflow would be undefined.
+  constexpr double kMaxSeconds = static_cast<double>(kMaxStampSeconds) + 1.0;
+  if (!(std::isfinite(t) && t >= 0.0 && t < kMaxSeconds)) {
+    throw std::out_of_range("time " + std::to_string(t) + " s is outside [0, " +
+                            std::to_string(kMaxStampSeconds + 1) + ") s");
+  }
+  return std::min<std::int64_t>(std::llround(t * 1e9), (kMaxStampSeconds + 1) * kNsPerSecond - 1);
+}
+
+builtin_interfaces::msg::Time StampFromNs(std::int64_t ns) {
+  if (ns < 0 || ns / kNsPerSecond > kMaxStampSeconds) {
+    throw std::out_of_range("stamp " + std::to_string(ns) + " ns is outside [0, " +
+                            std::to_string(kMaxStampSeconds) + "] s");
+  }
+  builtin_interfaces::msg::Time stamp;
+  stamp.sec(static_cast<std::int32_t>(ns / kNsPerSecond));
+  stamp.nanosec(static_cast<std::uint32_t>(ns % kNsPerSecond));
+  return stamp;
+}
+
+std::int64_t NsFromStamp(const builtin_interfaces::msg::Time& stamp) {
+  if (stamp.sec() < 0 || stamp.nanosec() >= kNsPerSecond) {
+    throw std::out_of_range("stamp sec " + std::to_string(stamp.sec()) + ", nanosec " +
+                            std::to_string(stamp.nanosec()) +
+                            " is not a time >= 0 with nanosec in [0, 1e9)");
+  }
+  return static_cast<std::int64_t>(stamp.sec()) * kNsPerSecond + stamp.nanosec();
+}
 
 // ---------------------------------------------------------------- outgoing
 
 msg::PlantState ToMsg(const PlantState& s, const Meta& meta) {
   msg::PlantState m;
-  m.header(ToHeader(meta));
+  SetHeader(m, meta, kWorldFrame);
   m.t(s.t);
   m.x(ToSeq(s.x));
   m.v(ToSeq(s.v));
@@ -127,7 +171,7 @@ msg::PlantState ToMsg(const PlantState& s, const Meta& meta) {
 
 msg::ObstacleMeasurements ToMsg(const MeasurementBatch& b, const Meta& meta) {
   msg::ObstacleMeasurements m;
-  m.header(ToHeader(meta));
+  SetHeader(m, meta, kWorldFrame);
   m.t(b.t);
   m.measurements().reserve(b.measurements.size());
   for (const ObstacleMeasurement& z : b.measurements) {
@@ -143,7 +187,7 @@ msg::ObstacleMeasurements ToMsg(const MeasurementBatch& b, const Meta& meta) {
 
 msg::ObstacleEstimates ToMsg(const EstimateBatch& b, const Meta& meta) {
   msg::ObstacleEstimates m;
-  m.header(ToHeader(meta));
+  SetHeader(m, meta, kWorldFrame);
   m.t(b.t);
   m.merges(b.output.merges);
   m.estimates().reserve(b.output.estimates.size());
@@ -161,7 +205,7 @@ msg::ObstacleEstimates ToMsg(const EstimateBatch& b, const Meta& meta) {
 
 msg::Tube ToMsg(const TubeSample& s, const Meta& meta) {
   msg::Tube m;
-  m.header(ToHeader(meta));
+  SetHeader(m, meta, kWorldFrame);
   m.t(s.t);
   m.center(ToSeq(s.center));
   m.center_rate(ToSeq(s.center_rate));
@@ -180,7 +224,7 @@ msg::Tube ToMsg(const TubeSample& s, const Meta& meta) {
 
 msg::Command ToMsg(const CommandSample& c, const Meta& meta) {
   msg::Command m;
-  m.header(ToHeader(meta));
+  SetHeader(m, meta, kWorldFrame);
   m.t(c.t);
   m.tau(ToSeq(c.control.tau));
   m.e1(c.control.e1);
@@ -194,7 +238,7 @@ msg::Command ToMsg(const CommandSample& c, const Meta& meta) {
 
 msg::SimEvent ToMsg(const SimEvent& e, const Meta& meta) {
   msg::SimEvent m;
-  m.header(ToHeader(meta));
+  SetHeader(m, meta, kNoFrame);
   m.t(e.t);
   m.kind(static_cast<std::uint8_t>(e.kind));
   m.obstacle_id(e.obstacle_id);
@@ -205,7 +249,7 @@ msg::SimEvent ToMsg(const SimEvent& e, const Meta& meta) {
 
 msg::Health ToMsg(const HealthReport& h, const Meta& meta) {
   msg::Health m;
-  m.header(ToHeader(meta));
+  SetHeader(m, meta, kNoFrame);
   m.node(h.node);
   m.state(static_cast<std::uint8_t>(h.state));
   m.processed(h.processed);
@@ -222,8 +266,7 @@ msg::Health ToMsg(const HealthReport& h, const Meta& meta) {
 
 std::optional<Received<PlantState>> FromMsg(const msg::PlantState& m, int n, DropCounter& drops) {
   Check c(kPlantStateTopic);
-  c.header(m.header());
-  Received<PlantState> r{FromHeader(m.header()), {}};
+  Received<PlantState> r{c.header(m, kWorldFrame), {}};
   r.value.t = c.finite(m.t(), "t");
   r.value.x = c.vec(m.x(), n, "x");
   r.value.v = c.vec(m.v(), n, "v");
@@ -234,8 +277,7 @@ std::optional<Received<PlantState>> FromMsg(const msg::PlantState& m, int n, Dro
 std::optional<Received<MeasurementBatch>> FromMsg(const msg::ObstacleMeasurements& m, int n,
                                                   DropCounter& drops) {
   Check c(kObstacleMeasurementsTopic);
-  c.header(m.header());
-  Received<MeasurementBatch> r{FromHeader(m.header()), {}};
+  Received<MeasurementBatch> r{c.header(m, kWorldFrame), {}};
   r.value.t = c.finite(m.t(), "t");
   r.value.measurements.reserve(m.measurements().size());
   for (const msg::ObstacleMeasurement& e : m.measurements()) {
@@ -254,8 +296,7 @@ std::optional<Received<MeasurementBatch>> FromMsg(const msg::ObstacleMeasurement
 std::optional<Received<EstimateBatch>> FromMsg(const msg::ObstacleEstimates& m, int n,
                                                DropCounter& drops) {
   Check c(kObstacleEstimatesTopic);
-  c.header(m.header());
-  Received<EstimateBatch> r{FromHeader(m.header()), {}};
+  Received<EstimateBatch> r{c.header(m, kWorldFrame), {}};
   r.value.t = c.finite(m.t(), "t");
   r.value.output.merges = m.merges();
   c.require(m.merges() >= 0, "merges is negative");
@@ -276,8 +317,7 @@ std::optional<Received<EstimateBatch>> FromMsg(const msg::ObstacleEstimates& m, 
 
 std::optional<Received<TubeSample>> FromMsg(const msg::Tube& m, int n, DropCounter& drops) {
   Check c(kTubeTopic);
-  c.header(m.header());
-  Received<TubeSample> r{FromHeader(m.header()), {}};
+  Received<TubeSample> r{c.header(m, kWorldFrame), {}};
   TubeSample& s = r.value;
   s.t = c.finite(m.t(), "t");
   s.center = c.vec(m.center(), n, "center");
@@ -285,9 +325,10 @@ std::optional<Received<TubeSample>> FromMsg(const msg::Tube& m, int n, DropCount
   // r <= 0 is a usable (if alarming) tube: the controller brakes on it (kControlNonFiniteTube).
   s.radius = c.finite(m.radius(), "radius");
   s.radius_rate = c.finite(m.radius_rate(), "radius_rate");
-  c.require(m.mode() == stt_msgs::msg::TUBE_MODE_GOAL || m.mode() == stt_msgs::msg::TUBE_MODE_AVOID,
+  c.require(m.mode() == msg::Tube_Constants::TUBE_MODE_GOAL ||
+                m.mode() == msg::Tube_Constants::TUBE_MODE_AVOID,
             "mode " + std::to_string(m.mode()) + " is not a TUBE_MODE_*");
-  s.mode = m.mode() == stt_msgs::msg::TUBE_MODE_AVOID ? TubeMode::kAvoid : TubeMode::kGoal;
+  s.mode = m.mode() == msg::Tube_Constants::TUBE_MODE_AVOID ? TubeMode::kAvoid : TubeMode::kGoal;
   s.nearest_obstacle = m.nearest_obstacle();
   s.nearest_distance = c.not_nan(m.nearest_distance(), "nearest_distance");  // +inf: none
   s.reached = m.reached();
@@ -302,8 +343,7 @@ std::optional<Received<TubeSample>> FromMsg(const msg::Tube& m, int n, DropCount
 
 std::optional<Received<CommandSample>> FromMsg(const msg::Command& m, int n, DropCounter& drops) {
   Check c(kCommandTopic);
-  c.header(m.header());
-  Received<CommandSample> r{FromHeader(m.header()), {}};
+  Received<CommandSample> r{c.header(m, kWorldFrame), {}};
   ControlOutput& u = r.value.control;
   r.value.t = c.finite(m.t(), "t");
   u.tau = c.vec(m.tau(), n, "tau");
@@ -319,10 +359,9 @@ std::optional<Received<CommandSample>> FromMsg(const msg::Command& m, int n, Dro
 
 std::optional<Received<SimEvent>> FromMsg(const msg::SimEvent& m, DropCounter& drops) {
   Check c(kSimEventsTopic);
-  c.header(m.header());
-  Received<SimEvent> r{FromHeader(m.header()), {}};
+  Received<SimEvent> r{c.header(m, kNoFrame), {}};
   r.value.t = c.finite(m.t(), "t");
-  c.require(m.kind() <= stt_msgs::msg::SIM_EVENT_RUN_ABORTED,
+  c.require(m.kind() <= msg::SimEvent_Constants::SIM_EVENT_RUN_ABORTED,
             "kind " + std::to_string(m.kind()) + " is not a SIM_EVENT_*");
   r.value.kind = static_cast<SimEventKind>(m.kind());
   r.value.obstacle_id = m.obstacle_id();
@@ -334,12 +373,11 @@ std::optional<Received<SimEvent>> FromMsg(const msg::SimEvent& m, DropCounter& d
 
 std::optional<Received<HealthReport>> FromMsg(const msg::Health& m, DropCounter& drops) {
   Check c(kHealthTopic);
-  c.header(m.header());
-  Received<HealthReport> r{FromHeader(m.header()), {}};
+  Received<HealthReport> r{c.header(m, kNoFrame), {}};
   HealthReport& h = r.value;
   h.node = m.node();
   c.require(!h.node.empty(), "node is empty");
-  c.require(m.state() <= stt_msgs::msg::HEALTH_STOPPING,
+  c.require(m.state() <= msg::Health_Constants::HEALTH_STOPPING,
             "state " + std::to_string(m.state()) + " is not a HEALTH_*");
   h.state = static_cast<HealthState>(m.state());
   h.processed = m.processed();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "builtin_interfaces/msg/Time.h"
 #include "stt/controller.hpp"
 #include "stt/obstacle_tracker.hpp"
 #include "stt/tube.hpp"
@@ -19,15 +20,17 @@
 #include "stt_msgs/msg/ObstacleEstimates.h"
 #include "stt_msgs/msg/ObstacleMeasurements.h"
 #include "stt_msgs/msg/PlantState.h"
-#include "stt_msgs/msg/SimEvents.h"
+#include "stt_msgs/msg/SimEvent.h"
 #include "stt_msgs/msg/Tube.h"
 
 namespace stt::dds {
 
-// Header fields: sim/robot time stamp, lockstep step k, publishing process.
+// Header fields of every message: header.stamp (sim/robot time of the data, in ns here), the
+// lockstep step k (seq) and the publishing process (source_id). header.frame_id is fixed per topic
+// (kWorldFrame or kNoFrame, stt/dds/topics.hpp): ToMsg writes it, FromMsg checks it.
 struct Meta {
-  std::int64_t stamp_ns = 0;
-  std::int64_t seq = 0;
+  std::int64_t stamp_ns = 0;  // ns, >= 0
+  std::int64_t seq = 0;       // 1, >= 0
   std::string source;
 };
 
@@ -69,11 +72,11 @@ struct CommandSample {
 };
 
 enum class SimEventKind : std::uint8_t {
-  kContact = stt_msgs::msg::SIM_EVENT_CONTACT,
-  kRunStarted = stt_msgs::msg::SIM_EVENT_RUN_STARTED,
-  kRunFinished = stt_msgs::msg::SIM_EVENT_RUN_FINISHED,
-  kFault = stt_msgs::msg::SIM_EVENT_FAULT,
-  kRunAborted = stt_msgs::msg::SIM_EVENT_RUN_ABORTED,
+  kContact = stt_msgs::msg::SimEvent_Constants::SIM_EVENT_CONTACT,
+  kRunStarted = stt_msgs::msg::SimEvent_Constants::SIM_EVENT_RUN_STARTED,
+  kRunFinished = stt_msgs::msg::SimEvent_Constants::SIM_EVENT_RUN_FINISHED,
+  kFault = stt_msgs::msg::SimEvent_Constants::SIM_EVENT_FAULT,
+  kRunAborted = stt_msgs::msg::SimEvent_Constants::SIM_EVENT_RUN_ABORTED,
 };
 
 struct SimEvent {
@@ -85,12 +88,12 @@ struct SimEvent {
 };
 
 enum class HealthState : std::uint8_t {
-  kStarting = stt_msgs::msg::HEALTH_STARTING,
-  kReady = stt_msgs::msg::HEALTH_READY,
-  kRunning = stt_msgs::msg::HEALTH_RUNNING,
-  kDegraded = stt_msgs::msg::HEALTH_DEGRADED,
-  kFault = stt_msgs::msg::HEALTH_FAULT,
-  kStopping = stt_msgs::msg::HEALTH_STOPPING,
+  kStarting = stt_msgs::msg::Health_Constants::HEALTH_STARTING,
+  kReady = stt_msgs::msg::Health_Constants::HEALTH_READY,
+  kRunning = stt_msgs::msg::Health_Constants::HEALTH_RUNNING,
+  kDegraded = stt_msgs::msg::Health_Constants::HEALTH_DEGRADED,
+  kFault = stt_msgs::msg::Health_Constants::HEALTH_FAULT,
+  kStopping = stt_msgs::msg::Health_Constants::HEALTH_STOPPING,
 };
 const char* ToString(HealthState s);
 
@@ -106,8 +109,19 @@ struct HealthReport {
   std::string detail;
 };
 
-// ns stamp of a time in s (rounded to the nearest ns).
+// --- time stamps (builtin_interfaces/msg/Time: int32 sec, uint32 nanosec in [0, 1e9)) ---
+// The stack's times are >= 0 (sim time from 0, robot time from the monotonic clock); anything
+// else is an error, never a wrapped or undefined conversion.
+
+// ns of a time t in s, rounded to the nearest ns. Throws std::out_of_range when t is not finite,
+// negative, or beyond the last stamp second (kMaxStampSeconds).
 std::int64_t TimeToNs(double t);
+// The stamp of ns >= 0. Throws std::out_of_range for ns < 0 or ns beyond kMaxStampSeconds.
+builtin_interfaces::msg::Time StampFromNs(std::int64_t ns);
+// ns of a stamp. Throws std::out_of_range for sec < 0 or nanosec >= 1e9.
+std::int64_t NsFromStamp(const builtin_interfaces::msg::Time& stamp);
+// Largest representable stamp second (int32 sec): 2^31 - 1 s, about 68 years.
+inline constexpr std::int64_t kMaxStampSeconds = 2147483647;
 
 // --- outgoing ---
 stt_msgs::msg::PlantState ToMsg(const PlantState& s, const Meta& meta);

@@ -181,7 +181,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
       const auto now = std::chrono::steady_clock::now();
-      const std::int64_t seq = scratch_.msg.header().seq();
+      const std::int64_t seq = scratch_.msg.seq();
       if (scratch_.count == 0 || seq != scratch_seq_) scratch_.first_arrival = now;
       scratch_seq_ = seq;
       scratch_.arrival = now;

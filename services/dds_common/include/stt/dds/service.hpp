@@ -24,7 +24,7 @@
 #include "stt/scenario.hpp"
 #include "stt/step_clock.hpp"
 #include "stt_msgs/msg/HealthPubSubTypes.h"
-#include "stt_msgs/msg/SimEventsPubSubTypes.h"
+#include "stt_msgs/msg/SimEventPubSubTypes.h"
 
 namespace stt::dds {
 

@@ -14,6 +14,15 @@ inline constexpr const char kCommandTopic[] = "rt/stt/command";
 inline constexpr const char kSimEventsTopic[] = "rt/stt/sim_events";
 inline constexpr const char kHealthTopic[] = "rt/stt/health";
 
+// header.frame_id of the messages (docs/MESSAGES.md). Every vector of the stack is expressed in
+// the world frame (inertial, fixed to the scenario's origin; axes as the scenario's coordinates);
+// the body frame (attached to the plant's body, origin at its centre) names the frame a robot's
+// own sensors would report in: no message of the stack uses it today. Events and health carry no
+// spatial data: empty frame_id, as ROS 2 does for frame-less headers.
+inline constexpr const char kWorldFrame[] = "world";
+inline constexpr const char kBodyFrame[] = "body";
+inline constexpr const char kNoFrame[] = "";
+
 // The participant profile every profile file must define.
 inline constexpr const char kParticipantProfile[] = "stt_participant";
 
