@@ -4,3 +4,4 @@ add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/plant_simulator ${CMAKE_CURRENT_BINAR
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/obstacle_tracker ${CMAKE_CURRENT_BINARY_DIR}/obstacle_tracker)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/tube_generator ${CMAKE_CURRENT_BINARY_DIR}/tube_generator)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/controller ${CMAKE_CURRENT_BINARY_DIR}/controller)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_topic ${CMAKE_CURRENT_BINARY_DIR}/stt_topic)

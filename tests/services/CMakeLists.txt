@@ -19,6 +19,8 @@ stt_add_test(stt_dds_skeleton_test seq_join_test.cpp realtime_buffer_test.cpp)
 target_include_directories(stt_dds_skeleton_test PRIVATE ${PROJECT_SOURCE_DIR}/services/dds_common/include)
 target_link_libraries(stt_dds_skeleton_test PRIVATE Threads::Threads)
 target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)
+stt_add_test(stt_topic_format_test topic_format_test.cpp)
+target_link_libraries(stt_topic_format_test PRIVATE stt_topic_format stt_dds)
 
 set(STT_NO_OFFHOST "$ENV{STT_NO_OFFHOST}"
     CACHE FILEPATH "Loopback guard wrapped around every DDS test (empty: none)")
@@ -71,6 +73,11 @@ set_tests_properties(stt_dds_kill_restart PROPERTIES LABELS long)
 # on "host B" (192.168.50.2); lockstep trace must equal stt-sim's. Exit 77 = no netns support.
 stt_add_stack_test(stt_dds_multihost_discovery_server 69 multihost_namespaces.sh 600)
 set_tests_properties(stt_dds_multihost_discovery_server PROPERTIES SKIP_RETURN_CODE 77)
+
+# stt-topic list/info/echo/hz on a live lockstep stack.
+stt_add_stack_test(stt_topic_tool 100 topic_tool.sh 300)
+# deploy/plot_run.py on a rosbag2 sqlite3 bag of a lockstep run (captured with stt-topic).
+stt_add_stack_test(stt_plot_run_reads_a_bag 101 plot_bag.sh 600)
 
 # Ctrl-C on a terminal (SIGINT to launch.sh's process group) leaves no process, no SHM file.
 stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)

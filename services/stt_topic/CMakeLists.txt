@@ -1,0 +1,10 @@
+# stt-topic: list / info / echo / hz on the topics of a running stack (like `ros2 topic`).
+add_library(stt_topic_format echo_format.cpp)
+target_include_directories(stt_topic_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stt_topic_format PUBLIC stt_msgs PRIVATE stt_warnings)
+
+add_executable(stt_topic main.cpp)
+set_target_properties(stt_topic PROPERTIES OUTPUT_NAME stt-topic RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(stt_topic PRIVATE stt_topic_format stt_dds stt_warnings)
+target_compile_definitions(stt_topic PRIVATE
+  STT_DEFAULT_PROFILE="${PROJECT_SOURCE_DIR}/deploy/profiles/loopback.xml")
