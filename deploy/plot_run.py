@@ -1,8 +1,8 @@
 #!/usr/bin/env -S /usr/bin/python3
 """Plot one run of stt-sim (or of the DDS stack) into a single PNG.
 
-Usage: /usr/bin/python3 deploy/plot_run.py RUN_DIR [--out FILE.png] [--scenario FILE.yaml]
-                                           [--points N] [--circles N]
+Usage: /usr/bin/python3 deploy/plot_run.py RUN_DIR|BAG_DIR [--out FILE.png]
+                                           [--scenario FILE.yaml] [--points N] [--circles N]
 
 Needs only numpy and matplotlib (Debian python3-matplotlib 3.6, headless: Agg backend). Call it
 with /usr/bin/python3 (the shebang does) when another python3 comes first on PATH.
@@ -17,6 +17,11 @@ Panels:
   (b) |tau_i| / tau_max_i against time with the bound at 1.
   (c) e1 = ||x - c|| / r against time with the bound at 1, and r(t) on a second axis.
   (d) clearance min_j ||x - o_j|| - r_o_j against time with 0 marked.
+A ROS 2 bag folder (metadata.yaml and .db3, docs/MESSAGES.md) is read instead of a run folder when
+given: the steps are the sequence numbers with a plant state, a tube and a command; the obstacles
+are the measured ones (/stt/obstacle_measurements), so the clearance is to the measured centres;
+tau_max comes from --scenario (else the largest |tau_i| of the bag, said in the title). The plot
+goes to BAG_DIR/plot.png unless --out says otherwise.
 S and T are not in the run files: they are taken from summary.json when it has them
 ("initial_set"/"target_set" or "initial"/"target" as {center, radius}), else from --scenario, else
 from deploy/scenarios/<summary.scenario>.yaml next to this script, else left out.
@@ -40,6 +45,8 @@ import numpy as np  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
 BLOCK_BYTES = 16 << 20
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "lib"))
+import stt_bag  # noqa: E402
 
 
 def read_header(path):
@@ -206,9 +213,82 @@ def draw_plane(ax, i, j, sample, idx, n, obst, obst_idx, sets, circles, labels):
     ax.grid(True, lw=0.3, alpha=0.5)
 
 
+def tau_max_from_yaml(path):
+    try:
+        with open(path, "r") as f:
+            m = re.search(r"tau_max:\s*\[([^\]]*)\]", f.read())
+    except OSError:
+        return None
+    return [float(v) for v in m.group(1).split(",")] if m else None
+
+
+def bag_to_run(bag_dir, run_dir, scenario):
+    """Writes the run-folder files (trace.csv, obstacles.csv, summary.json) of a bag."""
+    topics = stt_bag.read_bag(bag_dir)
+    by_seq = {}
+    for name, key in (("/stt/plant_state", "state"), ("/stt/tube", "tube"),
+                      ("/stt/command", "command"), ("/stt/obstacle_measurements", "obst")):
+        for _, m in topics.get(name, []):
+            by_seq.setdefault(m["seq"], {})[key] = m
+    steps = [k for k in sorted(by_seq) if {"state", "tube", "command"} <= set(by_seq[k])]
+    if not steps:
+        raise stt_bag.BagError("%s holds no step with a plant state, a tube and a command"
+                               % bag_dir)
+    n = len(by_seq[steps[0]]["state"]["x"])
+    tau_max = tau_max_from_yaml(scenario) if scenario else None
+    tau_max_known = tau_max is not None and len(tau_max) == n
+    if not tau_max_known:
+        tau_max = [max(max(abs(by_seq[k]["command"]["tau"][i]) for k in steps), 1e-12)
+                   for i in range(n)]
+    header = (["t"] + ["x%d" % i for i in range(n)] + ["v%d" % i for i in range(n)] +
+              ["c%d" % i for i in range(n)] + ["r"] + ["tau%d" % i for i in range(n)] +
+              ["e1", "clearance", "crowded", "clamped"])
+    min_clearance = math.inf
+    max_tau_ratio = 0.0
+    with open(os.path.join(run_dir, "trace.csv"), "w") as trace, \
+            open(os.path.join(run_dir, "obstacles.csv"), "w") as obstacles:
+        trace.write(",".join(header) + "\n")
+        obstacles.write(",".join(["t", "id"] + ["o%d" % i for i in range(n)] + ["radius"]) +
+                        "\n")
+        for k in steps:
+            s, tube, u = by_seq[k]["state"], by_seq[k]["tube"], by_seq[k]["command"]
+            clearance = math.inf
+            for z in by_seq[k].get("obst", {}).get("measurements", []):
+                d = math.dist(s["x"], z["position"]) - z["radius"]
+                clearance = min(clearance, d)
+                obstacles.write(",".join(repr(v) for v in [s["t"], z["id"]] + z["position"] +
+                                         [z["radius"]]) + "\n")
+            min_clearance = min(min_clearance, clearance)
+            max_tau_ratio = max([max_tau_ratio] + [abs(u["tau"][i]) / tau_max[i]
+                                                   for i in range(n)])
+            row = ([s["t"]] + s["x"] + s["v"] + tube["center"] + [tube["radius"]] + u["tau"] +
+                   [u["e1"], clearance if math.isfinite(clearance) else 1e300,
+                    tube["crowded"], int(tube["lambda_clamped"])])
+            trace.write(",".join(repr(float(v)) for v in row) + "\n")
+    last_tube = by_seq[steps[-1]]["tube"]
+    reach_time = next((by_seq[k]["tube"]["t"] for k in steps if by_seq[k]["tube"]["reached"]),
+                      None)
+    summary = {
+        "scenario": os.path.basename(os.path.normpath(bag_dir)) + " (bag" +
+                    ("" if tau_max_known else ", tau_max unknown: scaled to the peak |tau_i|") +
+                    ")",
+        "method": "recorded",
+        "tau_max": tau_max,
+        "reached": bool(last_tube["reached"]),
+        "reach_time": reach_time,
+        "steps": len(steps),
+        "max_tau_ratio": max_tau_ratio,
+    }
+    if math.isfinite(min_clearance):
+        summary["min_clearance"] = min_clearance
+    with open(os.path.join(run_dir, "summary.json"), "w") as f:
+        json.dump(summary, f)
+    return summary
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("run_dir")
+    ap.add_argument("run_dir", help="run folder, or a ROS 2 bag folder of the stack's topics")
     ap.add_argument("--out", help="PNG to write (default RUN_DIR/plot.png)")
     ap.add_argument("--scenario", help="scenario YAML for S and T (optional)")
     ap.add_argument("--points", type=int, default=4000, help="bins of the reduced trace")
@@ -217,6 +297,20 @@ def main():
 
     run = args.run_dir
     out = args.out or os.path.join(run, "plot.png")
+    if stt_bag.is_bag(run):
+        import tempfile
+
+        with tempfile.TemporaryDirectory() as converted:
+            try:
+                bag_to_run(run, converted, args.scenario)
+            except stt_bag.BagError as e:
+                print("plot_run.py: %s" % e, file=sys.stderr)
+                return 2
+            return plot(converted, out, args)
+    return plot(run, out, args)
+
+
+def plot(run, out, args):
     with open(os.path.join(run, "summary.json")) as f:
         summary = json.load(f)
     trace_path = os.path.join(run, "trace.csv")
