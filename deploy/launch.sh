@@ -3,7 +3,10 @@
 # stt-plant-sim, over Fast DDS with the loopback profile by default.
 #
 #   deploy/launch.sh SCENARIO [--realtime] [--out DIR] [--profile XML] [--domain ID]
-#                    [--timeout S] [-- EXTRA ARGS FOR EVERY PROCESS]
+#                    [--timeout S] [--secure DIR] [-- EXTRA ARGS FOR EVERY PROCESS]
+#
+# --secure DIR: DDS-Security (authenticated, encrypted, access-controlled; docs/SECURITY.md) with
+# the files of deploy/security/make-keys.sh DIR; every process loads its own identity from it.
 #
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
@@ -25,6 +28,7 @@ profile=$here/profiles/loopback.xml
 domain=0
 out=""
 realtime=()
+secure=()
 timeout=5
 extra=()
 
@@ -38,6 +42,7 @@ while (( $# )); do
     --profile) profile=${2:?--profile needs a file}; shift 2 ;;
     --domain) domain=${2:?--domain needs an id}; shift 2 ;;
     --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
+    --secure) secure=(--secure "${2:?--secure needs the folder of make-keys.sh}"); shift 2 ;;
     --) shift; extra=("$@"); break ;;
     -h|--help) usage ;;
     -*) echo "launch.sh: unknown option $1" >&2; usage ;;
@@ -47,6 +52,10 @@ done
 [[ -n $scenario ]] || usage
 [[ -f $scenario ]] || { echo "launch.sh: scenario '$scenario' not found" >&2; exit "$EXIT_CONFIG"; }
 [[ -f $profile ]] || { echo "launch.sh: DDS profile '$profile' not found" >&2; exit "$EXIT_CONFIG"; }
+if (( ${#secure[@]} )); then
+  [[ -d ${secure[1]} ]] || { echo "launch.sh: --secure folder '${secure[1]}' not found" >&2; exit "$EXIT_CONFIG"; }
+  secure[1]=$(cd "${secure[1]}" && pwd)
+fi
 names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
 for n in "${names[@]}"; do
   [[ -x $bin_dir/$n ]] || { echo "launch.sh: $bin_dir/$n missing (build it or set STT_BIN_DIR)" >&2; exit "$EXIT_CONFIG"; }
@@ -67,7 +76,7 @@ declare -A pid_of=()
 start() {
   local name=$1
   spawn "$out/$name.console.log" "$bin_dir/$name" --scenario "$scenario" --profile "$profile" \
-    --domain "$domain" --out "$out" --timeout "$timeout" "${realtime[@]}" "${extra[@]}"
+    --domain "$domain" --out "$out" --timeout "$timeout" "${realtime[@]}" "${secure[@]}" "${extra[@]}"
   pid_of[$name]=$SPAWNED_PID
 }
 
@@ -90,7 +99,7 @@ stop_interrupted() {
 }
 
 for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
-echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out"
+echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out${secure[1]:+, DDS-Security from ${secure[1]}}"
 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).
 ready_deadline=$((SECONDS + 40))

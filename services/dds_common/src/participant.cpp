@@ -11,6 +11,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include "stt/dds/security.hpp"
 #include "stt/dds/topics.hpp"
 
 namespace stt::dds {
@@ -92,6 +93,13 @@ Participant::Participant(const std::string& name, int domain) : name_(name) {
                    "' is not loaded (call LoadProfiles first)");
   }
   qos.name(name);
+  // DDS-Security (--secure): the files were checked before (CheckSecurityFiles); with them the
+  // participant authenticates, encrypts and is refused by (and refuses) everyone else.
+  if (const std::optional<SecurityFiles> security = detail::EnabledSecurity()) {
+    for (const auto& [key, value] : SecurityProperties(*security)) {
+      qos.properties().properties().emplace_back(key, value);
+    }
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos);
   if (participant_ == nullptr) {
     throw DdsError("participant: could not create '" + name + "' in domain " +

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 
+#include "stt/dds/security.hpp"
 #include "stt/dds/topics.hpp"
 
 namespace stt::dds {
@@ -41,6 +43,10 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
   app.add_option("--domain", o.domain, "DDS domain id")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
+  app.add_option("--secure", o.secure,
+                 "DDS-Security folder of deploy/security/make-keys.sh (ca.pem, governance.p7s, "
+                 "<node>/cert.pem, key.pem, permissions.p7s): authenticated, encrypted, "
+                 "access-controlled participant (default: plain DDS)");
   app.add_option("--out", o.out, "output folder (log file, readiness file, run outputs)");
   app.add_flag("--realtime", o.realtime,
                "run on wall time with the latest inputs (default: the scenario's sim.clock)");
@@ -129,8 +135,16 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
   Scenario scenario;
   try {
     scenario = PrepareService(options, endpoints);
+    if (!options.secure.empty()) {
+      const SecurityFiles files = SecurityFilesFor(options.secure, node);
+      CheckSecurityFiles(files, std::time(nullptr));
+      EnableSecurity(files);
+    }
   } catch (const ScenarioError& e) {
     log->error("scenario '{}' rejected: {}", options.scenario, e.what());
+    return kExitConfig;
+  } catch (const SecurityError& e) {
+    log->error("security files rejected: {}", e.what());
     return kExitConfig;
   } catch (const ConfigError& e) {
     log->error("profile rejected: {}", e.what());
@@ -139,9 +153,11 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
     log->error("configuration error: {}", e.what());
     return kExitConfig;
   }
-  log->info("scenario '{}' ({}), profile '{}', domain {}, clock {}", scenario.name,
+  log->info("scenario '{}' ({}), profile '{}', domain {}, clock {}, {}", scenario.name,
             options.scenario, options.profile, options.domain,
-            options.realtime ? "realtime" : "lockstep");
+            options.realtime ? "realtime" : "lockstep",
+            options.secure.empty() ? std::string("plain DDS (no security)")
+                                   : "DDS-Security from '" + options.secure + "'");
   InstallStopHandlers();
   try {
     const int code = run(scenario, options, *log);

@@ -33,6 +33,7 @@ struct ServiceOptions {
   std::string profile;  // --profile XML (default: $STT_DDS_PROFILE or deploy/profiles/loopback.xml)
   int domain = 0;       // --domain ID
   std::string out;      // --out DIR: log file and readiness file ("" = stderr only)
+  std::string secure;   // --secure DIR: DDS-Security files (stt/dds/security.hpp); "" = plain
   bool realtime = false;        // --realtime (also when the scenario says sim.clock: realtime)
   double timeout = 5.0;         // --timeout s: lockstep stage timeout (a missing answer is a fault)
   double match_timeout = 30.0;  // --match-timeout s: waiting for the other processes
