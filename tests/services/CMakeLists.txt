@@ -74,3 +74,12 @@ set_tests_properties(stt_dds_multihost_discovery_server PROPERTIES SKIP_RETURN_C
 
 # Ctrl-C on a terminal (SIGINT to launch.sh's process group) leaves no process, no SHM file.
 stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)
+
+# DDS-Security (deploy/security/make-keys.sh, --secure; docs/SECURITY.md), domains 150-159. Each
+# test makes its own keys in its work folder. stt-test-publisher is the intruder of the tests.
+add_executable(stt_test_publisher security/test_publisher.cpp)
+target_link_libraries(stt_test_publisher PRIVATE stt_dds stt_warnings)
+set_target_properties(stt_test_publisher PROPERTIES OUTPUT_NAME stt-test-publisher
+                                                    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# A missing, expired or mismatched file: exit 2 naming the file, before any entity exists.
+stt_add_stack_test(stt_dds_security_bad_files 150 security/bad_files.sh 300)

@@ -9,9 +9,11 @@
 //   remote_participants   remote participants its participant discovered (SPDP)
 // Plain DDS by default (an unauthenticated participant); with --secure DIR --identity NAME it
 // authenticates as NAME (DIR/NAME/cert.pem, key.pem, permissions.p7s). Exit 0 when it ran
-// (whatever it achieved), 2 on bad options or files.
+// (whatever it achieved), 2 on bad options or files. SIGINT/SIGTERM end the run early (the
+// report is still printed).
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <ctime>
 #include <iostream>
 #include <memory>
@@ -30,6 +32,9 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 using namespace stt::dds;
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnStop(int /*signal*/) { g_stop.store(true); }
 
 // Counts what discovery tells this participant about the others.
 class DiscoveryCounter : public fdds::DomainParticipantListener {
@@ -116,7 +121,9 @@ int main(int argc, char** argv) {
   const auto end = std::chrono::steady_clock::now() +
                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                        std::chrono::duration<double>(seconds));
-  for (std::int64_t seq = 0; std::chrono::steady_clock::now() < end; ++seq) {
+  std::signal(SIGINT, OnStop);
+  std::signal(SIGTERM, OnStop);
+  for (std::int64_t seq = 0; std::chrono::steady_clock::now() < end && !g_stop.load(); ++seq) {
     if (writer) {
       max_matched = std::max(max_matched, writer->matched());
       command.header().seq(seq % 100000);
