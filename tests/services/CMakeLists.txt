@@ -83,3 +83,6 @@ set_target_properties(stt_test_publisher PROPERTIES OUTPUT_NAME stt-test-publish
                                                     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # A missing, expired or mismatched file: exit 2 naming the file, before any entity exists.
 stt_add_stack_test(stt_dds_security_bad_files 150 security/bad_files.sh 300)
+# The secured stack meets the 2-D case (trace equal to stt-sim's) while an unauthenticated and an
+# authenticated-but-not-permitted participant try to publish rt/stt/command.
+stt_add_stack_test(stt_dds_security_stack_2d 151 security/secure_stack.sh 600)

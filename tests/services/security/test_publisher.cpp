@@ -46,16 +46,21 @@ class DiscoveryCounter : public fdds::DomainParticipantListener {
       ++participants;
     }
   }
-  void on_subscriber_discovery(fdds::DomainParticipant* /*participant*/,
+  // Fast DDS also reports the participant's own endpoints: only other participants' count.
+  void on_subscriber_discovery(fdds::DomainParticipant* participant,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
-    if (info.status == eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERED_READER) {
+    if (info.status == eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERED_READER &&
+        info.info.guid().guidPrefix != participant->guid().guidPrefix) {
       ++endpoints;
+      std::cerr << "discovered reader of '" << info.info.topicName() << "'" << std::endl;
     }
   }
-  void on_publisher_discovery(fdds::DomainParticipant* /*participant*/,
+  void on_publisher_discovery(fdds::DomainParticipant* participant,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
-    if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) {
+    if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER &&
+        info.info.guid().guidPrefix != participant->guid().guidPrefix) {
       ++endpoints;
+      std::cerr << "discovered writer of '" << info.info.topicName() << "'" << std::endl;
     }
   }
   std::atomic<int> participants{0};
