@@ -10,6 +10,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   python3 python3-matplotlib python3-numpy
   iproute2 tcpdump procps
+  tshark
 )
 missing=()
 for p in "${packages[@]}"; do

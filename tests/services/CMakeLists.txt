@@ -86,3 +86,6 @@ stt_add_stack_test(stt_dds_security_bad_files 150 security/bad_files.sh 300)
 # The secured stack meets the 2-D case (trace equal to stt-sim's) while an unauthenticated and an
 # authenticated-but-not-permitted participant try to publish rt/stt/command.
 stt_add_stack_test(stt_dds_security_stack_2d 151 security/secure_stack.sh 600)
+# Loopback capture (tcpdump + tshark) of a plain and a secured run: clear samples in the plain
+# one (the control), none in the secured one.
+stt_add_stack_test(stt_dds_security_capture 152 security/capture.sh 600)
