@@ -18,6 +18,8 @@
 # shared-memory files created during the run that no live process holds.
 # Optional: STT_MH_SERVER_IP / STT_MH_PEER_IP (default 192.168.50.1 / .2, a /24): another
 # server address is substituted into a copy of the profile in the work folder.
+# STT_MH_SECURE=1: the same run secured (docs/SECURITY.md): keys from make-keys.sh in the work
+# folder, --secure for the four services, the discovery server with its own identity.
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 src=${STT_SOURCE_DIR:-$(cd "$here/../.." && pwd)}
@@ -132,6 +134,26 @@ rc=0; wait_pid "$SPAWNED_PID" 120 || rc=$?
 (( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) ||
   { cat "$WORK/sim.log" >&2; fail "stt-sim exited with $rc ($(exit_name "$rc"))"; }
 
+# --- DDS-Security (STT_MH_SECURE=1) ----------------------------------------------------------
+secure_args=()
+server_security=""
+if [[ ${STT_MH_SECURE:-} == 1 ]]; then
+  "$src/deploy/security/make-keys.sh" "$WORK/keys" --identity stt-discovery-server "" "" \
+    >"$WORK/make-keys.log" 2>&1 || { cat "$WORK/make-keys.log" >&2; fail "make-keys.sh failed"; }
+  secure_args=(--secure "$WORK/keys")
+  ds=$WORK/keys/stt-discovery-server a=dds.sec.auth.builtin.PKI-DH p=dds.sec.access.builtin.Access-Permissions
+  server_security="<propertiesPolicy><properties>"
+  for kv in "dds.sec.auth.plugin=builtin.PKI-DH" "$a.identity_ca=file://$WORK/keys/ca.pem" \
+            "$a.identity_certificate=file://$ds/cert.pem" "$a.private_key=file://$ds/key.pem" \
+            "dds.sec.access.plugin=builtin.Access-Permissions" "$p.permissions_ca=file://$WORK/keys/ca.pem" \
+            "$p.governance=file://$WORK/keys/governance.p7s" "$p.permissions=file://$ds/permissions.p7s" \
+            "dds.sec.crypto.plugin=builtin.AES-GCM-GMAC"; do
+    server_security+="<property><name>${kv%%=*}</name><value>${kv#*=}</value></property>"
+  done
+  server_security+="</properties></propertiesPolicy>"
+  echo "secured run: keys in $WORK/keys"
+fi
+
 # --- discovery server on host A -------------------------------------------------------------
 # Not the stack profile (a CLIENT profile). Its own profile (-x) keeps it on UDPv4 only: with the
 # built-in transports it would also open shared memory, which is host-wide (/dev/shm), not inside
@@ -155,6 +177,7 @@ cat >"$WORK/discovery_server.xml" <<XML
             <locator><udpv4><address>$server_ip</address><port>$port</port></udpv4></locator>
           </metatrafficUnicastLocatorList>
         </builtin>
+        $server_security
       </rtps>
     </participant>
   </profiles>
@@ -182,7 +205,7 @@ declare -A pid_of=() out_of=()
 start() {  # start NAMESPACE OUT NAME   (ip netns exec execs the binary: the PID is the process's)
   local ns=$1 out=$2 name=$3
   spawn "$out/$name.console.log" ip netns exec "$ns" "$STT_BIN_DIR/$name" --scenario "$scenario" \
-    --profile "$profile" --domain "$domain" --out "$out" --timeout 10
+    --profile "$profile" --domain "$domain" --out "$out" --timeout 10 "${secure_args[@]}"
   pid_of[$name]=$SPAWNED_PID; out_of[$name]=$out
 }
 start "$ns_a" "$out_a" stt-obstacle-tracker
