@@ -81,3 +81,18 @@ stt_add_stack_test(stt_plot_run_reads_a_bag 101 plot_bag.sh 600)
 
 # Ctrl-C on a terminal (SIGINT to launch.sh's process group) leaves no process, no SHM file.
 stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)
+
+# DDS-Security (deploy/security/make-keys.sh, --secure; docs/SECURITY.md), domains 150-159. Each
+# test makes its own keys in its work folder. stt-test-publisher is the intruder of the tests.
+add_executable(stt_test_publisher security/test_publisher.cpp)
+target_link_libraries(stt_test_publisher PRIVATE stt_dds stt_warnings)
+set_target_properties(stt_test_publisher PROPERTIES OUTPUT_NAME stt-test-publisher
+                                                    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# A missing, expired or mismatched file: exit 2 naming the file, before any entity exists.
+stt_add_stack_test(stt_dds_security_bad_files 150 security/bad_files.sh 300)
+# The secured stack meets the 2-D case (trace equal to stt-sim's) while an unauthenticated and an
+# authenticated-but-not-permitted participant try to publish rt/stt/command.
+stt_add_stack_test(stt_dds_security_stack_2d 151 security/secure_stack.sh 600)
+# Loopback capture (tcpdump + tshark) of a plain and a secured run: clear samples in the plain
+# one (the control), none in the secured one.
+stt_add_stack_test(stt_dds_security_capture 152 security/capture.sh 600)
