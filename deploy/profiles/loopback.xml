@@ -12,6 +12,10 @@
         <transport_id>udp_loopback</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+        <!-- Discovery reaches participant ids 0..31 on 127.0.0.1 (Fast DDS's default is 4:
+             a recorder, stt-topic and stt-world beside the four stages would push a stage
+             beyond it, and it would never be discovered). -->
+        <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>shm</transport_id>

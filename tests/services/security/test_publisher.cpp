@@ -121,7 +121,9 @@ int main(int argc, char** argv) {
   int max_matched = 0;
   long written = 0, received = 0;
   stt_msgs::msg::Command command;
-  command.header().source_id(identity);
+  command.source_id(identity);
+  command.header().frame_id(
+      stt::dds::kWorldFrame);  // as the controller sends it: only security may stop it
   command.tau(std::vector<double>(static_cast<std::size_t>(dimension), tau));
   const auto end = std::chrono::steady_clock::now() +
                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -131,7 +133,7 @@ int main(int argc, char** argv) {
   for (std::int64_t seq = 0; std::chrono::steady_clock::now() < end && !g_stop.load(); ++seq) {
     if (writer) {
       max_matched = std::max(max_matched, writer->matched());
-      command.header().seq(seq % 100000);
+      command.seq(seq % 100000);
       if (writer->matched() > 0 && writer->write(command)) ++written;
     }
     if (reader) {
