@@ -51,108 +51,113 @@
          Realtime: BEST_EFFORT + KEEP_LAST 1 + VOLATILE: only the newest sample matters
            (zero-order hold, latest-sample mailbox); a lost sample is replaced 1 ms later and a
            retransmission would be stale anyway. Deadline on tube (writer offers 20 ms, reader
-           requests 50 ms) and command (writer 5 ms, reader 20 ms); the controller's and the
-           plant's stale limits are checked on wall time in the services, the DDS deadline
-           misses are counted and published in health.
+           requests 50 ms), command (writer 5 ms, reader 20 ms) and plant state (5 ms both:
+           five plant periods); the controller's and the plant's stale limits are checked on
+           wall time in the services, the DDS deadline misses are counted and published in
+           health.
+         Liveliness on every endpoint: AUTOMATIC (asserted by the participant). Realtime: lease
+           25 ms (25 periods of the 1 kHz loop), announced every 5 ms; lockstep, health and
+           sim_events: lease 1 s, announced every 0.2 s. A killed or hung process is noticed by
+           its readers within the lease (Reader::writer_lost), not by an idle timer.
          sim_events: RELIABLE + KEEP_LAST 100 + TRANSIENT_LOCAL: rare, must not be lost, and a
            late joiner (a restarted stage) still learns that the run has finished or aborted.
          health: RELIABLE + KEEP_LAST 10 + VOLATILE: periodic (1 Hz), keep-last never blocks.
     -->
     <data_writer profile_name="stt.plant_state.lockstep.writer">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.plant_state.lockstep.reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.obstacle_measurements.lockstep.writer">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.obstacle_measurements.lockstep.reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.obstacle_estimates.lockstep.writer">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.obstacle_estimates.lockstep.reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.tube.lockstep.writer">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.tube.lockstep.reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.command.lockstep.writer">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.command.lockstep.reader">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.plant_state.realtime.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness><deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline></qos>
     </data_writer>
     <data_reader profile_name="stt.plant_state.realtime.reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness><deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline></qos>
     </data_reader>
     <data_writer profile_name="stt.obstacle_measurements.realtime.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.obstacle_measurements.realtime.reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.obstacle_estimates.realtime.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.obstacle_estimates.realtime.reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.tube.realtime.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.tube.realtime.reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.command.realtime.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.command.realtime.reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
-      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline></qos>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.sim_events.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.sim_events.reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <data_writer profile_name="stt.health.writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
     </data_writer>
     <data_reader profile_name="stt.health.reader">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
     </data_reader>
   </profiles>
 </dds>

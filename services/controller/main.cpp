@@ -1,15 +1,24 @@
 // stt-controller: tube + plant state -> stt::ControllerStage -> command (tau and diagnostics).
 // Lockstep: for each step k (state k and tube k both in), compute and publish with seq k.
-// Realtime: at --rate-hz with the newest state and tube; when either is older than --stale,
-// commands the bounded brake (|tau_i| <= tau_max_i) and sets kControlStaleInput; the count is
-// published in health. In both modes the command's header carries the seq and stamp of the plant
-// state it was computed from (the plant simulator matches them to measure sense-to-act latency).
+// Realtime: event-driven. The state reader's listener wakes the loop on each new plant state
+// (stt::dds::InputSignal, no polling); the loop evaluates the newest tube sample at that state's
+// time (stt::ExtrapolateTube: c + (t_x - t_s) dc/dt, r likewise, within --tube-age) and publishes
+// the command of that state. An input that is not fresh (state or tube arrival older than
+// --stale, tube sample older than --tube-age in the state's time, or its writer's liveliness
+// lost) is replaced by the bounded brake (|tau_i| <= tau_max_i), flagged kControlStaleInput,
+// counted and reported as health DEGRADED; inputs stale continuously for --stale-fault end the
+// controller with a fault. Without a new state there is nothing to command (the plant applies
+// its own bounded brake to a stale command); the loop then wakes at --stale / 2 to supervise.
+// In both modes the command's header carries the seq and stamp of the plant state it was
+// computed from (the plant simulator matches them to measure sense-to-act latency).
+#include <algorithm>
 #include <chrono>
-#include <thread>
 
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
+#include "stt/feasibility.hpp"
 #include "stt/stages.hpp"
+#include "stt/tube_extrapolation.hpp"
 #include "stt_msgs/msg/CommandPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
 #include "stt_msgs/msg/TubePubSubTypes.h"
@@ -20,7 +29,9 @@ using namespace stt::dds;
 namespace msg = stt_msgs::msg;
 using Clock = std::chrono::steady_clock;
 
-using ControllerOptions = StageOptions;
+struct ControllerOptions : StageOptions {
+  double tube_age_s = 0.05;  // realtime: largest |t_state - t_tube| the tube is extrapolated over
+};
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const ControllerOptions& opt,
         spdlog::logger& log) {
@@ -30,10 +41,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   using TubeReader = Reader<msg::Tube, msg::TubePubSubType>;
   const auto mode = rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue;
   Participant participant(kControllerNode, o.domain);
+  // Realtime: each new state (and a liveliness change of either input) wakes the loop.
+  InputSignal wake;
   StateReader states(participant, kPlantStateTopic,
-                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode);
+                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake);
   TubeReader tubes(participant, kTubeTopic, QosProfileName(kTubeTopic, rt, Endpoint::kReader),
-                   rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue);
+                   rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue, &wake);
   Writer<msg::Command, msg::CommandPubSubType> commands(
       participant, kCommandTopic, QosProfileName(kCommandTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kControllerNode, o);
@@ -45,9 +58,15 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   IdleWatchdog idle(opt.idle_timeout_s);
   std::int64_t next_k = 0, stamp = 0;
   bool was_stale = false;
-  const auto period =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.rate_hz));
-  auto next_tick = Clock::now();
+  // Realtime supervision: the fault limit counts from here until the first fresh inputs.
+  StaleGuard guard({opt.stale_fault_s}, Seconds(Clock::now().time_since_epoch()));
+  std::uint64_t seen_wake = 0, last_state_count = 0;
+  const auto supervise_period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.stale / 2.0));
+  // The radius floor of the extrapolation: the guaranteed radius r_lo (Theorem 1 (iii)) when the
+  // sample is above it, otherwise half the sample's own radius (kept > 0).
+  const double r_lo =
+      stt::GuaranteedTubeRadius(scenario.tube.r_max, scenario.tube.r_min, scenario.tube.nu);
 
   // Write: the command of the state with header (seq, stamp_ns).
   auto publish = [&](const stt::ControlOutput& u, double t, std::int64_t seq, std::int64_t ns) {
@@ -75,48 +94,87 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
         code = kExitFault;
         break;
       }
+      // A writer gone after the run's end event is the normal end, not a fault.
+      if (states.writer_lost() || tubes.writer_lost()) {
+        if (TakeRunEnded(common.events, common.drops, log)) break;
+        log.error("fault: {} lost its liveliness (process gone)",
+                  states.writer_lost() ? "the plant state's writer" : "the tube's writer");
+        code = kExitFault;
+        break;
+      }
       common.report.input_age = idle.idle_s();
       common.report.state = HealthState::kRunning;
     } else {
-      std::this_thread::sleep_until(next_tick);
-      next_tick += period;
-      // Read the newest inputs (never blocks).
+      // Wait for the next plant state (or a liveliness change), at most supervise_period.
+      seen_wake = wake.wait(seen_wake, supervise_period);
       const auto now = Clock::now();
       const Latest<msg::PlantState>* state = states.latest();
       const Latest<msg::Tube>* tube = tubes.latest();
-      const auto s = state ? FromMsg(state->msg, n, common.drops) : std::nullopt;
-      const auto t = tube ? FromMsg(tube->msg, n, common.drops) : std::nullopt;
+      const bool new_state = state != nullptr && state->count != last_state_count;
+      if (new_state) last_state_count = state->count;
       const double state_age = state ? Seconds(now - state->arrival) : 1e300;
-      const double tube_age = tube ? Seconds(now - tube->arrival) : 1e300;
-      common.report.input_age = std::max(state_age, tube_age);
-      if (s) {
-        // Step: the control law, replaced by the bounded brake when an input is stale.
-        const bool stale = state_age > o.stale || tube_age > o.stale || !t;
-        stt::ControlOutput u = t ? stage.Step(s->value, t->value) : stt::ControlOutput{};
-        if (!t) u.v_r = u.e_v = u.rho_v = u.eps_v = u.tau = stt::Vec::Zero(n);
-        if (stale) {
-          u.tau = stage.BrakeTau(s->value.v);
-          u.flags |= stt::kControlStaleInput;
-          ++common.report.stale;
-          if (!was_stale) {
-            log.warn(
-                "stale input (state age {:.3f} s, tube age {:.3f} s > {:.3f} s): "
-                "commanding the bounded brake",
-                state_age, tube_age, o.stale);
-            common.health.update(common.report, stamp, s->meta.seq, true);
-          }
-        } else if (was_stale) {
-          log.info("inputs fresh again: nominal control resumed");
-        }
-        was_stale = stale;
-        common.report.state = stale ? HealthState::kDegraded : HealthState::kRunning;
-        // Write.
-        publish(u, s->value.t, s->meta.seq, s->meta.stamp_ns);
+      const double tube_arrival_age = tube ? Seconds(now - tube->arrival) : 1e300;
+      const bool plant_lost = states.writer_lost(), tube_lost = tubes.writer_lost();
+      std::string why;
+      if (!state || state_age > o.stale || plant_lost) {
+        why = plant_lost ? "plant state: writer liveliness lost" : "plant state stale or missing";
+      } else if (!tube || tube_arrival_age > o.stale || tube_lost) {
+        why = tube_lost ? "tube: writer liveliness lost" : "tube stale or missing";
       }
+      bool fresh = why.empty();
+      common.report.input_age = std::max(state_age, tube_arrival_age);
+      if (new_state) {
+        const auto s = FromMsg(state->msg, n, common.drops);
+        const auto t = tube ? FromMsg(tube->msg, n, common.drops) : std::nullopt;
+        if (s && fresh && !t) fresh = false, why = "tube sample unusable";
+        if (s) {
+          stt::ControlOutput u;
+          if (fresh) {
+            // Step: the tube evaluated at the state's time, then the control law.
+            const stt::TubeSample& held = t->value;
+            const double floor = r_lo > 0.0 && held.radius >= r_lo ? r_lo : 0.5 * held.radius;
+            const stt::TubeAtTime at =
+                stt::ExtrapolateTube(held, s->value.t, opt.tube_age_s, floor);
+            if (at.fresh) {
+              u = stage.Step(s->value, at.sample);
+            } else {
+              fresh = false;
+              why = "tube sample " + std::to_string(at.age_s) + " s from the state's time";
+            }
+          }
+          if (!fresh) u = stage.BrakeOutput(s->value.v);  // the bounded brake, flagged stale
+          publish(u, s->value.t, s->meta.seq, s->meta.stamp_ns);
+        } else {
+          fresh = false;
+          why = "plant state unusable";
+        }
+      }
+      const double now_s = Seconds(now.time_since_epoch());
+      const StaleGuard::Update g = guard.update(now_s, fresh);
+      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
+      if (g.changed && g.state == StaleGuard::State::kStale) {
+        log.warn(
+            "stale input ({}; state age {:.3f} s, tube age {:.3f} s, limit {:.3f} s): "
+            "commanding the bounded brake",
+            why, state_age, tube_arrival_age, o.stale);
+        common.report.detail = "stale input: bounded brake (" + why + ")";
+        common.report.state = HealthState::kDegraded;
+        common.health.update(common.report, stamp, next_k, true);
+      } else if (g.changed && g.state == StaleGuard::State::kFresh && was_stale) {
+        log.info("inputs fresh again: nominal control resumed");
+      }
+      if (g.state == StaleGuard::State::kFault) {
+        log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {}",
+                  guard.stale_for_s(now_s), opt.stale_fault_s, why);
+        code = kExitFault;
+        break;
+      }
+      was_stale = g.state != StaleGuard::State::kFresh;
+      common.report.state = was_stale ? HealthState::kDegraded : HealthState::kRunning;
+      if (!was_stale) common.report.detail.clear();
     }
     common.report.dropped = common.drops.total();
     common.report.deadline_missed = states.deadline_missed() + tubes.deadline_missed();
-    common.report.detail = was_stale ? "stale input: bounded brake" : "";
     common.health.update(common.report, stamp, next_k);
   }
   common.health.finish(common.report, code, stamp, next_k);
@@ -136,7 +194,13 @@ int main(int argc, char** argv) {
       ServiceEndpoints{{kCommandTopic, kHealthTopic},
                        {kPlantStateTopic, kTubeTopic, kSimEventsTopic}},
       [](CLI::App& app, ControllerOptions& o) {
-        AddStageOptions(app, o, "realtime: control rate");
+        AddStageOptions(app, o,
+                        "unused: the realtime controller computes on each plant state's arrival");
+        app.add_option("--tube-age", o.tube_age_s,
+                       "realtime: largest |t_state - t_tube| in s over which the tube sample is "
+                       "extrapolated to the state's time (beyond: the bounded brake)")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
       },
       Run);
 }

@@ -1,8 +1,7 @@
 // stt-obstacle-tracker: obstacle measurements -> stt::TrackerStage -> obstacle estimates.
 // Lockstep: one estimate batch per measurement batch, carrying its step k. Realtime: the newest
-// measurement batch is processed as soon as the loop sees it (polled at --rate-hz).
+// measurement batch is processed on its arrival (the reader's listener wakes the loop).
 #include <chrono>
-#include <thread>
 
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
@@ -23,9 +22,10 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
   const int n = scenario.dimension;
   using MeasReader = Reader<msg::ObstacleMeasurements, msg::ObstacleMeasurementsPubSubType>;
   Participant participant(kObstacleTrackerNode, o.domain);
+  InputSignal wake;  // realtime: each new measurement batch wakes the loop
   MeasReader measurements(participant, kObstacleMeasurementsTopic,
                           QosProfileName(kObstacleMeasurementsTopic, rt, Endpoint::kReader),
-                          rt ? MeasReader::Mode::kMailbox : MeasReader::Mode::kQueue);
+                          rt ? MeasReader::Mode::kMailbox : MeasReader::Mode::kQueue, &wake);
   Writer<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType> estimates(
       participant, kObstacleEstimatesTopic,
       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kWriter));
@@ -38,9 +38,11 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
   IdleWatchdog idle(opt.idle_timeout_s);
   std::uint64_t last_count = 0;
   std::int64_t stamp = 0, seq = 0;
-  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(1.0 / opt.rate_hz));
-  auto next_tick = std::chrono::steady_clock::now();
+  std::uint64_t seen_wake = 0;
+  StaleGuard guard({opt.stale_fault_s},
+                   Seconds(std::chrono::steady_clock::now().time_since_epoch()));
+  const auto supervise_period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(o.stale / 2.0));
 
   // Step one batch and write its estimates with the batch's header.
   auto process = [&](const msg::ObstacleMeasurements& m) {
@@ -64,10 +66,28 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
   while (!StopRequested()) {
     if (TakeRunEnded(common.events, common.drops, log)) break;
     if (rt) {
-      std::this_thread::sleep_until(next_tick);
-      next_tick += period;
+      seen_wake = wake.wait(seen_wake, supervise_period);
+      const auto now = std::chrono::steady_clock::now();
       const Latest<msg::ObstacleMeasurements>* latest = measurements.latest();
-      if (latest && latest->count != last_count) {
+      // Fresh: a batch that arrived within --stale from a live writer; without one no estimates
+      // are published (the tube generator, then the controller, hold their safe behaviour);
+      // continuously for --stale-fault is a fault.
+      const double age = latest ? Seconds(now - latest->arrival) : 1e300;
+      const bool fresh = age <= o.stale && !measurements.writer_lost();
+      const double now_s = Seconds(now.time_since_epoch());
+      const StaleGuard::Update g = guard.update(now_s, fresh);
+      if (g.changed && g.state == StaleGuard::State::kStale) {
+        log.warn("stale input (measurements age {:.3f} s, limit {:.3f} s): no estimates", age,
+                 o.stale);
+      }
+      if (g.state == StaleGuard::State::kFault) {
+        log.error("fault: measurements stale for {:.1f} s (> --stale-fault {:.1f} s)",
+                  guard.stale_for_s(now_s), opt.stale_fault_s);
+        code = kExitFault;
+        break;
+      }
+      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
+      if (fresh && latest->count != last_count) {
         last_count = latest->count;
         process(latest->msg);
       }
@@ -80,7 +100,15 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
       code = kExitFault;
       break;
     }
-    common.report.state = HealthState::kRunning;
+    if (!rt && measurements.writer_lost() && !TakeRunEnded(common.events, common.drops, log)) {
+      log.error("fault: the measurements' writer lost its liveliness (plant simulator gone)");
+      code = kExitFault;
+      break;
+    }
+    if (!rt && measurements.writer_lost()) break;  // the run ended
+    common.report.state = !rt || guard.state() == StaleGuard::State::kFresh
+                              ? HealthState::kRunning
+                              : HealthState::kDegraded;
     common.report.dropped = common.drops.total();
     common.report.deadline_missed = measurements.deadline_missed();
     common.report.input_age = idle.idle_s();
@@ -100,7 +128,7 @@ int main(int argc, char** argv) {
       ServiceEndpoints{{kObstacleEstimatesTopic, kHealthTopic},
                        {kObstacleMeasurementsTopic, kSimEventsTopic}},
       [](CLI::App& app, TrackerOptions& o) {
-        AddStageOptions(app, o, "realtime: polling rate of the measurements");
+        AddStageOptions(app, o, "unused: the realtime tracker computes on each measurement batch");
       },
       Run);
 }

@@ -1,11 +1,11 @@
 // stt-tube-generator: obstacle estimates + plant state (time base) -> stt::TubeStage -> tube.
 // Lockstep: for each step k (state k and estimates k both in), evaluate the tube at the state's
 // time, publish it with seq k, then advance the tube state by dt: exactly stt::RunClosedLoop's
-// order. Realtime: at --rate-hz, evaluate at the newest state's time with the newest estimates,
-// after advancing the centre by the time elapsed since the last sample.
+// order. Realtime: event-driven, on each new plant state (the state reader's listener wakes the
+// loop, no polling): evaluate at that state's time with the newest estimates, after advancing the
+// centre by the time elapsed since the last sample.
 #include <chrono>
 #include <optional>
-#include <thread>
 
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
@@ -33,8 +33,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   using EstReader = Reader<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType>;
   const auto mode = rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue;
   Participant participant(kTubeGeneratorNode, o.domain);
+  InputSignal wake;  // realtime: each new plant state wakes the loop
   StateReader states(participant, kPlantStateTopic,
-                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode);
+                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake);
   EstReader estimates(participant, kObstacleEstimatesTopic,
                       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kReader),
                       rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue);
@@ -52,9 +53,10 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   std::int64_t next_k = 0, stamp = 0;
   std::uint64_t last_state_count = 0;
   std::optional<stt::TubeSample> last_sample;
-  const auto period =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.rate_hz));
-  auto next_tick = Clock::now();
+  std::uint64_t seen_wake = 0;
+  StaleGuard guard({opt.stale_fault_s}, Seconds(Clock::now().time_since_epoch()));
+  const auto supervise_period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.stale / 2.0));
 
   auto publish = [&](const stt::TubeSample& sample, std::int64_t seq, std::int64_t ns) {
     msg::Tube m = ToMsg(sample, Meta{ns, seq, kTubeGeneratorNode});
@@ -82,14 +84,47 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
         code = kExitFault;
         break;
       }
+      // A writer gone after the run's end event is the normal end, not a fault.
+      if (states.writer_lost() || estimates.writer_lost()) {
+        if (TakeRunEnded(common.events, common.drops, log)) break;
+        log.error("fault: {} lost its liveliness (process gone)",
+                  states.writer_lost() ? "the plant state's writer" : "the estimates' writer");
+        code = kExitFault;
+        break;
+      }
       common.report.input_age = idle.idle_s();
+      common.report.state = HealthState::kRunning;
     } else {
-      std::this_thread::sleep_until(next_tick);
-      next_tick += period;
+      seen_wake = wake.wait(seen_wake, supervise_period);
       const auto now = Clock::now();
       const Latest<msg::PlantState>* state = states.latest();
       const Latest<msg::ObstacleEstimates>* est = estimates.latest();
-      if (state && est && state->count != last_state_count) {
+      // Fresh inputs: a state and estimates that arrived within --stale from live writers.
+      // Without them no tube is published (the controller's bounded brake is the safe
+      // behaviour); continuously for --stale-fault is a fault.
+      const double state_age = state ? Seconds(now - state->arrival) : 1e300;
+      const double est_age = est ? Seconds(now - est->arrival) : 1e300;
+      const bool fresh = state_age <= o.stale && est_age <= o.stale && !states.writer_lost() &&
+                         !estimates.writer_lost();
+      const double now_s = Seconds(now.time_since_epoch());
+      const StaleGuard::Update g = guard.update(now_s, fresh);
+      if (g.changed && g.state == StaleGuard::State::kStale) {
+        log.warn(
+            "stale input (state age {:.3f} s, estimates age {:.3f} s, limit {:.3f} s): no tube",
+            state_age, est_age, o.stale);
+      } else if (g.changed && g.state == StaleGuard::State::kFresh) {
+        log.info("inputs fresh: tube published");
+      }
+      if (g.state == StaleGuard::State::kFault) {
+        log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s)",
+                  guard.stale_for_s(now_s), opt.stale_fault_s);
+        code = kExitFault;
+        break;
+      }
+      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
+      common.report.state =
+          g.state == StaleGuard::State::kFresh ? HealthState::kRunning : HealthState::kDegraded;
+      if (fresh && state->count != last_state_count) {
         last_state_count = state->count;
         const auto s = FromMsg(state->msg, n, common.drops);
         const auto e = FromMsg(est->msg, n, common.drops);
@@ -109,11 +144,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
           last_sample = sample;
         }
       }
-      common.report.input_age = state ? Seconds(now - state->arrival) : 1e300;
-      if (est)
-        common.report.input_age = std::max(common.report.input_age, Seconds(now - est->arrival));
+      common.report.input_age = std::max(state_age, est_age);
     }
-    common.report.state = HealthState::kRunning;
     common.report.dropped = common.drops.total();
     common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
     common.health.update(common.report, stamp, next_k);
@@ -132,7 +164,7 @@ int main(int argc, char** argv) {
       ServiceEndpoints{{kTubeTopic, kHealthTopic},
                        {kPlantStateTopic, kObstacleEstimatesTopic, kSimEventsTopic}},
       [](CLI::App& app, TubeGeneratorOptions& o) {
-        AddStageOptions(app, o, "realtime: tube update rate");
+        AddStageOptions(app, o, "unused: the realtime tube generator computes on each state");
         app.add_option("--resume-after", o.resume_after_s,
                        "realtime: a first plant state later than this (s) means a restart in a "
                        "running run; the tube then resumes on the plant's configuration")

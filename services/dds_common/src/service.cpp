@@ -1,8 +1,12 @@
 #include "stt/dds/service.hpp"
 
+#include <sched.h>
+
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -57,6 +61,12 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
   app.add_option("--health-period", o.health_period, "s between health messages")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--rt-priority", o.rt_priority,
+                 "realtime: run the process (and every DDS thread it creates) under SCHED_FIFO "
+                 "with this priority, so a loaded host does not starve the 1 kHz loop (0: off; "
+                 "not permitted: a warning, normal scheduling)")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
 }
 
 void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_help) {
@@ -65,6 +75,11 @@ void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_hel
       ->capture_default_str();
   app.add_option("--idle-timeout", o.idle_timeout_s,
                  "lockstep: s without input after the start before giving up")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--stale-fault", o.stale_fault_s,
+                 "realtime: s of continuously stale or missing inputs (the stage holding its safe "
+                 "behaviour) before it exits with a fault")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }
@@ -143,6 +158,17 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
             options.scenario, options.profile, options.domain,
             options.realtime ? "realtime" : "lockstep");
   InstallStopHandlers();
+  if (options.realtime && options.rt_priority > 0) {
+    // Before any DDS entity: the threads Fast DDS creates inherit the policy.
+    sched_param param{};
+    param.sched_priority = options.rt_priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &param) == 0) {
+      log->info("scheduling: SCHED_FIFO priority {}", options.rt_priority);
+    } else {
+      log->warn("--rt-priority {}: SCHED_FIFO not permitted ({}); normal scheduling",
+                options.rt_priority, std::strerror(errno));
+    }
+  }
   try {
     const int code = run(scenario, options, *log);
     log->info("exit code {}", code);

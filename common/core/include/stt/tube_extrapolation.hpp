@@ -18,9 +18,9 @@
 namespace stt {
 
 struct TubeAtTime {
-  TubeSample sample;    // the tube at t_x (t, centre, radius extrapolated; rates and flags kept)
-  double age_s = 0.0;   // t_x - t_s: > 0 when the sample is older than the state (s)
-  bool fresh = false;   // |age_s| <= max_age_s and every input finite
+  TubeSample sample;   // the tube at t_x (t, centre, radius extrapolated; rates and flags kept)
+  double age_s = 0.0;  // t_x - t_s: > 0 when the sample is older than the state (s)
+  bool fresh = false;  // |age_s| <= max_age_s and every input finite
 };
 
 // The tube sample `s` extrapolated to `t_x` (s, the time of the state acted on). The radius is

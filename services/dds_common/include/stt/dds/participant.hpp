@@ -26,6 +26,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "stt/dds/input_watch.hpp"
 #include "stt/dds/realtime_buffer.hpp"
 
 namespace stt::dds {
@@ -131,10 +132,14 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
  public:
   enum class Mode { kQueue, kMailbox };
   using Message = Msg;
-  Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode)
+  // Mailbox mode with `wake`: the listener notifies it after each new sample and on every
+  // liveliness change of the matched writers (the realtime loop waits on it, never polls).
+  Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode,
+         InputSignal* wake = nullptr)
       : description_("reader of " + topic + " (profile " + profile + ")"),
         topic_(topic),
-        mode_(mode) {
+        mode_(mode),
+        wake_(wake) {
     eprosima::fastdds::dds::Topic* t = participant.topic(topic, [] { return new PubSubType(); });
     reader_ = participant.create_reader(t, profile, mode == Mode::kMailbox ? this : nullptr);
   }
@@ -169,11 +174,24 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     reader_->get_requested_deadline_missed_status(status);
     return static_cast<std::uint64_t>(status.total_count);
   }
+  // Liveliness (QoS: automatic, a lease of a few periods): true once a writer that was alive
+  // lost it (killed, hung, or its host gone) and none is alive now; noticed within the lease.
+  bool writer_lost() {
+    eprosima::fastdds::dds::LivelinessChangedStatus status;
+    reader_->get_liveliness_changed_status(status);
+    if (status.alive_count > 0) ever_alive_ = true;
+    return ever_alive_ && status.alive_count == 0;
+  }
   const std::string& description() const override { return description_; }
   const std::string& topic() const { return topic_; }
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+  void on_liveliness_changed(
+      eprosima::fastdds::dds::DataReader* /*reader*/,
+      const eprosima::fastdds::dds::LivelinessChangedStatus& /*s*/) override {
+    if (wake_ != nullptr) wake_->notify();
+  }
   // DDS listener thread: takes into its own scratch sample (the listener's allocations never
   // reach the control thread) and hands it over through the mailbox.
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
@@ -187,12 +205,15 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
       scratch_.arrival = now;
       ++scratch_.count;
       mailbox_.write(scratch_);
+      if (wake_ != nullptr) wake_->notify();
     }
   }
 
   std::string description_;
   std::string topic_;
   Mode mode_;
+  InputSignal* wake_ = nullptr;
+  bool ever_alive_ = false;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   Latest<Msg> scratch_;  // listener thread only
   std::int64_t scratch_seq_ = 0;

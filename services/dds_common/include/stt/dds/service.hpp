@@ -38,6 +38,7 @@ struct ServiceOptions {
   double match_timeout = 30.0;  // --match-timeout s: waiting for the other processes
   double stale = 0.05;          // --stale s: realtime input age beyond which the stale brake acts
   double health_period = 1.0;   // --health-period s
+  int rt_priority = 0;  // --rt-priority: realtime only, SCHED_FIFO priority of the process (0: off)
 };
 
 // Adds the shared options to `app`.
@@ -100,8 +101,9 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
 struct StageOptions {
   double rate_hz = 1000.0;       // realtime loop rate
   double idle_timeout_s = 60.0;  // lockstep: no input this long after the start is a fault
+  double stale_fault_s = 10.0;   // realtime: inputs stale continuously this long is a fault
 };
-// --rate-hz (described by `rate_help`) and --idle-timeout.
+// --rate-hz (described by `rate_help`), --idle-timeout and --stale-fault.
 void AddStageOptions(CLI::App& app, StageOptions& options, const std::string& rate_help);
 
 // Writes DIR/<node>.ready (one line) after matching, and prints "READY <node>" on stdout.
