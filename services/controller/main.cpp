@@ -13,6 +13,7 @@
 // computed from (the plant simulator matches them to measure sense-to-act latency).
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
@@ -58,6 +59,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   IdleWatchdog idle(opt.idle_timeout_s);
   std::int64_t next_k = 0, stamp = 0;
   bool was_stale = false;
+  const char* stale_reason = "";  // string literals only: the loop never allocates
   // Realtime supervision: the fault limit counts from here until the first fresh inputs.
   StaleGuard guard({opt.stale_fault_s}, Seconds(Clock::now().time_since_epoch()));
   std::uint64_t seen_wake = 0, last_state_count = 0;
@@ -115,13 +117,13 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
       const double state_age = state ? Seconds(now - state->arrival) : 1e300;
       const double tube_arrival_age = tube ? Seconds(now - tube->arrival) : 1e300;
       const bool plant_lost = states.writer_lost(), tube_lost = tubes.writer_lost();
-      std::string why;
+      const char* why = "";
       if (!state || state_age > o.stale || plant_lost) {
         why = plant_lost ? "plant state: writer liveliness lost" : "plant state stale or missing";
       } else if (!tube || tube_arrival_age > o.stale || tube_lost) {
         why = tube_lost ? "tube: writer liveliness lost" : "tube stale or missing";
       }
-      bool fresh = why.empty();
+      bool fresh = *why == '\0';
       common.report.input_age = std::max(state_age, tube_arrival_age);
       if (new_state) {
         const auto s = FromMsg(state->msg, n, common.drops);
@@ -139,7 +141,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
               u = stage.Step(s->value, at.sample);
             } else {
               fresh = false;
-              why = "tube sample " + std::to_string(at.age_s) + " s from the state's time";
+              why = "tube sample older than --tube-age in the state's time";
             }
           }
           if (!fresh) u = stage.BrakeOutput(s->value.v);  // the bounded brake, flagged stale
@@ -152,12 +154,16 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
       const double now_s = Seconds(now.time_since_epoch());
       const StaleGuard::Update g = guard.update(now_s, fresh);
       if (g.state == StaleGuard::State::kStale) ++common.report.stale;
-      if (g.changed && g.state == StaleGuard::State::kStale) {
+      // Logged on entering the stale state and whenever its reason changes (a second input
+      // dying during an outage is reported too).
+      if (g.state == StaleGuard::State::kStale &&
+          (g.changed || std::strcmp(why, stale_reason) != 0)) {
+        stale_reason = why;
         log.warn(
             "stale input ({}; state age {:.3f} s, tube age {:.3f} s, limit {:.3f} s): "
             "commanding the bounded brake",
             why, state_age, tube_arrival_age, o.stale);
-        common.report.detail = "stale input: bounded brake (" + why + ")";
+        common.report.detail = std::string("stale input: bounded brake (") + why + ")";
         common.report.state = HealthState::kDegraded;
         common.health.update(common.report, stamp, next_k, true);
       } else if (g.changed && g.state == StaleGuard::State::kFresh && was_stale) {
@@ -170,6 +176,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
         break;
       }
       was_stale = g.state != StaleGuard::State::kFresh;
+      if (!was_stale) stale_reason = "";
       common.report.state = was_stale ? HealthState::kDegraded : HealthState::kRunning;
       if (!was_stale) common.report.detail.clear();
     }

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Realtime: killing the tube generator mid-run makes the controller command the bounded brake
 # (|tau| <= tau_max) within its stale limit for the whole outage, the plant simulator reports the
-# fault instead of hanging, and restarting the tube generator lets the run recover and meet the
-# task (exit EXIT_TASK_MET).
+# fault instead of hanging, and restarting the tube generator lets the run recover and reach the
+# target with no tube exit, collision or input violation. The certificate's funnel may be exceeded
+# only after the outage began: the brake stops the robot while the reference velocity v_r does
+# not stop, so at the restart |e_v| is far outside rho_v (which has decayed to q_v) and Theorem 2's
+# premise (e_v(0) inside the funnel) no longer holds; the monitor reports that honestly (exit
+# EXIT_TASK_NOT_MET, unmet = the funnel alone, its worst sample after the kill).
 #   kill_restart.sh DOMAIN [SCENARIO]
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
@@ -11,7 +15,7 @@ out=$WORK/run
 stale=0.05
 mkdir -p "$out"
 args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$out" --realtime
-      --stale "$stale")
+      --stale "$stale" --rt-priority 20)
 declare -A pid
 start() {
   spawn "$out/$1.console.log" "$STT_BIN_DIR/$1" "${args[@]}"
@@ -42,7 +46,7 @@ until [[ -f $out/stt-tube-generator.ready ]]; do
 done
 rc=0; wait_pid "${pid[stt-plant-sim]}" 600 || rc=$?
 (( rc == 124 )) && fail "the run did not end after the restart"
-realtime_outcome_ok "$rc" "$out/summary.json" || { tail -n 5 "$out"/*.log >&2; fail "plant simulator exited $rc ($(exit_name "$rc")), expected $EXIT_TASK_MET (task met)"; }
+(( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) || { tail -n 5 "$out"/*.log >&2; fail "plant simulator exited $rc ($(exit_name "$rc")), expected $EXIT_TASK_MET or $EXIT_TASK_NOT_MET"; }
 grep -q "resuming a run in progress" "$out/stt-tube-generator.log" || fail "tube did not resume"
 # Log lines start with "[YYYY-mm-dd HH:MM:SS.mmm]" (wall clock); the controller also reports stale
 # input at its start (no tube yet), so only lines after the kill count.
@@ -84,7 +88,12 @@ print(f"outage t = {t_stale:.3f} .. {t_fresh:.3f} s: {outage_steps:.0f} steps, "
 assert s["flagged_commands"] >= 0.8 * outage_steps, "the bounded brake did not act during the outage"
 assert s["max_tau_ratio"] <= 1.0, "input bound violated"
 assert s["reached"] and s["tube_exits"] == 0 and s["collisions"] == 0, "task not met"
-# The stack report carries the plant's verdict (task met, or the known realtime funnel gap).
+if plant_exit_code != 0:
+    funnel = s["certificate"]["funnel"]
+    print(f"funnel after the restart: max |eps_v| {funnel['observed']:.3g} at t = {funnel['t']:.3f} s")
+    assert s["unmet"] == ["certificate exceeded: funnel"], f"unmet beyond the funnel: {s['unmet']}"
+    assert funnel["t"] >= t_stale, "funnel exceeded before the outage"
+# The stack report carries the plant's verdict.
 assert r["exit_code"] == plant_exit_code and r["task_met"] == (plant_exit_code == 0), "stack report"
 assert r["outcome"] == s["outcome"], "stack report and summary disagree"
 PY

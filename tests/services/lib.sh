@@ -48,23 +48,3 @@ exit_name() {
     *) echo "unexpected" ;;
   esac
 }
-
-# realtime_outcome_ok RC SUMMARY_JSON: a realtime run's exit code is acceptable when the task was
-# met, or when the one criterion it missed is the certificate monitor's funnel bound (|eps_v| < 1)
-# while reached, tube, collision and input bound all hold. That exceedance is the known realtime
-# gap: tube samples arrive in bursts and the controller acts on a stale one, so the velocity error
-# leaves the funnel (the realtime issue of the project fixes it; until then the verdict says so).
-realtime_outcome_ok() {
-  local rc=$1 summary=$2
-  (( rc == EXIT_TASK_MET )) && return 0
-  (( rc == EXIT_TASK_NOT_MET )) || return 1
-  python3 - "$summary" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-ok = (s["unmet"] == ["certificate exceeded: funnel"] and s["reached"] and s["tube_exits"] == 0
-      and s["collisions"] == 0 and s["max_tau_ratio"] <= 1.0)
-if ok:
-    print(f"KNOWN realtime funnel gap: max |eps_v| = {s['max_funnel_ratio']:.3g} (task otherwise met)")
-sys.exit(0 if ok else 1)
-PY
-}
