@@ -10,6 +10,9 @@
 #       STT_BENCH_STACK_DOMAIN     DDS domain of the stack run (default 93)
 #       STT_BENCH_PINGPONG_DOMAIN  DDS domain of the ping-pong (default 94)
 #       STT_BENCH_PINGPONG_SAMPLES measured round trips at 1 kHz (default 20000)
+#       STT_BENCH_RT_PRIORITY      SCHED_FIFO priority of the stack's processes (--rt-priority)
+#                                  and of the ping-pong (chrt -f), default 20; 0: normal
+#                                  scheduling for both
 #
 # Method:
 #   (a) deploy/scenarios/mobile_robot_2d.yaml copied with sim.duration = DURATION_S and
@@ -24,9 +27,9 @@
 #   (b) build/bin/stt_dds_pingpong on another domain, after the stack has stopped (never
 #       concurrently): PlantState ping from one process, Command pong from a second process,
 #       same profile file, the stack's realtime QoS profiles, 1 kHz.
-#   The stack's sense-to-act path is two DDS hops (state, command) plus the controller's wait for
-#   its next 1 kHz tick and its computation, so the like-for-like raw figure is the ping-pong's
-#   round trip; rtt/2 and the one-way hop are printed beside it.
+#   The stack's sense-to-act path is two DDS hops (state, command) plus the controller's wake-up
+#   on the state's arrival and its computation, so the like-for-like raw figure is the
+#   ping-pong's round trip; rtt/2 and the one-way hop are printed beside it.
 #   Single runs on whatever machine this is; run it under the loopback guard
 #   (no-offhost-traffic -- deploy/bench_latency.sh ...) to prove that nothing leaves loopback.
 set -uo pipefail
@@ -38,6 +41,9 @@ duration="${2:-30}"
 stack_domain="${STT_BENCH_STACK_DOMAIN:-93}"
 pp_domain="${STT_BENCH_PINGPONG_DOMAIN:-94}"
 pp_samples="${STT_BENCH_PINGPONG_SAMPLES:-20000}"
+rt_priority="${STT_BENCH_RT_PRIORITY:-20}"
+pp_sched=()
+(( rt_priority > 0 )) && pp_sched=(chrt -f "${rt_priority}")
 profile="${repo}/deploy/profiles/loopback.xml"
 py=/usr/bin/python3
 [[ -x "${py}" ]] || py=python3
@@ -64,7 +70,8 @@ echo "== (a) stack, realtime, ${duration} s, domain ${stack_domain}"
 rm -rf "${out_root}/stack"
 t0=$(date +%s%N)
 STT_BIN_DIR="${build}/bin" "${here}/launch.sh" "${scenario}" --realtime --domain "${stack_domain}" \
-  --profile "${profile}" --out "${out_root}/stack" >"${out_root}/launch.log" 2>&1
+  --profile "${profile}" --out "${out_root}/stack" -- --rt-priority "${rt_priority}" \
+  >"${out_root}/launch.log" 2>&1
 stack_rc=$?
 t1=$(date +%s%N)
 echo "launch.sh exit ${stack_rc} (0 task met, 1 not met: expected for runs shorter than ~110 s), wall $(((t1 - t0) / 1000000)) ms"
@@ -77,7 +84,7 @@ fi
 grep -h "requested-deadline" "${out_root}/stack/stt-controller.log" 2>/dev/null | sed 's/^/controller log: /'
 
 echo "== (b) stt_dds_pingpong, ${pp_samples} round trips at 1 kHz, domain ${pp_domain}"
-"${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
+"${pp_sched[@]}" "${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
   --samples "${pp_samples}" --json "${out_root}/pingpong.json" 2>"${out_root}/pingpong.err"
 pp_rc=$?
 if [[ ${pp_rc} -ne 0 || ! -f "${out_root}/pingpong.json" ]]; then
@@ -97,6 +104,9 @@ print("stack: %s samples of %s steps (unmatched %s), overflow %s; stale commands
       " faults %s" % (lat.get("count"), r.get("steps"), r.get("latency_unmatched"),
                       lat.get("overflow"), r.get("stale_commands"), r.get("dropped_messages"),
                       r.get("faults")))
+steps = r.get("steps") or 0
+print("states answered by a command (first command of each seq before the plant's next step): "
+      "%s of %s = %.4f" % (lat.get("count"), steps, (lat.get("count") or 0) / steps if steps else 0))
 print("deadline misses: plant-sim readers %s; last health of each process %s" %
       (json.dumps(dm.get("stt-plant-sim")), json.dumps(dm.get("last_health"))))
 print("%-6s %14s %14s %10s %12s %14s" % ("stat", "stack s->a", "dds rtt", "ratio", "dds rtt/2",

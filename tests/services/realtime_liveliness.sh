@@ -14,11 +14,12 @@ out=$WORK/run
 lease=0.025 slack=0.075 stale_fault=2
 mkdir -p "$out"
 args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$out" --realtime
-      --rt-priority 20 --stale-fault "$stale_fault")
+      --rt-priority 20)
 declare -A pid
 names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
 for n in "${names[@]}"; do
-  spawn "$out/$n.console.log" "$STT_BIN_DIR/$n" "${args[@]}"
+  own=(); [[ $n == stt-plant-sim ]] || own=(--stale-fault "$stale_fault")
+  spawn "$out/$n.console.log" "$STT_BIN_DIR/$n" "${args[@]}" "${own[@]}"
   pid[$n]=$SPAWNED_PID
 done
 deadline=$((SECONDS + 40))
