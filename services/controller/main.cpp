@@ -163,6 +163,10 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
             "stale input ({}; state age {:.3f} s, tube age {:.3f} s, limit {:.3f} s): "
             "commanding the bounded brake",
             why, state_age, tube_arrival_age, o.stale);
+        const auto ls = states.liveliness();
+        const auto lt = tubes.liveliness();
+        log.info("liveliness: plant state writers {} alive / {} not (lease {:.3f} s), tube {} / {}",
+                 ls.alive, ls.not_alive, ls.lease_s, lt.alive, lt.not_alive);
         common.report.detail = std::string("stale input: bounded brake (") + why + ")";
         common.report.state = HealthState::kDegraded;
         common.health.update(common.report, stamp, next_k, true);

@@ -1,20 +1,24 @@
 #!/usr/bin/env bash
-# Realtime: a dead input is noticed by the controller within its writer's liveliness lease, and
-# the controller holds the bounded brake, reports it (health DEGRADED, counted) and exits with a
-# fault after --stale-fault instead of spinning forever.
-#  1. SIGKILL the tube generator (by PID): the controller logs "tube: writer liveliness lost"
-#     within the realtime lease (deploy/profiles: 25 ms) plus scheduling slack, and brakes.
-#  2. SIGKILL the plant simulator: the controller logs "plant state: writer liveliness lost"
-#     within the lease plus slack, and exits with EXIT_FAULT within --stale-fault plus slack.
+# Realtime: a dead input is noticed by the controller within its stale limit (--stale, 50 ms of
+# wall time; or sooner, when Fast DDS reports the writer's liveliness lost), and the controller
+# holds the bounded brake, reports it (health DEGRADED, counted) and exits with a fault after
+# --stale-fault instead of spinning forever.
+#  1. SIGKILL the tube generator (by PID): the controller logs a stale tube within the stale
+#     limit plus scheduling slack, and brakes.
+#  2. SIGKILL the plant simulator: the controller logs a stale plant state within the stale limit
+#     plus slack, and exits with EXIT_FAULT --stale-fault after it began braking (plus slack).
+# Fast DDS 2.9.1 did not report the liveliness loss of a SIGKILLed writer with AUTOMATIC
+# liveliness (lease 25 ms) within 1.3 s (alive_count stayed 1, logged by the controller), so the
+# bound checked here is the stale limit, which the services enforce on wall time themselves.
 #   realtime_liveliness.sh DOMAIN [SCENARIO]
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
 scenario=${2:-$STT_SOURCE_DIR/tests/services/data/realtime_2d.yaml}
 out=$WORK/run
-lease=0.025 slack=0.075 stale_fault=2
+stale=0.05 slack=0.075 stale_fault=2
 mkdir -p "$out"
 args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$out" --realtime
-      --rt-priority 20)
+      --rt-priority 20 --stale "$stale")
 declare -A pid
 names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
 for n in "${names[@]}"; do
@@ -44,26 +48,26 @@ controller_exited=$(date +%s.%N)
 (( rc == 124 )) && fail "the controller did not exit after its inputs died"
 (( rc == EXIT_FAULT )) || { tail -n 5 "$out/stt-controller.log" >&2; fail "controller exited $rc ($(exit_name "$rc")), expected $EXIT_FAULT (fault)"; }
 python3 - "$out/stt-controller.log" "$tube_killed" "$plant_killed" "$controller_exited" \
-  "$lease" "$slack" "$stale_fault" <<'PY' || fail "controller reaction"
+  "$stale" "$slack" "$stale_fault" <<'PY' || fail "controller reaction"
 import datetime, sys
-log, tube_killed, plant_killed, exited, lease, slack, stale_fault = sys.argv[1], *map(float, sys.argv[2:])
+log, tube_killed, plant_killed, exited, stale, slack, stale_fault = sys.argv[1], *map(float, sys.argv[2:])
 def first(text, after):
     for line in open(log):
         ts = datetime.datetime.strptime(line[1:24], "%Y-%m-%d %H:%M:%S.%f").timestamp()
         if text in line and ts >= after - 0.001:  # log times are rounded to 1 ms
             return ts
     return None
-tube = first("tube: writer liveliness lost", tube_killed)
-assert tube is not None, "no liveliness loss of the tube reported after the kill"
+tube = first("stale input (tube", tube_killed)
+assert tube is not None, "no stale tube reported after the kill"
 print(f"tube generator killed: controller braked after {(tube - tube_killed) * 1e3:.1f} ms "
-      f"(lease {lease * 1e3:.0f} ms + slack {slack * 1e3:.0f} ms)")
-assert tube - tube_killed <= lease + slack, "tube liveliness loss noticed too late"
-plant = first("plant state: writer liveliness lost", plant_killed)
+      f"(stale limit {stale * 1e3:.0f} ms + slack {slack * 1e3:.0f} ms)")
+assert tube - tube_killed <= stale + slack, "dead tube generator noticed too late"
+plant = first("stale input (plant state", plant_killed)
 fault = first("fault: inputs stale", plant_killed)
 assert fault is not None, "no stale-input fault after the plant was killed"
 if plant is not None:
     print(f"plant killed: controller noticed after {(plant - plant_killed) * 1e3:.1f} ms")
-    assert plant - plant_killed <= lease + slack, "plant liveliness loss noticed too late"
+    assert plant - plant_killed <= stale + slack, "dead plant noticed too late"
 else:
     # The tube was already stale: the controller stays in one stale episode and logs no new
     # reason; its fault must then come within --stale-fault of the first stale report.

@@ -182,6 +182,19 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     if (status.alive_count > 0) ever_alive_ = true;
     return ever_alive_ && status.alive_count == 0;
   }
+  // Matched writers alive / not alive now, and the requested lease (s) of the reader's QoS.
+  struct LivelinessCounts {
+    int alive = 0;
+    int not_alive = 0;
+    double lease_s = 0.0;
+  };
+  LivelinessCounts liveliness() const {
+    eprosima::fastdds::dds::LivelinessChangedStatus status;
+    reader_->get_liveliness_changed_status(status);
+    const auto lease = reader_->get_qos().liveliness().lease_duration;
+    return {status.alive_count, status.not_alive_count,
+            static_cast<double>(lease.seconds) + 1e-9 * static_cast<double>(lease.nanosec)};
+  }
   const std::string& description() const override { return description_; }
   const std::string& topic() const { return topic_; }
 
