@@ -134,8 +134,7 @@ TEST(ExtrapolateTube, TracksTheCaseStudyTubeWithinTheCertificateRatesTimesTheAge
   const TubeGenerator tube(p);
   const double v_o = 0.02;
   const TubeRateBounds rates = ComputeTubeRateBounds(p.k1, p.k2, p.k3, v_o);
-  const std::vector<Obstacle> obstacles = {
-      MakeObstacle(0, V2(1.2, 1.0), 0.3, V2(-v_o, 0.0))};
+  const std::vector<Obstacle> obstacles = {MakeObstacle(0, V2(1.2, 1.0), 0.3, V2(-v_o, 0.0))};
   const double dt = 0.001;
   std::vector<TubeSample> samples;
   TubeState state = tube.initial_state();
