@@ -3,7 +3,14 @@
 # stt-plant-sim, over Fast DDS with the loopback profile by default.
 #
 #   deploy/launch.sh SCENARIO [--realtime] [--out DIR] [--profile XML] [--domain ID]
-#                    [--timeout S] [-- EXTRA ARGS FOR EVERY PROCESS]
+#                    [--timeout S] [--partition NAME] [--restart-stages N]
+#                    [-- EXTRA ARGS FOR EVERY PROCESS]
+#
+# Every process joins the run's own DDS partition (default: stt-<host>-<pid of this script>), so
+# two launches on one domain never see each other's samples (docs/FAULTS.md). --restart-stages N
+# (realtime): a stage that dies while the plant runs is started again, at most N times each.
+# When the plant simulator itself dies without an exit code (a signal), the run is a fault
+# (exit 4): no summary.json, the reason in <out>/launch_fault.txt.
 #
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
@@ -26,6 +33,8 @@ domain=0
 out=""
 realtime=()
 timeout=5
+partition=""
+restarts=0
 extra=()
 
 usage() { sed -n '2,/^[^#]/s/^# \{0,1\}//p' "${BASH_SOURCE[0]}" >&2; exit "$EXIT_CONFIG"; }
@@ -38,6 +47,8 @@ while (( $# )); do
     --profile) profile=${2:?--profile needs a file}; shift 2 ;;
     --domain) domain=${2:?--domain needs an id}; shift 2 ;;
     --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
+    --partition) partition=${2:?--partition needs a name}; shift 2 ;;
+    --restart-stages) restarts=${2:?--restart-stages needs a count}; shift 2 ;;
     --) shift; extra=("$@"); break ;;
     -h|--help) usage ;;
     -*) echo "launch.sh: unknown option $1" >&2; usage ;;
@@ -54,7 +65,8 @@ done
 [[ -n $out ]] || out=$root/runs/$(basename "${scenario%.*}")-$(date +%Y%m%d-%H%M%S)
 mkdir -p "$out" || exit "$EXIT_FAULT"
 out=$(cd "$out" && pwd)
-rm -f "$out"/*.ready
+rm -f "$out"/*.ready "$out/launch_fault.txt"
+[[ -n $partition ]] || partition=stt-$(hostname -s 2>/dev/null || echo host)-$$
 profile=$(cd "$(dirname "$profile")" && pwd)/$(basename "$profile")
 
 # Belt and braces: the services load --profile explicitly; the factory default is the same file.
@@ -67,7 +79,8 @@ declare -A pid_of=()
 start() {
   local name=$1
   spawn "$out/$name.console.log" "$bin_dir/$name" --scenario "$scenario" --profile "$profile" \
-    --domain "$domain" --out "$out" --timeout "$timeout" "${realtime[@]}" "${extra[@]}"
+    --domain "$domain" --partition "$partition" --out "$out" --timeout "$timeout" "${realtime[@]}" \
+    "${extra[@]}"
   pid_of[$name]=$SPAWNED_PID
 }
 
@@ -90,7 +103,7 @@ stop_interrupted() {
 }
 
 for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
-echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out"
+echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, partition $partition, profile $profile, out $out"
 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).
 ready_deadline=$((SECONDS + 40))
@@ -120,8 +133,28 @@ plant=${pid_of[stt-plant-sim]}
 duration=$(sed -nE 's/^  duration:[[:space:]]*([0-9.eE+-]+).*/\1/p' "$scenario" | head -n 1)
 started=$SECONDS
 next_report=$((SECONDS + 10))
+declare -A restarts_left=() gone=()
+for n in stt-obstacle-tracker stt-tube-generator stt-controller; do restarts_left[$n]=$restarts; done
 while kill -0 "$plant" 2>/dev/null; do
   (( interrupted )) && stop_interrupted
+  # A stage that died mid-run: restarted (realtime, --restart-stages), else left to the plant,
+  # which faults in lockstep (no answer within --timeout) and brakes in realtime.
+  for n in stt-obstacle-tracker stt-tube-generator stt-controller; do
+    [[ -n ${gone[$n]:-} ]] || kill -0 "${pid_of[$n]}" 2>/dev/null && continue
+    wait "${pid_of[$n]}"; rc=$?
+    (( interrupted )) && stop_interrupted
+    kill -0 "$plant" 2>/dev/null || break
+    if (( ${#realtime[@]} && rc != EXIT_TASK_MET && restarts_left[$n] > 0 )); then
+      restarts_left[$n]=$((restarts_left[$n] - 1))
+      rm -f "$out/$n.ready"
+      mv -f "$out/$n.console.log" "$out/$n.console.$SECONDS.log" 2>/dev/null
+      start "$n"
+      echo "launch.sh: $n died (exit $rc), restarted (pid ${pid_of[$n]})"
+    else
+      gone[$n]=$rc
+      (( rc == EXIT_TASK_MET )) || echo "launch.sh: $n exited with $rc while the plant runs (see $out/$n.log)" >&2
+    fi
+  done
   if (( SECONDS >= next_report )); then
     t=$(tail -n 1 "$out/trace.csv" 2>/dev/null | cut -d, -f1)
     [[ $t =~ ^[0-9] ]] && printf 'launch.sh: t = %.1f s of at most %s s (%d s wall)\n' \
@@ -132,6 +165,12 @@ while kill -0 "$plant" 2>/dev/null; do
 done
 wait "$plant"; rc=$?
 (( interrupted )) && stop_interrupted
+if (( rc > 128 )); then
+  reason="stt-plant-sim died by signal $((rc - 128)) at t = $(tail -n 1 "$out/trace.csv" 2>/dev/null | cut -d, -f1) s: no summary.json, trace.csv holds the steps written before"
+  echo "$reason" > "$out/launch_fault.txt"
+  echo "launch.sh: FAULT $reason" >&2
+  rc=$EXIT_FAULT
+fi
 # The stages leave on the run-finished event; give them a moment, then stop what is left.
 deadline=$((SECONDS + 3))
 for n in stt-obstacle-tracker stt-tube-generator stt-controller; do

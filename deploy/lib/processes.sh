@@ -55,24 +55,34 @@ shm_new_files() {
   ls /dev/shm 2>/dev/null | sort | comm -13 "$SHM_BEFORE" - | grep fastrtps
 }
 
-# shm_cleanup: removes the Fast DDS files created since shm_snapshot that no live process holds:
-# a lock file (fastrtps_*_el / _sl) nobody has locked goes with its segment and semaphore; a
-# port segment whose lock file is gone (its owner was killed) goes with its semaphore.
-shm_cleanup() {
+# shm_unowned_files: the Fast DDS files created since shm_snapshot that no live process holds
+# (what shm_cleanup removes; after a clean-up, a non-empty list means leftovers): a lock file
+# (fastrtps_*_el / _sl) nobody has locked, with its segment and semaphore; a port segment whose
+# lock file is gone (its owner was killed), with its semaphore.
+_shm_existing() { local x; for x; do [[ -e /dev/shm/$x ]] && echo "$x"; done; return 0; }
+shm_unowned_files() {
   local f
   while read -r f; do
     case $f in
+      "") ;;
       fastrtps_*_el | fastrtps_*_sl)
         [[ -e /dev/shm/$f ]] || continue
         if flock -n -x "/dev/shm/$f" true 2>/dev/null; then
-          rm -f "/dev/shm/$f" "/dev/shm/${f%_??}" "/dev/shm/sem.${f%_??}_mutex"
+          _shm_existing "$f" "${f%_??}" "sem.${f%_??}_mutex"
         fi
         ;;
       fastrtps_port[0-9]*)
         [[ $f == *_el || $f == *_sl ]] && continue
         [[ -e /dev/shm/${f}_el || -e /dev/shm/${f}_sl ]] && continue
-        rm -f "/dev/shm/$f" "/dev/shm/sem.${f}_mutex"
+        _shm_existing "$f" "sem.${f}_mutex"
         ;;
     esac
-  done < <(ls /dev/shm 2>/dev/null | sort | comm -13 "$SHM_BEFORE" -)
+  done <<<"$(ls /dev/shm 2>/dev/null | sort | comm -13 "$SHM_BEFORE" -)"
+}
+
+# shm_cleanup: removes the files shm_unowned_files lists. (Command substitutions, not process
+# substitutions: bash waits for those, so no zombie outlives a script that exits right after.)
+shm_cleanup() {
+  local f
+  while read -r f; do [[ -n $f ]] && rm -f "/dev/shm/$f"; done <<<"$(shm_unowned_files)"
 }

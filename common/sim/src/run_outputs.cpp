@@ -42,9 +42,12 @@ nlohmann::ordered_json ExtremeToJson(const CertificateExtreme& x, double ratio) 
 
 }  // namespace
 
-OutputFile::OutputFile(std::filesystem::path path) : path_(std::move(path)) {
+OutputFile::OutputFile(std::filesystem::path path)
+    : path_(std::move(path)), buffer_(new char[kBufferBytes]) {
   file_ = std::fopen(path_.c_str(), "w");
   if (file_ == nullptr) fail("cannot open", errno);
+  // Our own buffer: with a null one glibc ignores the size and picks its own.
+  if (std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferBytes) != 0) fail("cannot buffer", errno);
 }
 
 OutputFile::~OutputFile() {
@@ -58,13 +61,17 @@ void OutputFile::fail(const char* what, int error) const {
 
 void OutputFile::write(std::string_view bytes) {
   if (file_ == nullptr) fail("write to closed file", EBADF);
+  // Flush before a write that would not fit, so the stream never writes part of `bytes`.
+  if (buffered_ + bytes.size() >= kBufferBytes) flush();
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
     fail("cannot write", errno);
   }
+  buffered_ += bytes.size();
 }
 
 void OutputFile::flush() {
   if (file_ != nullptr && std::fflush(file_) != 0) fail("cannot write", errno);
+  buffered_ = 0;
 }
 
 void OutputFile::close() {

@@ -10,6 +10,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 
 #include "stt/dds/topics.hpp"
 
@@ -25,6 +26,8 @@ bool IsReadableFile(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
+
+ParticipantSetup g_setup;  // written once before the first participant, read-only after
 
 std::string RealPath(const std::string& path) {
   char* resolved = ::realpath(path.c_str(), nullptr);
@@ -83,6 +86,33 @@ void LoadProfiles(const std::string& path, const std::vector<std::string>& write
   }
 }
 
+void SetParticipantSetup(const ParticipantSetup& setup) {
+  if (setup.partition.find_first_of("*?[]\\") != std::string::npos) {
+    throw ConfigError("--partition: '" + setup.partition +
+                      "' holds a DDS wildcard character (* ? [ ] \\), it would match other "
+                      "runs' partitions");
+  }
+  if (setup.lossy_udp_drop_percent < -1 || setup.lossy_udp_drop_percent > 100) {
+    throw ConfigError("lossy UDP drop percentage " +
+                      std::to_string(setup.lossy_udp_drop_percent) + " is outside 0..100");
+  }
+  g_setup = setup;
+}
+
+const ParticipantSetup& GetParticipantSetup() { return g_setup; }
+
+int LossyDropPercentFromEnvironment() {
+  const char* value = std::getenv("STT_DDS_LOSSY_UDP_DROP_PERCENT");
+  if (value == nullptr || *value == '\0') return -1;
+  char* end = nullptr;
+  const long percent = std::strtol(value, &end, 10);
+  if (*end != '\0' || percent < 0 || percent > 100) {
+    throw ConfigError("STT_DDS_LOSSY_UDP_DROP_PERCENT = '" + std::string(value) +
+                      "': expected an integer percentage in 0..100");
+  }
+  return static_cast<int>(percent);
+}
+
 Participant::Participant(const std::string& name, int domain) : name_(name) {
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
@@ -92,17 +122,33 @@ Participant::Participant(const std::string& name, int domain) : name_(name) {
                    "' is not loaded (call LoadProfiles first)");
   }
   qos.name(name);
+  if (g_setup.lossy_udp_drop_percent >= 0) {
+    // The lossy-network tests: UDP only (no shared memory, which would bypass the loss), through
+    // the test transport; the profile's locators (127.0.0.1) stay.
+    auto udp = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+    udp->dropDataMessagesPercentage = static_cast<std::uint8_t>(g_setup.lossy_udp_drop_percent);
+    udp->interfaceWhiteList = {"127.0.0.1"};
+    qos.transport().user_transports.clear();
+    qos.transport().user_transports.push_back(udp);
+    qos.transport().use_builtin_transports = false;
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos);
   if (participant_ == nullptr) {
     throw DdsError("participant: could not create '" + name + "' in domain " +
                    std::to_string(domain) + " from profile '" + kParticipantProfile + "'");
   }
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  if (!g_setup.partition.empty()) {
+    publisher_qos.partition().push_back(g_setup.partition.c_str());
+    subscriber_qos.partition().push_back(g_setup.partition.c_str());
+  }
+  publisher_ = participant_->create_publisher(publisher_qos);
   if (publisher_ == nullptr) {
     factory->delete_participant(participant_);
     throw DdsError("publisher: could not create the publisher of '" + name + "'");
   }
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(subscriber_qos);
   if (subscriber_ == nullptr) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);

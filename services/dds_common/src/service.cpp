@@ -57,6 +57,9 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
   app.add_option("--health-period", o.health_period, "s between health messages")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--partition", o.partition,
+                 "DDS partition of the run (every publisher and subscriber; deploy/launch.sh "
+                 "picks one per run so that two stacks on one domain never match)");
 }
 
 void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_help) {
@@ -103,6 +106,7 @@ Scenario PrepareService(ServiceOptions& options, const ServiceEndpoints& endpoin
     readers.push_back(QosProfileName(t, options.realtime, Endpoint::kReader));
   }
   LoadProfiles(options.profile, writers, readers);
+  SetParticipantSetup({options.partition, LossyDropPercentFromEnvironment()});
   return scenario;
 }
 
@@ -139,9 +143,14 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
     log->error("configuration error: {}", e.what());
     return kExitConfig;
   }
-  log->info("scenario '{}' ({}), profile '{}', domain {}, clock {}", scenario.name,
-            options.scenario, options.profile, options.domain,
-            options.realtime ? "realtime" : "lockstep");
+  log->info("scenario '{}' ({}), profile '{}', domain {}, partition '{}', clock {}{}",
+            scenario.name, options.scenario, options.profile, options.domain, options.partition,
+            options.realtime ? "realtime" : "lockstep",
+            GetParticipantSetup().lossy_udp_drop_percent < 0
+                ? ""
+                : ", LOSSY test UDP transport dropping " +
+                      std::to_string(GetParticipantSetup().lossy_udp_drop_percent) +
+                      "% of DATA submessages");
   InstallStopHandlers();
   try {
     const int code = run(scenario, options, *log);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,8 +34,13 @@ class OutputFile {
 
  private:
   [[noreturn]] void fail(const char* what, int error) const;
+  // Each write() (one trace row) reaches the file whole: the stream's buffer is flushed before
+  // a write that would not fit in it, so a killed process leaves complete rows only.
+  static constexpr std::size_t kBufferBytes = 4096;
   std::filesystem::path path_;
+  std::unique_ptr<char[]> buffer_;  // the stream's buffer; outlives file_ (closed in ~OutputFile)
   std::FILE* file_ = nullptr;
+  std::size_t buffered_ = 0;  // bytes in it
 };
 
 // Writes `text` to `path` whole or not at all (a temporary file renamed over it), so a killed

@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,7 +27,10 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <spdlog/spdlog.h>
+
 #include "stt/dds/realtime_buffer.hpp"
+#include "stt/dds/topics.hpp"
 
 namespace stt::dds {
 
@@ -48,6 +52,31 @@ class DdsError : public std::runtime_error {
 // the missing profile. Call once per process.
 void LoadProfiles(const std::string& path, const std::vector<std::string>& writer_profiles,
                   const std::vector<std::string>& reader_profiles);
+
+// What every participant of this process gets beyond its XML profile, set once by the service
+// skeleton before the first participant exists (PrepareService).
+struct ParticipantSetup {
+  // The run's DDS partition: every publisher and subscriber joins it, so two stacks on one domain
+  // never match ("" = the default partition). Chosen by deploy/launch.sh (--partition).
+  std::string partition;
+  // Tests only: >= 0 replaces the profile's transports by Fast DDS's test UDPv4 transport (UDP
+  // only, 127.0.0.1 whitelisted) dropping this percentage of the DATA submessages it sends
+  // (environment STT_DDS_LOSSY_UDP_DROP_PERCENT, 0..100). -1: the profile's transports.
+  int lossy_udp_drop_percent = -1;
+};
+// Throws ConfigError for a partition with DDS wildcard characters (* ? [ ] \) or a drop
+// percentage outside 0..100.
+void SetParticipantSetup(const ParticipantSetup& setup);
+const ParticipantSetup& GetParticipantSetup();
+// STT_DDS_LOSSY_UDP_DROP_PERCENT as a percentage (-1 when unset); throws ConfigError naming the
+// variable and its value when it is not an integer in 0..100.
+int LossyDropPercentFromEnvironment();
+
+// A single-writer topic's reader follows one writer: the first it hears from. A sample of
+// another writer is rejected (counted, the first one logged) while the followed writer is
+// alive; after kWriterSilence without a sample from it, the next writer is followed instead
+// (a restarted stage takes over). Health has several writers and is not checked.
+inline constexpr std::chrono::milliseconds kWriterSilence{1000};
 
 class Participant {
  public:
@@ -134,12 +163,17 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode)
       : description_("reader of " + topic + " (profile " + profile + ")"),
         topic_(topic),
-        mode_(mode) {
+        mode_(mode),
+        single_writer_(topic != kHealthTopic) {
     eprosima::fastdds::dds::Topic* t = participant.topic(topic, [] { return new PubSubType(); });
     reader_ = participant.create_reader(t, profile, mode == Mode::kMailbox ? this : nullptr);
   }
   ~Reader() override {
     if (reader_ != nullptr) reader_->set_listener(nullptr);
+    if (rejected() > 0) {
+      spdlog::warn("{}: rejected {} samples of writers other than the one it follows",
+                   description_, rejected());
+    }
   }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
@@ -148,7 +182,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   bool take(Msg& out) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK) {
-      if (info.valid_data) return true;
+      if (info.valid_data && from_followed_writer(info)) return true;
     }
     return false;
   }
@@ -171,15 +205,45 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   }
   const std::string& description() const override { return description_; }
   const std::string& topic() const { return topic_; }
+  // Samples rejected because another writer than the followed one sent them (any thread).
+  std::uint64_t rejected() const { return rejected_.load(std::memory_order_relaxed); }
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+  // The writer check (kWriterSilence); called by the one thread that takes from this reader.
+  bool from_followed_writer(const eprosima::fastdds::dds::SampleInfo& info) {
+    if (!single_writer_) return true;
+    const auto now = std::chrono::steady_clock::now();
+    const eprosima::fastrtps::rtps::GUID_t& writer = info.sample_identity.writer_guid();
+    if (!following_ || writer == followed_ || now - last_sample_ > kWriterSilence) {
+      if (following_ && writer != followed_) {
+        spdlog::info("{}: following writer {} (the previous one was silent for {} ms)",
+                     description_, GuidText(writer),
+                     std::chrono::duration_cast<std::chrono::milliseconds>(now - last_sample_)
+                         .count());
+      }
+      following_ = true;
+      followed_ = writer;
+      last_sample_ = now;
+      return true;
+    }
+    if (rejected_.fetch_add(1, std::memory_order_relaxed) == 0) {
+      spdlog::warn("{}: rejected a sample of writer {}, it follows writer {} (another stack?)",
+                   description_, GuidText(writer), GuidText(followed_));
+    }
+    return false;
+  }
+  static std::string GuidText(const eprosima::fastrtps::rtps::GUID_t& guid) {
+    std::ostringstream text;
+    text << guid;
+    return text.str();
+  }
   // DDS listener thread: takes into its own scratch sample (the listener's allocations never
   // reach the control thread) and hands it over through the mailbox.
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data) continue;
+      if (!info.valid_data || !from_followed_writer(info)) continue;
       const auto now = std::chrono::steady_clock::now();
       const std::int64_t seq = scratch_.msg.header().seq();
       if (scratch_.count == 0 || seq != scratch_seq_) scratch_.first_arrival = now;
@@ -197,6 +261,12 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   Latest<Msg> scratch_;  // listener thread only
   std::int64_t scratch_seq_ = 0;
   RealtimeBuffer<Latest<Msg>> mailbox_;
+  // Writer check state: the thread that takes only; the count is read by any.
+  bool single_writer_;
+  bool following_ = false;
+  eprosima::fastrtps::rtps::GUID_t followed_;
+  std::chrono::steady_clock::time_point last_sample_;
+  std::atomic<std::uint64_t> rejected_{0};
 };
 
 // One endpoint and how many remote endpoints it must match before the process starts.
