@@ -12,6 +12,10 @@
         <transport_id>udp_loopback</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+        <!-- The initial peer 127.0.0.1 stands for the first N participant ids of the domain
+             (Fast DDS's default is 4: one stack). 16 lets four stacks share a domain
+             (tests/services/two_stacks.sh); each run stays in its own partition. -->
+        <maxInitialPeersRange>16</maxInitialPeersRange>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>shm</transport_id>

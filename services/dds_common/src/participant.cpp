@@ -128,6 +128,7 @@ Participant::Participant(const std::string& name, int domain) : name_(name) {
     auto udp = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
     udp->dropDataMessagesPercentage = static_cast<std::uint8_t>(g_setup.lossy_udp_drop_percent);
     udp->interfaceWhiteList = {"127.0.0.1"};
+    udp->maxInitialPeersRange = 16;  // as deploy/profiles/loopback.xml
     qos.transport().user_transports.clear();
     qos.transport().user_transports.push_back(udp);
     qos.transport().use_builtin_transports = false;
