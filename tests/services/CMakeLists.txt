@@ -74,3 +74,34 @@ set_tests_properties(stt_dds_multihost_discovery_server PROPERTIES SKIP_RETURN_C
 
 # Ctrl-C on a terminal (SIGINT to launch.sh's process group) leaves no process, no SHM file.
 stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)
+
+# Faults (docs/FAULTS.md). The kill matrix: SIGKILL of each process at a random step (seed
+# printed; STT_KILL_SEED=... reruns it), lockstep (a named fault, exit 4) and realtime (launch.sh
+# restarts the stage, the run brakes and meets the task; the plant's death is a fault), with no
+# hang, no process and no /dev/shm file left, readable outputs. About 15 s (lockstep) and 25 s
+# (realtime) each.
+set(stt_kill_domain 131)
+foreach(mode lockstep realtime)
+  foreach(victim tracker tube controller plant)
+    stt_add_stack_test(stt_dds_kill_${mode}_${victim} ${stt_kill_domain} kill_matrix.sh 300
+                       ${mode} ${victim})
+    math(EXPR stt_kill_domain "${stt_kill_domain} + 1")
+  endforeach()
+endforeach()
+# Two launches on one domain at once, different scenarios: own partitions, no foreign sample,
+# both traces equal stt-sim's.
+stt_add_stack_test(stt_dds_two_stacks_on_one_domain 139 two_stacks.sh 600)
+# Lossy network: Fast DDS's test UDPv4 transport dropping 10% / 25% of DATA submessages.
+stt_add_stack_test(stt_dds_lossy_10_lockstep_trace_is_bit_identical 140 lossy_network.sh 600 10
+                   lockstep)
+stt_add_stack_test(stt_dds_lossy_25_lockstep_trace_is_bit_identical 141 lossy_network.sh 600 25
+                   lockstep)
+stt_add_stack_test(stt_dds_lossy_10_realtime_meets_the_2d_case 142 lossy_network.sh 1000 10
+                   realtime)
+stt_add_stack_test(stt_dds_lossy_25_realtime_meets_the_2d_case 143 lossy_network.sh 1000 25
+                   realtime)
+# A realtime run while busy loops saturate every core: only braking, no bound violated.
+stt_add_stack_test(stt_dds_realtime_under_cpu_load_only_brakes 144 cpu_load.sh 600)
+set_tests_properties(stt_dds_lossy_10_realtime_meets_the_2d_case
+                     stt_dds_lossy_25_realtime_meets_the_2d_case
+                     stt_dds_realtime_under_cpu_load_only_brakes PROPERTIES LABELS long)
