@@ -147,7 +147,7 @@ while kill -0 "$plant" 2>/dev/null; do
     if (( ${#realtime[@]} && rc != EXIT_TASK_MET && restarts_left[$n] > 0 )); then
       restarts_left[$n]=$((restarts_left[$n] - 1))
       rm -f "$out/$n.ready"
-      mv -f "$out/$n.console.log" "$out/$n.console.$SECONDS.log" 2>/dev/null
+      for f in "$n.log" "$n.console.log"; do mv -f "$out/$f" "$out/${f%.log}.$SECONDS.log" 2>/dev/null; done
       start "$n"
       echo "launch.sh: $n died (exit $rc), restarted (pid ${pid_of[$n]})"
     else
