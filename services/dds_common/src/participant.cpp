@@ -5,12 +5,12 @@
 #include <cstdlib>
 #include <thread>
 
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/attributes/PublisherAttributes.h>
 #include <fastrtps/attributes/SubscriberAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 
 #include "stt/dds/topics.hpp"
 
@@ -93,8 +93,8 @@ void SetParticipantSetup(const ParticipantSetup& setup) {
                       "runs' partitions");
   }
   if (setup.lossy_udp_drop_percent < -1 || setup.lossy_udp_drop_percent > 100) {
-    throw ConfigError("lossy UDP drop percentage " +
-                      std::to_string(setup.lossy_udp_drop_percent) + " is outside 0..100");
+    throw ConfigError("lossy UDP drop percentage " + std::to_string(setup.lossy_udp_drop_percent) +
+                      " is outside 0..100");
   }
   g_setup = setup;
 }

@@ -171,8 +171,8 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   ~Reader() override {
     if (reader_ != nullptr) reader_->set_listener(nullptr);
     if (rejected() > 0) {
-      spdlog::warn("{}: rejected {} samples of writers other than the one it follows",
-                   description_, rejected());
+      spdlog::warn("{}: rejected {} samples of writers other than the one it follows", description_,
+                   rejected());
     }
   }
   Reader(const Reader&) = delete;
@@ -217,10 +217,10 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     const eprosima::fastrtps::rtps::GUID_t& writer = info.sample_identity.writer_guid();
     if (!following_ || writer == followed_ || now - last_sample_ > kWriterSilence) {
       if (following_ && writer != followed_) {
-        spdlog::info("{}: following writer {} (the previous one was silent for {} ms)",
-                     description_, GuidText(writer),
-                     std::chrono::duration_cast<std::chrono::milliseconds>(now - last_sample_)
-                         .count());
+        spdlog::info(
+            "{}: following writer {} (the previous one was silent for {} ms)", description_,
+            GuidText(writer),
+            std::chrono::duration_cast<std::chrono::milliseconds>(now - last_sample_).count());
       }
       following_ = true;
       followed_ = writer;
