@@ -27,10 +27,11 @@ RANDOM=$seed
 out=$WORK/run
 launch_args=(--out "$out" --domain "$domain")
 if [[ $mode == lockstep ]]; then
-  # lockstep_short lengthened to 3 s (3001 steps, 3..10 s of wall time): room after the kill.
-  sed -E 's/^(  duration:).*/\1 3.0/' "$STT_SOURCE_DIR/tests/services/data/lockstep_short.yaml" \
-    > "$WORK/lockstep_3s.yaml"
-  scenario=$WORK/lockstep_3s.yaml
+  # lockstep_short lengthened to 6 s (6001 steps): room after the latest kill (step 2100) even
+  # when a poll of trace.csv is slow on a loaded machine.
+  sed -E 's/^(  duration:).*/\1 6.0/' "$STT_SOURCE_DIR/tests/services/data/lockstep_short.yaml" \
+    > "$WORK/lockstep_6s.yaml"
+  scenario=$WORK/lockstep_6s.yaml
   kill_step=$((100 + RANDOM % 2000))
   launch_args+=(--timeout 2)  # the plant's stage timeout: a fault 2 s after the kill
 else
