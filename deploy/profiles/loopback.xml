@@ -12,9 +12,10 @@
         <transport_id>udp_loopback</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
-        <!-- Discovery reaches participant ids 0..31 on 127.0.0.1 (Fast DDS's default is 4:
-             a recorder, stt-topic and stt-world beside the four stages would push a stage
-             beyond it, and it would never be discovered). -->
+        <!-- The initial peer 127.0.0.1 stands for the first N participant ids of the domain
+             (Fast DDS's default is 4: one stack of four stages). 32 leaves room for stt-world,
+             a bridge, a recorder, stt-topic and several stacks on one domain
+             (tests/services/two_stacks.sh); each run stays in its own partition. -->
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
       <transport_descriptor>

@@ -154,6 +154,11 @@ topics_xml() {  # topics_xml publish|subscribe "a,b,c"
   IFS=, read -ra ts <<<"$list"
   for t in "${ts[@]}"; do echo "            <topic>$t</topic>"; done
   echo "          </topics>"
+  # Any partition: deploy/launch.sh puts every run in its own (docs/FAULTS.md); a grant without
+  # <partitions> would cover the default partition only.
+  echo "          <partitions>"
+  echo "            <partition>*</partition>"
+  echo "          </partitions>"
   echo "        </$kind>"
 }
 summary=()

@@ -73,6 +73,9 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
                  "not permitted: a warning, normal scheduling)")
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
+  app.add_option("--partition", o.partition,
+                 "DDS partition of the run (every publisher and subscriber; deploy/launch.sh "
+                 "picks one per run so that two stacks on one domain never match)");
 }
 
 void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_help) {
@@ -124,6 +127,7 @@ Scenario PrepareService(ServiceOptions& options, const ServiceEndpoints& endpoin
     readers.push_back(QosProfileName(t, options.realtime, Endpoint::kReader));
   }
   LoadProfiles(options.profile, writers, readers);
+  SetParticipantSetup({options.partition, LossyDropPercentFromEnvironment()});
   return scenario;
 }
 
@@ -168,11 +172,16 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
     log->error("configuration error: {}", e.what());
     return kExitConfig;
   }
-  log->info("scenario '{}' ({}), profile '{}', domain {}, clock {}, {}", scenario.name,
-            options.scenario, options.profile, options.domain,
+  log->info("scenario '{}' ({}), profile '{}', domain {}, partition '{}', clock {}, {}{}",
+            scenario.name, options.scenario, options.profile, options.domain, options.partition,
             options.realtime ? "realtime" : "lockstep",
             options.secure.empty() ? std::string("plain DDS (no security)")
-                                   : "DDS-Security from '" + options.secure + "'");
+                                   : "DDS-Security from '" + options.secure + "'",
+            GetParticipantSetup().lossy_udp_drop_percent < 0
+                ? ""
+                : ", LOSSY test UDP transport dropping " +
+                      std::to_string(GetParticipantSetup().lossy_udp_drop_percent) +
+                      "% of DATA submessages");
   InstallStopHandlers();
   if (options.realtime && options.rt_priority > 0) {
     // Before any DDS entity: the threads Fast DDS creates inherit the policy.
