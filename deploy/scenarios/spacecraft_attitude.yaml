@@ -9,20 +9,26 @@
 # k1 = 0.004, k2 = k3 = 0.002 rad/s, v_bar = 0.0105 rad/s, p_v = 0.001, q_v = 0.0002 rad/s,
 # mu_v = 0.5, r_min = 0.5 rad, epsilon = 0.1, nu = 50, a = 1; so the manoeuvre takes ~30 min
 # instead of the paper's 202 s.
-# CHANGED for the sound certificate: bounds.tau_max = 0.12 N m instead of the paper's 0.23. The
-# paper's 0.23 N m bounds the body torque of Euler's equations; the controller's tau is the
-# generalized command, which the allocator turns into the body torque J T(q) J^-1 tau, up to
-# 1.803 tau_bar over every attitude (docs/CERTIFICATE.md, "Spacecraft body torque"; stt-check
-# prints it). tau_bar = 0.12 keeps the body torque <= 0.216 N m < 0.23 N m for every run.
-# stt-check (sound bound): required tau = [0.0076]*3 N m < 0.12. The paper's statement of
-# Lemma 3 would need [0.202]*3 and refuses it (it divides by r_min without the factor v_bar).
+# CHANGED for the sound certificate: bounds.tau_max = 0.075 N m instead of the paper's 0.23
+# (0.12 before the body-torque condition). The paper's 0.23 N m bounds the body torque of Euler's
+# equations, now stated as plant.body_torque_max; the controller's tau is the generalized command,
+# which the allocator turns into the body torque J T(q) J^-1 tau. Over every attitude and every
+# inertia the designer's bounds allow (J_i / J_k <= m_i / m_lower = 2) that is up to
+# [2.236, 3, 2.236] tau_bar (condition body_torque[i], docs/CERTIFICATE.md), so tau_bar = 0.075
+# keeps the body torque <= [0.168, 0.225, 0.168] N m < 0.23 N m for every run.
+# CHANGED: bounds.m_i = 1.0 instead of 0.7: m_i bounds M^-1 = J^-1 from above, and 1/J_2 = 1.0
+# (0.7 was below it, so the certificate's m_i d_bar and the sampled-data jump used too small an
+# authority).
+# stt-check (sound bound, sampled at dt): required tau = [0.0076]*3 N m < 0.075. The paper's
+# statement of Lemma 3 would need [0.202]*3 and refuses it (it divides by r_min without the
+# factor v_bar).
 # Caveat (docs/CERTIFICATE.md): q_d has psi = 1.5, 0.07 rad from the Euler singularity
 # psi = pi/2, and the tube around q_d reaches past it, where V_M is unbounded; V_M^max below holds
 # on the trajectory this scenario produces (|q_ddot - J^-1 tau| <= 5e-4), not on the whole tube.
 # Plant: Euler angles in the sequence R = Rx(phi) Rz(psi) Ry(theta), singular at psi = +-pi/2,
 # which this manoeuvre does not cross; tau is a per-axis command that the torque allocator maps
 # to body torque J T(q) J^-1 tau, so q_ddot = J^-1 tau + V_M (see common/plant/.../plant.hpp).
-# Designer's bounds: m = 0.5 (M^-1 = J^-1 >= 1/1.5, with margin), m_i = 0.7, V_M^max = 0.002
+# Designer's bounds: m = 0.5 (M^-1 = J^-1 >= 1/1.5, with margin), m_i = 1.0, V_M^max = 0.002
 # rad/s^2 (gyroscopic and Euler-rate terms at these rates), d_bar = 0.0005 N m.
 # S = B(0, 0.6) and T = B(q_d, 0.6) (radii >= r_max).
 name: spacecraft_attitude
@@ -30,14 +36,15 @@ method: input_constrained
 plant:
   model: spacecraft
   inertia: [1.5, 1.2, 1.0]
+  body_torque_max: [0.23, 0.23, 0.23]
   damping: 0.001
   disturbance: {bound: [0.0005, 0.0005, 0.0005], seed: 13}
   x0: [0.0, 0.0, 0.0]
   v0: [0.0, 0.0, 0.0]
 bounds:
-  tau_max: [0.12, 0.12, 0.12]
+  tau_max: [0.075, 0.075, 0.075]
   m_lower: 0.5
-  m_i: 0.7
+  m_i: 1.0
   d_max: [0.0005, 0.0005, 0.0005]
   vm_max: [0.002, 0.002, 0.002]
 task:

@@ -4,11 +4,15 @@
 # sound bound of Lemma 3 (docs/CERTIFICATE.md; 17.1 N m with the paper's statement, which refuses
 # it too) against tau_bar = 0.23 N m. Kept to show the offline check at work; see
 # spacecraft_attitude.yaml.
+# CHANGED with it: bounds.m_i = 1.0 instead of 0.7 (1/J_2 = 1.0) and plant.body_torque_max =
+# 0.23 N m, the paper's body-torque limit; tau_bar = 0.23 as a generalized command also fails the
+# body-torque condition (the allocation reaches 3 tau_bar = 0.69 N m on axis 1).
 name: spacecraft_paper_gains
 method: input_constrained
 plant:
   model: spacecraft
   inertia: [1.5, 1.2, 1.0]
+  body_torque_max: [0.23, 0.23, 0.23]
   damping: 0.001
   disturbance: {bound: [0.0005, 0.0005, 0.0005], seed: 13}
   x0: [0.0, 0.0, 0.0]
@@ -16,7 +20,7 @@ plant:
 bounds:
   tau_max: [0.23, 0.23, 0.23]
   m_lower: 0.5
-  m_i: 0.7
+  m_i: 1.0
   d_max: [0.0005, 0.0005, 0.0005]
   vm_max: [0.002, 0.002, 0.002]
 task:

@@ -119,7 +119,14 @@ std::string FailureComment(const CampaignOptions& o, const RunResult& r) {
   std::string text = std::string("stt-campaign --plant ") + ToString(o.plant) + " --seed " +
                      std::to_string(o.seed) + ", run " + std::to_string(r.draw.index) + ": " + why +
                      ".\n";
-  text += "Certified by stt-check (sound bound); reproduce with: stt-sim THIS_FILE --out DIR\n";
+  if (o.time_model == TimeModel::kContinuous) {
+    text +=
+        "Certified by stt-check --continuous-time only (the sampled-data funnel rows dropped); "
+        "stt-check refuses it by default. Reproduce with: stt-sim THIS_FILE --out DIR "
+        "--allow-infeasible\n";
+  } else {
+    text += "Certified by stt-check (sound bound); reproduce with: stt-sim THIS_FILE --out DIR\n";
+  }
   if (o.mass_factor != 1.0) {
     text += "NOT a certificate hole: --mass-factor " + Num(o.mass_factor) +
             " put the plant's mass outside the stated bounds (failure-path test).\n";
@@ -132,13 +139,13 @@ std::string FailureComment(const CampaignOptions& o, const RunResult& r) {
 RunResult RunOne(const CampaignOptions& options, std::int64_t index) {
   RunResult r;
   r.draw = DrawCertifiedScenario(options.plant, options.seed, index, options.duration_cap,
-                                 options.sampled_data_condition);
+                                 options.time_model);
   PlantConfig& plant = r.draw.scenario.plant;
   if (options.mass_factor != 1.0) {
     plant.mass *= options.mass_factor;
     plant.inertia *= options.mass_factor;
   }
-  r.sampled_data_index = SampledDataIndex(r.draw.scenario, r.draw.report.required_tau);
+  r.sampled_data_index = r.draw.report.sampled.index.maxCoeff();
   const Executed run = Execute(r.draw.scenario, r.draw.report);
   r.summary = run.summary;
   r.fault = run.fault;
@@ -168,7 +175,7 @@ void WriteFailure(const CampaignOptions& options, RunResult& r) {
   r.failure_file = relative;
   // The file alone must give the same run: load it as stt-sim does and run it again.
   const Scenario loaded = LoadScenario(path.string());
-  const FeasibilityReport report = CheckScenarioFeasibility(loaded);
+  const FeasibilityReport report = CheckScenarioFeasibility(loaded, options.time_model);
   const Executed again = Execute(loaded, report);
   r.reproduced =
       report.feasible() && again.fault == r.fault && SameSummary(again.summary, r.summary);
@@ -346,7 +353,8 @@ void WriteReports(const CampaignOptions& o, const std::vector<RunResult>& result
   j["jobs"] = o.jobs;
   j["duration_cap"] = o.duration_cap;
   j["mass_factor"] = o.mass_factor;
-  j["sampled_data_condition"] = o.sampled_data_condition;
+  j["time_model"] = ToString(o.time_model);
+  j["sampled_data_condition"] = o.time_model == TimeModel::kSampled;
   j["command"] = o.command_line;
   j["draws"] = {{"attempts", t.attempts},
                 {"refused", refused},

@@ -24,8 +24,9 @@ struct CampaignOptions {
   // Multiplies every drawn plant's mass (inertia) after the certificate accepted the draw, so the
   // plant breaks the stated bounds: for testing the failure path only (1 = a real campaign).
   double mass_factor = 1.0;
-  // Also refuse draws with SampledDataIndex >= 1 (the condition the certificate lacks).
-  bool sampled_data_condition = false;
+  // kSampled (default): the certificate with its sampled_funnel rows at sim.dt. kContinuous: the
+  // paper's continuous-time certificate, whose designs can leave the funnel (comparison only).
+  TimeModel time_model = TimeModel::kSampled;
   bool keep_scenarios = false;  // also write scenarios/<index>.yaml for every run
   std::string command_line;     // for the report
 };
@@ -38,7 +39,7 @@ struct RunResult {
   double max_abs_psi = 0.0;  // rad, spacecraft: max |x_2| over the run (premise |psi| <= limit)
   double final_center_distance = 0.0;  // u, ||c - eta|| at the last step
   double final_center_speed = 0.0;     // u/s, ||dc/dt|| at the last step
-  double sampled_data_index = 0.0;     // SampledDataIndex of the scenario
+  double sampled_data_index = 0.0;     // max_i of the certificate's sampled_funnel index
   // Certificate violations: any of these makes the campaign fail.
   bool tube_exit = false;       // ||x - c|| > r in some step
   bool collision = false;       // clearance <= 0 in some step

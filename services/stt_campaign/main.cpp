@@ -125,10 +125,10 @@ int main(int argc, char** argv) {
                  "TESTING ONLY: multiply every plant's mass (inertia) by this after the "
                  "certificate accepted it, breaking the stated bounds (default 1)")
       ->check(CLI::Range(1e-3, 1e3));
-  app.add_flag("--sampled-data-condition", options.sampled_data_condition,
-               "also refuse draws whose sampled loop can jump across the velocity funnel "
-               "in one step of dt (sampled-data index >= 1; a condition the certificate lacks, "
-               "docs/CAMPAIGN.md)");
+  app.add_flag_callback(
+      "--continuous-time", [&options] { options.time_model = stt::TimeModel::kContinuous; },
+      "certify with the paper's continuous-time certificate (no sampled_funnel rows): its "
+      "designs can leave the funnel when run; for comparison only (docs/CAMPAIGN.md)");
   app.add_flag("--keep-scenarios", options.keep_scenarios,
                "also write DIR/scenarios/<index>.yaml for every run");
   app.add_flag("--quiet", quiet, "no progress display");

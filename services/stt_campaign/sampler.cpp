@@ -361,28 +361,8 @@ Vec SpacecraftVmBound(double j_low, double j_high, double damping_high, double s
   return bound;
 }
 
-double SampledDataIndex(const Scenario& s, const Vec& required_tau) {
-  const BoundedTransform psi(s.controller.psi_a);
-  // K Psi(s) - s is smooth on [0, 1]; a grid of 4000 points finds its maximum to ~1e-4 K.
-  constexpr int kGrid = 4000;
-  double index = 0.0;
-  for (int i = 0; i < s.dimension; ++i) {
-    const double q_v = s.controller.q_v(i);
-    const double k = s.sim.dt * s.bounds.m_i * s.bounds.tau_max(i) / q_v;
-    const double drift = s.sim.dt * s.bounds.m_lower * required_tau(i) / q_v;
-    double jump = 0.0;  // s = 0
-    for (int g = 1; g <= kGrid; ++g) {
-      const double x = static_cast<double>(g) / kGrid;
-      jump = std::max(jump, k * psi.value(x) - x);
-    }
-    index = std::max(index, jump + drift);
-  }
-  return index;
-}
-
 CampaignDraw DrawCertifiedScenario(CampaignPlant plant, std::uint64_t campaign_seed,
-                                   std::int64_t index, double duration_s,
-                                   bool sampled_data_condition) {
+                                   std::int64_t index, double duration_s, TimeModel time_model) {
   const SamplerRanges& r = RangesFor(plant);
   CampaignDraw draw;
   draw.index = index;
@@ -397,22 +377,19 @@ CampaignDraw DrawCertifiedScenario(CampaignPlant plant, std::uint64_t campaign_s
     }
     s->name = std::string("campaign_") + ToString(plant) + "_" + std::to_string(campaign_seed) +
               "_" + std::to_string(index);
-    // First pass with the placeholder tau_max: every condition but tau_bar, and the required
-    // tau (which does not depend on tau_max). Second pass: the verdict on the drawn tau_max.
-    const FeasibilityReport first = CheckScenarioFeasibility(*s);
+    // First pass with the placeholder tau_max: every condition but tau_bar and the sampled-data
+    // rows (both depend on tau_max), and the required tau (which does not). Second pass: the
+    // verdict on the drawn tau_max.
+    const FeasibilityReport first = CheckScenarioFeasibility(*s, TimeModel::kContinuous);
     if (!first.feasible()) {
       ++draw.refusals["certificate: " + first.first_failure()->name];
       continue;
     }
     s->bounds.tau_max = first.required_tau.cwiseProduct(draw.tau_margin);
     s->controller.tau_max = s->bounds.tau_max;
-    FeasibilityReport report = CheckScenarioFeasibility(*s);
+    FeasibilityReport report = CheckScenarioFeasibility(*s, time_model);
     if (!report.feasible()) {
       ++draw.refusals["certificate: " + report.first_failure()->name];
-      continue;
-    }
-    if (sampled_data_condition && !(SampledDataIndex(*s, report.required_tau) < 1.0)) {
-      ++draw.refusals["proposed: sampled-data funnel"];
       continue;
     }
     draw.scenario = std::move(*s);

@@ -91,27 +91,14 @@ struct CampaignDraw {
   double mass_low = 0.0, mass_high = 0.0, damping_high = 0.0;
 };
 
-// Draws until the certificate (CheckScenarioFeasibility, sound bound) accepts; throws
-// std::runtime_error after 100000 attempts (ranges that the certificate almost never accepts).
-// `duration_s` is sim.duration, the window over which Assumption 4 is kept. With
-// `sampled_data_condition`, a draw must also have SampledDataIndex < 1 (refusal reason
-// "proposed: sampled-data funnel"): a condition the certificate lacks (docs/CAMPAIGN.md).
+// Draws until the certificate (CheckScenarioFeasibility, sound bound, `time_model`) accepts;
+// throws std::runtime_error after 100000 attempts (ranges that the certificate almost never
+// accepts). `duration_s` is sim.duration, the window over which Assumption 4 is kept. With
+// TimeModel::kSampled (the default) the certificate includes its sampled_funnel rows at sim.dt;
+// kContinuous drops them (the paper's continuous-time certificate, for comparison only).
 CampaignDraw DrawCertifiedScenario(CampaignPlant plant, std::uint64_t campaign_seed,
                                    std::int64_t index, double duration_s,
-                                   bool sampled_data_condition = false);
-
-// The sampled-data figure of the velocity funnel, max over the axes of
-//   J_i = sup_{0 <= s <= 1} (K_i Psi(s) - s) + D_i,
-//   K_i = dt m_i tau_bar_i / q_v,i            (a full command's velocity change in one step, m_i
-//                                              bounding M^-1 from above),
-//   D_i = dt m_lower required_tau_i / q_v,i   (the drift V_M^max + m_i d_bar + mu_v (p_v - q_v)
-//                                              + a_r of eqn:tau_bar_feas over one step),
-// in units of the narrowest funnel width q_v,i. The controller holds its command for a step of dt:
-// from eps_v,i = s in [0, 1) one step goes to at least s - K_i Psi(s) - D_i, so J_i < 1 keeps the
-// funnel (-1, 1) invariant step by step (symmetric for s < 0); with K_i Psi(s) - s > 1 somewhere
-// the held command can throw eps_v across the funnel. The continuous-time certificate has no such
-// condition (docs/CAMPAIGN.md). `required_tau` is the certificate's (FeasibilityReport).
-double SampledDataIndex(const Scenario& scenario, const Vec& required_tau);
+                                   TimeModel time_model = TimeModel::kSampled);
 
 // The smallest surface gap between two constant-velocity balls over [0, duration_s].
 double MinimumGapOverRun(const ExplicitObstacle& a, const ExplicitObstacle& b, double duration_s);

@@ -1,6 +1,8 @@
-// stt-check SCENARIO [--bound sound|paper]: the offline feasibility report of the paper
-// (Section IV-B) as a table, with Lemma lemm:a_r's bound as derived (sound, the default) and as
-// the paper states it side by side (docs/CERTIFICATE.md).
+// stt-check SCENARIO [--bound sound|paper] [--continuous-time]: the offline feasibility report of
+// the paper (Section IV-B) as a table, with Lemma lemm:a_r's bound as derived (sound, the default)
+// and as the paper states it side by side, and the sampled-data funnel condition at sim.dt (on by
+// default; the paper's certificate is continuous-time) beside the continuous-time verdict
+// (docs/CERTIFICATE.md).
 // Exit 0 feasible, 1 infeasible (the failing condition and its numbers on stderr), 2 malformed.
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -37,29 +39,51 @@ void PrintBounds(const stt::FeasibilityReport& r, const stt::Vec& tau_max) {
               stt::ToString(r.bound));
 }
 
-// The spacecraft's torque allocator applies the body torque J T(q) J^-1 tau (plant.hpp), so
-// |tau_k| <= tau_bar_k bounds the body torque on axis i by sum_k |J_i T_ik(q) / J_k| tau_bar_k.
-// With T = [c_th c_ps, 0, -s_th; -s_ps, 1, 0; s_th c_ps, 0, c_th], its supremum over every
-// attitude is closed-form (docs/CERTIFICATE.md, "Spacecraft body torque"):
-//   axis 0: sqrt(tau_0^2 + (J_0 tau_2 / J_2)^2)   (psi = 0, tan th = J_0 tau_2 / (J_2 tau_0))
-//   axis 1: tau_1 + J_1 tau_0 / J_0               (psi -> +-pi/2, the Euler singularity)
-//   axis 2: sqrt(tau_2^2 + (J_2 tau_0 / J_0)^2)
-stt::Vec SpacecraftBodyTorqueBound(const stt::Vec& inertia, const stt::Vec& tau_max) {
-  stt::Vec out(3);
-  out << std::hypot(tau_max[0], inertia[0] * tau_max[2] / inertia[2]),
-      tau_max[1] + inertia[1] * tau_max[0] / inertia[0],
-      std::hypot(tau_max[2], inertia[2] * tau_max[0] / inertia[0]);
-  return out;
-}
-
-void PrintSpacecraftAllocation(const stt::Scenario& scenario) {
+// The spacecraft's torque allocator applies the body torque J T(q) J^-1 tau (plant.hpp): the
+// largest over every attitude, for the designer's inertia bounds (what the certificate's
+// body_torque[i] rows use) and, for information, for this plant's J.
+void PrintSpacecraftAllocation(const stt::Scenario& scenario, const stt::FeasibilityReport& r) {
   if (scenario.plant.model != stt::PlantModel::kSpacecraft) return;
   const stt::Vec& tau = scenario.controller.tau_max;
-  const stt::Vec body = SpacecraftBodyTorqueBound(scenario.plant.inertia, tau);
+  const stt::Vec& j = scenario.plant.inertia;
+  const double plant_ratio = j.maxCoeff() / j.minCoeff();
+  const double designer_ratio = scenario.bounds.m_i / scenario.bounds.m_lower;
+  const stt::Vec designer = stt::SpacecraftBodyTorqueBound(tau, designer_ratio);
+  const stt::Vec plant = stt::SpacecraftBodyTorqueBound(tau, plant_ratio);
   std::printf(
-      "spacecraft allocation J T(q) J^-1 tau: over every attitude, |tau| <= tau_bar gives "
-      "a body torque of at most [%.4g, %.4g, %.4g] N m (x %.4g of tau_bar)\n\n",
-      body[0], body[1], body[2], body.cwiseQuotient(tau).maxCoeff());
+      "spacecraft allocation J T(q) J^-1 tau over every attitude: body torque <= [%.4g, %.4g, "
+      "%.4g] N m for J_i/J_k <= m_i/m_lower = %.4g (this plant's J: [%.4g, %.4g, %.4g] N m)\n",
+      designer[0], designer[1], designer[2], designer_ratio, plant[0], plant[1], plant[2]);
+  if (r.body_torque_bound.size() == 0) {
+    std::printf("no plant.body_torque_max: the body torque is not a condition of this report\n");
+  }
+  std::printf("\n");
+}
+
+// The sampled-data funnel per axis and the two verdicts, continuous-time (the paper's statement,
+// with this report's a_r) and sampled at dt (what every run does).
+void PrintSampledData(const stt::FeasibilityReport& r) {
+  const stt::SampledDataFunnelFigures& f = r.sampled;
+  std::printf("Sampled-data funnel (dt = %g s, tau held for a step; a_r,step = %.6g units/s^2)\n",
+              f.sample_period, f.reference_acceleration_step);
+  std::printf("%-8s %12s %12s %12s %12s %12s\n", "axis", "overshoot", "undershoot", "drift", "grid",
+              "index (< 1)");
+  for (Eigen::Index i = 0; i < f.index.size(); ++i) {
+    std::printf("%-8ld %12.6g %12.6g %12.6g %12.3g %12.6g\n", static_cast<long>(i), f.overshoot[i],
+                f.undershoot[i], f.drift[i], f.grid[i], f.index[i]);
+  }
+  const bool continuous =
+      r.bound == stt::AccelerationBound::kSound ? r.sound.feasible : r.paper.feasible;
+  std::printf("%-24s %14s %14s\n", "verdict", "continuous", "sampled at dt");
+  std::printf("%-24s %14s %14s\n", "", Verdict(continuous), Verdict(continuous && f.holds));
+  if (continuous && !f.holds) {
+    std::printf(
+        "the continuous-time certificate (the paper's) accepts this design, but sampled at dt the "
+        "held command can carry eps_v out of the funnel in one step\n");
+  }
+  std::printf("this report uses: %s time (%s)\n\n", stt::ToString(r.time_model),
+              r.time_model == stt::TimeModel::kSampled ? "the default"
+                                                       : "--continuous-time, comparison only");
 }
 
 void PrintReport(const stt::Scenario& scenario, const stt::FeasibilityReport& r) {
@@ -70,7 +94,8 @@ void PrintReport(const stt::Scenario& scenario, const stt::FeasibilityReport& r)
   std::printf("Lemma 2: c_bar = %.6g  r_bar = %.6g   Theorem 1 (iii): r(t) >= %.6g   r(0) = %.6g\n",
               r.rates.center_rate, r.rates.radius_rate, r.minimum_radius, r.initial_radius);
   PrintBounds(r, scenario.controller.tau_max);
-  PrintSpacecraftAllocation(scenario);
+  PrintSampledData(r);
+  PrintSpacecraftAllocation(scenario, r);
   std::printf("%-18s %14s %14s %14s  %-6s %s\n", "condition", "required", "available", "margin",
               "holds", "source");
   for (const auto& c : r.conditions) {
@@ -92,6 +117,10 @@ int main(int argc, char** argv) {
                  "bound on the reference acceleration in eqn:tau_bar_feas: sound (Lemma 3 as "
                  "derived, default) or paper (as stated; for comparison only)")
       ->check(CLI::IsMember({"sound", "paper"}));
+  bool continuous_time = false;
+  app.add_flag("--continuous-time", continuous_time,
+               "drop the sampled-data funnel rows (the paper's continuous-time statement; for "
+               "comparison only: a run holds each command for sim.dt)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -103,15 +132,17 @@ int main(int argc, char** argv) {
     scenario = stt::LoadScenario(path);
     const stt::AccelerationBound bound =
         bound_name == "paper" ? stt::AccelerationBound::kPaper : stt::AccelerationBound::kSound;
-    report = stt::CheckFeasibility(stt::DesignFromScenario(scenario), bound);
+    report = stt::CheckFeasibility(
+        stt::DesignFromScenario(scenario), bound,
+        continuous_time ? stt::TimeModel::kContinuous : stt::TimeModel::kSampled);
   } catch (const std::exception& e) {  // ScenarioError names the key, value and range
     std::cerr << "stt-check: " << path << ": " << e.what() << "\n";
     return 2;
   }
   PrintReport(scenario, report);
   if (!report.feasible()) {
-    std::cerr << "stt-check: infeasible design (" << stt::ToString(report.bound)
-              << " bound): " << report.failure_message() << "\n";
+    std::cerr << "stt-check: infeasible design (" << stt::ToString(report.bound) << " bound, "
+              << stt::ToString(report.time_model) << " time): " << report.failure_message() << "\n";
     return 1;
   }
   return 0;

@@ -339,7 +339,8 @@ double SearchDt(const Scenario& s, const SearchOptions& options) {
   return std::max(s.sim.dt, std::min(0.01, 10.0 * s.sim.dt));
 }
 
-std::vector<FeasibilityCondition> CheckLimits(const Scenario& s, const FeasibilityReport& report,
+std::vector<FeasibilityCondition> CheckLimits(const Scenario& s,
+                                              const FeasibilityReport& /*report*/,
                                               const DesignLimits& limits) {
   std::vector<FeasibilityCondition> rows;
   auto add = [&rows](std::string name, std::string description, double required, double available) {
@@ -357,16 +358,6 @@ std::vector<FeasibilityCondition> CheckLimits(const Scenario& s, const Feasibili
         "design limit (stt-design --max-speed): v_max + ||p_v|| within the speed bounds.vm_max "
         "holds for",
         CertifiedSpeed(TuningOf(s)), limits.max_speed);
-  }
-  if (limits.sampled_funnel) {
-    for (Eigen::Index i = 0; i < s.controller.q_v.size(); ++i) {
-      std::ostringstream name;
-      name << "sampled_funnel[" << i << "]";
-      add(name.str(),
-          "design limit (stt-design): q_v >= sim.dt alpha m_lower tau_max, no chattering at dt",
-          s.sim.dt * report.psi.alpha * s.bounds.m_lower * s.controller.tau_max[i],
-          s.controller.q_v[i]);
-    }
   }
   return rows;
 }

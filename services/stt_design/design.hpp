@@ -99,15 +99,10 @@ CertificateFigures Certify(const Scenario& scenario);
 //  - max_speed (when max_speed > 0): the largest speed the certificate lets the state reach,
 //    v_max + ||p_v|| (docs/CERTIFICATE.md, Lemma 3 step 3), within the speed the designer's
 //    bounds.vm_max was derived for;
-//  - sampled_funnel[i] (when sampled_funnel): q_v,i >= sim.dt alpha m_lower tau_max_i. Stage 2
-//    is a high-gain loop whose gain grows as 1 / rho_v; sampled at dt, a velocity error of rho_v
-//    is undone in one step unless rho_v exceeds the velocity change of one step at the slope
-//    alpha of Psi, and below that the input chatters between +-tau_max (the certificate, being
-//    continuous-time, would accept it). Half the sampled stability limit, which also covers a
-//    true M^-1 up to twice m_lower.
+// The sampled-data funnel at sim.dt is no longer a design limit: it is the certificate's own
+// sampled_funnel[i] rows (CheckFeasibility, TimeModel::kSampled; docs/CERTIFICATE.md).
 struct DesignLimits {
   double max_speed = 0.0;  // units/s; <= 0: none
-  bool sampled_funnel = true;
 };
 double CertifiedSpeed(const Tuning& tuning);  // v_max + ||p_v|| (units/s)
 std::vector<FeasibilityCondition> CheckLimits(const Scenario& scenario,

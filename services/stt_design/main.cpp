@@ -136,9 +136,6 @@ int main(int argc, char** argv) {
                  "isres (GN_ISRES, seeded) or direct (GN_ORIG_DIRECT_L, deterministic)")
       ->check(CLI::IsMember({"isres", "direct"}))
       ->capture_default_str();
-  app.add_flag_callback(
-      "--allow-chattering", [&options] { options.limits.sampled_funnel = false; },
-      "drop the sampled_funnel design limit (q_v >= dt alpha m_lower tau_max)");
   app.add_option("--spread", options.spread,
                  "the search box reaches this factor either side of the input's values "
                  "(psi_a: its square root)")
@@ -216,9 +213,7 @@ int main(int argc, char** argv) {
   // The input, as it is: the "before" of the header.
   stt::design::Verification before;
   try {
-    stt::design::DesignLimits none;
-    none.sampled_funnel = false;
-    before = stt::design::VerifyDesign(input, none);
+    before = stt::design::VerifyDesign(input, stt::design::DesignLimits{});
   } catch (const std::exception& e) {
     std::cerr << "stt-design: " << path << ": " << e.what() << "\n";
     return kBadInput;
@@ -287,7 +282,6 @@ int main(int argc, char** argv) {
                ? " --max-speed " + stt::design::ShortestText(options.limits.max_speed)
                : "") +
           " --search-dt " + stt::design::ShortestText(stt::design::SearchDt(input, options)) +
-          (options.limits.sampled_funnel ? "" : " --allow-chattering") +
           (options.global_fraction != 0.5
                ? " --global-fraction " + stt::design::ShortestText(options.global_fraction)
                : "") +
@@ -298,7 +292,7 @@ int main(int argc, char** argv) {
           (name.empty() ? "" : " --name " + name),
       "Search (NLopt, log space; constraints: the sound certificate's conditions" +
           std::string(options.limits.max_speed > 0 ? ", v_max + ||p_v|| <= --max-speed" : "") +
-          (options.limits.sampled_funnel ? ", sampled_funnel" : "") + "):",
+          ", sampled_funnel in the certificate):",
       "  LN_COBYLA, the widest certified tube rate c_bar over nu and the controller keys (" +
           std::to_string(result.widest_evaluations) + " certificate evaluations);",
       std::string("  ") + (options.global_algorithm == "direct" ? "GN_ORIG_DIRECT_L" : "GN_ISRES") +

@@ -20,6 +20,8 @@ std::string Indexed(const char* name, Eigen::Index i) {
   return out.str();
 }
 
+double InertiaRatioBound(const PlantBounds& b) { return b.m_i / b.m_lower; }
+
 FeasibilityCondition MakeCondition(std::string name, std::string description, double required,
                                    double available, bool strict) {
   FeasibilityCondition c;
@@ -103,7 +105,114 @@ void AddStartConditions(FeasibilityReport& r, const DesignInputs& design) {
   }
 }
 
+// An upper bound on sup over s in [0, 1] of f(s) = k Psi(s) - s (overshoot) or s - k Psi(s)
+// (undershoot), k >= 0, from a grid s_g = g h and the monotonicity of Psi alone: on a cell
+// [s_g, s_g+1], k Psi(s) - s <= k Psi(s_g+1) - s_g and s - k Psi(s) <= s_g+1 - k Psi(s_g). No
+// Lipschitz constant enters, and at the last cell the undershoot bound is 1 - k Psi(1 - h), which
+// is 1 - k to rounding (Psi is flat at 1), so a small k is not swamped by the grid. `grid_max`
+// receives the largest value of f on the grid points themselves (the bound minus it is the grid's
+// allowance).
+double CellBoundOnUnitInterval(const BoundedTransform& psi, double k, bool overshoot,
+                               double& grid_max) {
+  constexpr int kGrid = 4000;
+  const double h = 1.0 / kGrid;
+  double bound = -std::numeric_limits<double>::infinity();
+  grid_max = -std::numeric_limits<double>::infinity();
+  double s_lo = 0.0;
+  double psi_lo = psi.value(0.0);
+  grid_max = overshoot ? k * psi_lo - s_lo : s_lo - k * psi_lo;
+  for (int g = 1; g <= kGrid; ++g) {
+    const double s_hi = g == kGrid ? 1.0 : g * h;
+    const double psi_hi = psi.value(s_hi);
+    bound = std::max(bound, overshoot ? k * psi_hi - s_lo : s_hi - k * psi_lo);
+    grid_max = std::max(grid_max, overshoot ? k * psi_hi - s_hi : s_hi - k * psi_hi);
+    s_lo = s_hi;
+    psi_lo = psi_hi;
+  }
+  return bound;
+}
+
 }  // namespace
+
+const char* ToString(TimeModel model) {
+  switch (model) {
+    case TimeModel::kSampled:
+      return "sampled";
+    case TimeModel::kContinuous:
+      return "continuous";
+  }
+  return "?";
+}
+
+SampledDataFunnelFigures ComputeSampledDataFunnel(const DesignInputs& design,
+                                                  const BoundedTransformConstants& psi_constants,
+                                                  double reference_acceleration,
+                                                  double guaranteed_radius) {
+  const ControllerParameters& ctl = design.controller;
+  const PlantBounds& b = design.bounds;
+  const Eigen::Index n = ctl.tau_max.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double dt = design.sample_period;
+  SampledDataFunnelFigures f;
+  f.sample_period = dt;
+  f.overshoot = Vec::Constant(n, nan);
+  f.undershoot = Vec::Constant(n, nan);
+  f.drift = Vec::Constant(n, nan);
+  f.grid = Vec::Constant(n, nan);
+  f.index = Vec::Constant(n, nan);
+  f.reference_acceleration_step = nan;
+  const bool sized =
+      ctl.q_v.size() == n && ctl.p_v.size() == n && b.vm_max.size() == n && b.d_max.size() == n;
+  if (!(dt > 0.0) || !std::isfinite(dt) || !sized || !(ctl.psi_a > 0.0) ||
+      !std::isfinite(ctl.psi_a)) {
+    return f;  // every index NaN: the rows fail
+  }
+  const BoundedTransform psi(ctl.psi_a);
+  // The largest |dv_i/dt| the held command, the plant and the disturbance allow: the velocity can
+  // change by dt A within the step, so the configuration moves by at most
+  // dt (v_bar + ||p_v|| + dt A) and the one-step difference of v_r (docs/CERTIFICATE.md) gets
+  // v_bar (alpha + theta) dt A / r_lo on top of a_r.
+  Vec acceleration(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    acceleration[i] = b.m_i * ctl.tau_max[i] + b.vm_max[i] + b.m_i * b.d_max[i];
+  }
+  f.reference_acceleration_step =
+      guaranteed_radius > 0.0
+          ? reference_acceleration + ctl.v_max * (psi_constants.alpha + psi_constants.theta) * dt *
+                                         acceleration.norm() / guaranteed_radius
+          : std::numeric_limits<double>::infinity();
+  f.holds = true;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double q_v = ctl.q_v[i];
+    const double k_hi = dt * b.m_i * ctl.tau_max[i] / q_v;
+    const double k_lo = dt * b.m_lower * ctl.tau_max[i] / q_v;
+    double over_grid = 0.0;
+    double under_grid = 0.0;
+    const double over = CellBoundOnUnitInterval(psi, k_hi, true, over_grid);
+    const double under = CellBoundOnUnitInterval(psi, k_lo, false, under_grid);
+    // Reported on the grid, the cell bounds' excess over them as `grid`.
+    f.overshoot[i] = over_grid;
+    f.undershoot[i] = under_grid;
+    f.grid[i] = std::max(over, under) - std::max(over_grid, under_grid);
+    f.drift[i] = dt *
+                 (b.vm_max[i] + b.m_i * b.d_max[i] + ctl.mu_v * (ctl.p_v[i] - q_v) +
+                  f.reference_acceleration_step) /
+                 q_v;
+    f.index[i] = std::max(over, under) + f.drift[i];
+    f.holds = f.holds && f.index[i] < 1.0;  // NaN fails
+  }
+  return f;
+}
+
+Vec SpacecraftBodyTorqueBound(const Vec& tau_bar, double inertia_ratio) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (tau_bar.size() != 3) return Vec::Constant(3, nan);
+  const double rho = inertia_ratio;
+  Vec out(3);
+  out << std::hypot(tau_bar[0], rho * tau_bar[2]), tau_bar[1] + rho * tau_bar[0],
+      std::hypot(tau_bar[2], rho * tau_bar[0]);
+  return out;
+}
 
 const char* ToString(AccelerationBound bound) {
   switch (bound) {
@@ -161,13 +270,15 @@ std::string FeasibilityReport::failure_message() const {
   return out.str();
 }
 
-FeasibilityReport CheckFeasibility(const DesignInputs& design, AccelerationBound bound) {
+FeasibilityReport CheckFeasibility(const DesignInputs& design, AccelerationBound bound,
+                                   TimeModel time_model) {
   const TubeParameters& tube = design.tube;
   const ControllerParameters& ctl = design.controller;
   const Eigen::Index n = ctl.tau_max.size();
 
   FeasibilityReport r;
   r.bound = bound;
+  r.time_model = time_model;
   r.psi = ComputeBoundedTransformConstants(ctl.psi_a);
   r.rates = ComputeTubeRateBounds(tube.k1, tube.k2, tube.k3, design.speed_bound);
   const double p_v_norm = ctl.p_v.norm();
@@ -214,6 +325,31 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design, AccelerationBound
   for (Eigen::Index i = 0; i < n; ++i) {
     Add(r, Indexed("q_v<p_v", i), "eqn:funnel: 0 < q_v < p_v", ctl.q_v[i], ctl.p_v[i], true);
   }
+  // The controller holds each command for a step of dt (docs/CERTIFICATE.md, "Sampled-data
+  // execution"): between two samples the held command and the drift must not carry eps_v,i across
+  // the funnel. Continuous time has no such step; the paper's certificate lacks the condition.
+  r.sampled = ComputeSampledDataFunnel(design, r.psi, r.reference_acceleration, r.minimum_radius);
+  if (time_model == TimeModel::kSampled) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Add(r, Indexed("sampled_funnel", i),
+          "sampled-data funnel at dt (correction, the paper is continuous-time): "
+          "max(sup K_hi Psi(s) - s, sup s - K_lo Psi(s)) + drift < 1",
+          r.sampled.index[i], 1.0, true);
+    }
+  }
+  if (design.body_torque_max.size() > 0) {
+    // 1/m_i <= J_k <= 1/m_lower (Assumption 2 and the m_i bound for M = J), so J_i / J_k <= m_i /
+    // m_lower; the attitude is not restricted.
+    r.body_torque_bound = SpacecraftBodyTorqueBound(ctl.tau_max, InertiaRatioBound(design.bounds));
+    for (Eigen::Index i = 0; i < design.body_torque_max.size(); ++i) {
+      Add(r, Indexed("body_torque", i),
+          "spacecraft allocation J T(q) J^-1 tau over every attitude and J_i/J_k <= m_i/m_lower "
+          "within plant.body_torque_max",
+          i < r.body_torque_bound.size() ? r.body_torque_bound[i]
+                                         : std::numeric_limits<double>::quiet_NaN(),
+          design.body_torque_max[i], false);
+    }
+  }
   AddStartConditions(r, design);
   if (!design.initial_obstacles.empty()) {
     double clearance = std::numeric_limits<double>::infinity();
@@ -224,10 +360,13 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design, AccelerationBound
         clearance, false);
   }
 
-  // The verdict each bound gives: its own tau rows and every other condition.
+  // The continuous-time verdict each bound gives: its own tau rows and every other condition but
+  // the sampled-data rows (report.sampled.holds says whether those hold).
   bool others_hold = true;
   for (const FeasibilityCondition& c : r.conditions) {
-    if (c.name.rfind("tau_bar[", 0) != 0) others_hold = others_hold && c.holds;
+    const bool per_bound = c.name.rfind("tau_bar[", 0) == 0;
+    const bool sampled_row = c.name.rfind("sampled_funnel[", 0) == 0;
+    if (!per_bound && !sampled_row) others_hold = others_hold && c.holds;
   }
   r.sound.feasible = others_hold && r.sound.tau_holds;
   r.paper.feasible = others_hold && r.paper.tau_holds;

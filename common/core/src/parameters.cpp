@@ -140,6 +140,15 @@ std::vector<Parameter> MakeTable() {
           .Above(0)
           .Unit("kg m^2")
           .When("model spacecraft (always 3 entries); refused for the other models"));
+  add(Vector("plant.body_torque_max", L::kThree,
+             "Actuator limit of the body torque J T(q) J^-1 tau per body axis: the certificate "
+             "refuses a tau_max whose allocation can exceed it at some attitude (condition "
+             "body_torque[i], docs/CERTIFICATE.md). Model spacecraft only; refused for the other "
+             "models.")
+          .Length(L::kThree, "body axes")
+          .Above(0)
+          .Unit("N m")
+          .Optional("none (no body-torque condition)"));
   add(Number("plant.damping", "Viscous damping: force -damping v (body torque for spacecraft).")
           .AtLeast(0)
           .Unit("N s/m | N m s/rad"));

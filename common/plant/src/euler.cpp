@@ -53,18 +53,6 @@ Vec EulerFromRotation(const Eigen::Matrix3d& r) {
   return q;
 }
 
-Eigen::Matrix3d EulerRateMatrix(const Vec& q) {
-  const double ct = std::cos(q(1));
-  const double st = std::sin(q(1));
-  const double cp = std::cos(q(2));
-  const double sp = std::sin(q(2));
-  Eigen::Matrix3d t;
-  t << ct * cp, 0.0, -st,  //
-      -sp, 1.0, 0.0,       //
-      st * cp, 0.0, ct;
-  return t;
-}
-
 Eigen::Matrix3d InverseEulerRateMatrix(const Vec& q) {
   const double ct = std::cos(q(1));
   const double st = std::sin(q(1));

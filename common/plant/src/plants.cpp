@@ -295,7 +295,7 @@ class Spacecraft final : public BulletPlant {
     // relative and loses 3.1e-4 of E; explicit gains 3.2e-4 of E and is clamped by the
     // solver's m_maxGyroscopicForce. Dissipative and unclamped is the safer choice.
     body_->setFlags(BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
-    inertia_ = Eigen::Vector3d(config.inertia[0], config.inertia[1], config.inertia[2]);
+    inertia_ = config.inertia;
     const Eigen::Vector3d omega_body = EulerRateMatrix(state_.x) * state_.v;
     body_->setAngularVelocity(ToBullet(Eigen::Vector3d(r * omega_body)));
     ReadState();
@@ -310,9 +310,7 @@ class Spacecraft final : public BulletPlant {
     // generalized force of M = T^T J T instead (tau_body = T^-T tau), M^-1 = T^-1 J^-1 T^-T has
     // entries up to ~190 at the paper's q_d and Assumption 2 fails on its way there. |T_ij| <= 1,
     // so |tau_body| stays within max(J)/min(J) * sqrt(3) of |tau|.
-    const Eigen::Vector3d j = inertia_;
-    Eigen::Vector3d torque_body =
-        j.asDiagonal() * (EulerRateMatrix(state_.x) * Eigen::Vector3d(force).cwiseQuotient(j));
+    Eigen::Vector3d torque_body = AllocatedBodyTorque(inertia_, state_.x, force);
     const Eigen::Vector3d omega_body = EulerRateMatrix(state_.x) * Eigen::Vector3d(state_.v);
     torque_body -= damping_ * omega_body;
     // Exactly at the singularity the solve is not finite; apply nothing rather than NaN,
@@ -332,7 +330,7 @@ class Spacecraft final : public BulletPlant {
     state_.v = InverseEulerRateMatrix(q) * omega_body;
   }
 
-  Eigen::Vector3d inertia_;  // principal moments J (kg m^2), for the torque allocation
+  Vec inertia_;  // principal moments J (kg m^2), for the torque allocation
 };
 
 }  // namespace

@@ -427,10 +427,15 @@ void Parser::ParsePlant(const Field& f, Scenario& s) const {
                       "plant.inertia, not plant.mass)");
     }
     p.inertia = Vector(plant.Required("inertia", "(model spacecraft)"));
+    if (const auto body = plant.Optional("body_torque_max")) p.body_torque_max = Vector(*body);
   } else {
     if (const auto inertia = plant.Optional("inertia")) {
       Fail(*inertia, Brief(inertia->node) + " is not allowed for model " + model_name +
                          " (it has plant.mass; plant.inertia is for spacecraft only)");
+    }
+    if (const auto body = plant.Optional("body_torque_max")) {
+      Fail(*body, Brief(body->node) + " is not allowed for model " + model_name +
+                      " (plant.body_torque_max is for spacecraft only)");
     }
     p.mass = Number(plant.Required("mass", "(model " + model_name + ")"));
   }
@@ -670,6 +675,10 @@ DesignInputs DesignFromScenario(const Scenario& scenario) {
   d.initial_state.v = scenario.plant.v0;
   // The report's start-clearance check needs the true unsafe sets at t = 0.
   d.initial_obstacles = InitialObstacles(scenario);
+  d.sample_period = scenario.sim.dt;  // every runner holds the command for one step of sim.dt
+  if (scenario.plant.model == PlantModel::kSpacecraft) {
+    d.body_torque_max = scenario.plant.body_torque_max;
+  }
   return d;
 }
 
@@ -677,8 +686,8 @@ const char* ToString(Method m) { return NameOf(kMethodNames, m); }
 
 const char* ToString(ClockMode m) { return NameOf(kClockModeNames, m); }
 
-FeasibilityReport CheckScenarioFeasibility(const Scenario& scenario) {
-  return CheckFeasibility(DesignFromScenario(scenario));
+FeasibilityReport CheckScenarioFeasibility(const Scenario& scenario, TimeModel time_model) {
+  return CheckFeasibility(DesignFromScenario(scenario), AccelerationBound::kSound, time_model);
 }
 
 }  // namespace stt

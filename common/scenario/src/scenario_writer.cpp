@@ -108,6 +108,9 @@ void WritePlant(Writer& w, const Scenario& s) {
   w.out() << ToString(p.model);
   if (p.model == PlantModel::kSpacecraft) {
     w.VectorEntry("plant", "inertia", p.inertia, 3);
+    if (p.body_torque_max.size() > 0) {
+      w.VectorEntry("plant", "body_torque_max", p.body_torque_max, 3);
+    }
   } else {
     w.NumberEntry("plant", "mass", p.mass);
   }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "stt/plant/spacecraft_allocation.hpp"
 #include "stt/run.hpp"
 
 namespace stt {
@@ -51,6 +52,16 @@ const char* ToString(CertifiedQuantity quantity) {
   return "?";
 }
 
+double BodyTorqueCheck::ratio() const {
+  if (samples == 0) return std::numeric_limits<double>::quiet_NaN();
+  double out = 0.0;
+  for (Eigen::Index i = 0; i < observed.size(); ++i) {
+    const double share = observed[i] / bound[i];
+    if (!(share <= out)) out = share;  // NaN wins
+  }
+  return out;
+}
+
 double CertificateEntry::ratio() const { return Ratio(*this, inside); }
 double CertificateEntry::outside_ratio() const { return Ratio(*this, outside); }
 
@@ -61,6 +72,8 @@ std::vector<std::string> CertificateReport::exceeded() const {
     if (e.judged && !e.holds())
       out.push_back(std::string("certificate exceeded: ") + ToString(e.quantity));
   }
+  if (body_torque.present && !body_torque.holds())
+    out.push_back("certificate exceeded: body_torque");
   return out;
 }
 
@@ -116,6 +129,15 @@ CertificateMonitor::CertificateMonitor(const Scenario& scenario, const Feasibili
     e.analytic = tube_rate ? 0.0 : kNaN;
   }
   entry(CertifiedQuantity::kReferenceAcceleration).judged = !realtime_;
+  if (scenario.plant.model == PlantModel::kSpacecraft && report.body_torque_bound.size() == 3 &&
+      scenario.plant.inertia.size() == 3) {
+    BodyTorqueCheck& b = report_.body_torque;
+    b.present = true;
+    b.observed = Vec::Zero(3);
+    b.bound = report.body_torque_bound;
+    b.limit = scenario.plant.body_torque_max;
+    inertia_ = scenario.plant.inertia;
+  }
 }
 
 void CertificateMonitor::measure(CertifiedQuantity q, double value, double absolute_tolerance,
@@ -155,6 +177,22 @@ void CertificateMonitor::add(const StepRecord& r) {
       if (!(share <= input)) input = share;  // NaN wins: std::max would drop it
     }
     measure(CertifiedQuantity::kInput, input, 0.0, t, outside);
+  }
+  if (report_.body_torque.present && r.control.tau.size() == 3 && r.state.x.size() == 3) {
+    BodyTorqueCheck& b = report_.body_torque;
+    const double before = b.samples > 0 ? b.ratio() : -1.0;
+    const Eigen::Vector3d body = plant::AllocatedBodyTorque(inertia_, r.state.x, r.control.tau);
+    bool beyond = false;
+    double share = 0.0;
+    for (Eigen::Index i = 0; i < 3; ++i) {
+      const double magnitude = std::fabs(body[i]);
+      if (!(magnitude <= b.observed[i])) b.observed[i] = magnitude;  // NaN wins
+      beyond = beyond || !(magnitude <= b.bound[i] * (1.0 + kRelativeTolerance));
+      if (!(magnitude / b.bound[i] <= share)) share = magnitude / b.bound[i];
+    }
+    if (beyond) ++b.exceedances;
+    if (!(share <= before)) b.t = t;
+    ++b.samples;
   }
   add_tube(r, outside);
   add_command(r, outside);

@@ -131,7 +131,9 @@ RunRecorder::RunRecorder(const Scenario& scenario, const FeasibilityReport& repo
       last_step_(LastStep(scenario)),
       options_(options) {
   if (!out_dir.empty()) {
-    writer_ = std::make_unique<RunOutputWriter>(out_dir, scenario.dimension, options);
+    writer_ = std::make_unique<RunOutputWriter>(
+        out_dir, scenario.dimension, options,
+        scenario.plant.model == PlantModel::kSpacecraft ? scenario.plant.inertia : Vec());
   }
 }
 

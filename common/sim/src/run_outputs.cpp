@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "stt/plant/spacecraft_allocation.hpp"
+
 namespace stt {
 namespace {
 
@@ -95,10 +97,12 @@ nlohmann::ordered_json JsonVec(const Vec& v) {
   return out;
 }
 
-RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, OutputOptions options)
+RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, OutputOptions options,
+                                 const Vec& spacecraft_inertia)
     : directory_(directory),
       n_(dimension),
       options_(options),
+      spacecraft_inertia_(spacecraft_inertia),
       trace_(CreatedFolder(directory) / "trace.csv"),
       obstacles_(std::filesystem::path(directory) / "obstacles.csv") {
   if (options_.trace_every < 1 || options_.obstacles_every < 1) {
@@ -110,7 +114,9 @@ RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, Ou
   }
   header += ",r";
   for (int i = 0; i < n_; ++i) header += ",tau" + std::to_string(i);
-  header += ",e1,clearance,crowded,clamped\n";
+  header += ",e1,clearance,crowded,clamped";
+  if (spacecraft_inertia_.size() > 0) header += ",tau_body0,tau_body1,tau_body2";
+  header += "\n";
   trace_.write(header);
   std::string obstacle_header = "t,id";
   for (int i = 0; i < n_; ++i) obstacle_header += ",o" + std::to_string(i);
@@ -141,7 +147,16 @@ void RunOutputWriter::write_step(const StepRecord& r, const std::vector<Obstacle
     line_ += ',';
     AppendNumber(line_, r.clearance);
     line_ += ',' + std::to_string(r.tube.crowded);
-    line_ += r.tube.lambda_clamped ? ",1\n" : ",0\n";
+    line_ += r.tube.lambda_clamped ? ",1" : ",0";
+    if (spacecraft_inertia_.size() > 0) {
+      const Eigen::Vector3d body =
+          plant::AllocatedBodyTorque(spacecraft_inertia_, r.state.x, r.control.tau);
+      for (int i = 0; i < 3; ++i) {
+        line_ += ',';
+        AppendNumber(line_, body[i]);
+      }
+    }
+    line_ += '\n';
     trace_.write(line_);
   }
   if (r.k % options_.obstacles_every == 0) {
@@ -187,6 +202,20 @@ nlohmann::ordered_json CertificateToJson(const CertificateReport& c) {
     }
     entry["outside"] = ExtremeToJson(e.outside, e.outside_ratio());
     j[ToString(e.quantity)] = std::move(entry);
+  }
+  // Spacecraft with plant.body_torque_max only: every other summary keeps its keys.
+  if (c.body_torque.present) {
+    const BodyTorqueCheck& b = c.body_torque;
+    nlohmann::ordered_json entry;
+    entry["observed"] = JsonVec(b.observed);
+    entry["bound"] = JsonVec(b.bound);
+    entry["limit"] = JsonVec(b.limit);
+    entry["ratio"] = JsonNumber(b.ratio());
+    entry["holds"] = b.holds();
+    entry["t"] = b.samples > 0 ? JsonNumber(b.t) : nullptr;
+    entry["samples"] = b.samples;
+    entry["exceedances"] = b.exceedances;
+    j["body_torque"] = std::move(entry);
   }
   return j;
 }

@@ -190,6 +190,7 @@ DesignInputs QuadrotorPaperGains() {
   d.initial_set = Ball{V3(1.0, 1.0, 1.0), 1.0};
   d.target_set = Ball{V3(8.0, 8.0, 8.0), 1.0};
   d.initial_state = PlantState{0.0, V3(1.0, 1.0, 1.0), V3(0.0, 0.0, 0.0)};
+  d.sample_period = 0.001;  // sim.dt of quadrotor_3d.yaml
   return d;
 }
 
@@ -202,7 +203,15 @@ TEST(CheckFeasibility, RefusesTheQuadrotorWithThePaperGainsThatThePaperStatement
   EXPECT_FALSE(r.sound.feasible);
   EXPECT_TRUE(r.paper.feasible);  // the paper's verdict, wrong
   EXPECT_NEAR(r.paper.required_tau[0], 7.371, 1e-3);
-  EXPECT_TRUE(CheckFeasibility(QuadrotorPaperGains(), AccelerationBound::kPaper).feasible());
+  // The paper's certificate is its bound in continuous time; sampled at dt even its bound refuses
+  // (the sampled-data funnel, index ~2.5).
+  EXPECT_TRUE(
+      CheckFeasibility(QuadrotorPaperGains(), AccelerationBound::kPaper, TimeModel::kContinuous)
+          .feasible());
+  const FeasibilityReport sampled_paper =
+      CheckFeasibility(QuadrotorPaperGains(), AccelerationBound::kPaper);
+  EXPECT_FALSE(sampled_paper.feasible());
+  EXPECT_EQ(sampled_paper.first_failure()->name, "sampled_funnel[0]");
 }
 
 // exp(-nu r) underflows to 0 for nu r > ~745: the literal formula gave r_lo = +inf.
@@ -324,6 +333,94 @@ TEST(CheckFeasibility, RequiresTheStartToBeClearOfTheInitialUnsafeSets) {
   const FeasibilityReport r = CheckFeasibility(d);
   EXPECT_FALSE(Find(r, "start_clear").holds);
   EXPECT_NEAR(Find(r, "start_clear").available, 0.3, 1e-15);
+}
+
+// sup over [0, 1] of k Psi(s) - s (sign +1) or s - k Psi(s) (sign -1) on a grid 100x finer than
+// the certificate's: an independent estimate of what the index bounds from above.
+double FineSup(const BoundedTransform& psi, double k, double sign) {
+  double best = -1e300;
+  for (int g = 0; g <= 400000; ++g) {
+    const double s = g / 400000.0;
+    best = std::max(best, sign * (k * psi.value(s) - s));
+  }
+  return best;
+}
+
+TEST(SampledDataFunnel, IsTheWorstOneStepExcursionPlusTheDriftInFunnelWidths) {
+  DesignInputs d = MobileRobot2DDesign();
+  d.sample_period = 0.002;
+  d.controller.psi_a = 1.5;
+  d.controller.tau_max = V2(40.0, 13.0);
+  d.bounds.tau_max = d.controller.tau_max;
+  d.controller.q_v = V2(0.01, 0.02);
+  const FeasibilityReport r = CheckFeasibility(d);
+  const BoundedTransform psi(1.5);
+  const PlantBounds& b = d.bounds;
+  const ControllerParameters& c = d.controller;
+  // a_r,step: a_r plus v_bar (alpha + theta) dt ||m_i tau_bar + V_M^max + m_i d_bar|| / r_lo.
+  const Vec accel = b.m_i * c.tau_max + b.vm_max + b.m_i * b.d_max;
+  const double a_step = r.reference_acceleration + c.v_max * (r.psi.alpha + r.psi.theta) *
+                                                       d.sample_period * accel.norm() /
+                                                       r.minimum_radius;
+  EXPECT_NEAR(r.sampled.reference_acceleration_step, a_step, 1e-12 * a_step);
+  for (int i = 0; i < 2; ++i) {
+    const double dt = d.sample_period;
+    const double k_hi = dt * b.m_i * c.tau_max[i] / c.q_v[i];
+    const double k_lo = dt * b.m_lower * c.tau_max[i] / c.q_v[i];
+    const double drift =
+        dt * (b.vm_max[i] + b.m_i * b.d_max[i] + c.mu_v * (c.p_v[i] - c.q_v[i]) + a_step) /
+        c.q_v[i];
+    EXPECT_NEAR(r.sampled.drift[i], drift, 1e-12);
+    const double exact = std::max(FineSup(psi, k_hi, 1.0), FineSup(psi, k_lo, -1.0)) + drift;
+    // An upper bound, and a close one.
+    EXPECT_GE(r.sampled.index[i], exact) << i;
+    EXPECT_LT(r.sampled.index[i], exact + 2e-3) << i;
+  }
+  // Axis 0 (K_hi = 0.002 * 4 * 40 / 0.01 = 32) can be thrown across the funnel in one step; axis 1
+  // (K_hi = 5.2, q_v twice as wide) cannot... unless the jump is what decides: both are checked.
+  EXPECT_GT(r.sampled.index[0], 1.0);
+  EXPECT_FALSE(Find(r, "sampled_funnel[0]").holds);
+  EXPECT_NEAR(Find(r, "sampled_funnel[0]").required, r.sampled.index[0], 0.0);
+  EXPECT_EQ(Find(r, "sampled_funnel[0]").available, 1.0);
+  EXPECT_FALSE(r.feasible());
+  EXPECT_TRUE(r.sound.feasible);  // the continuous-time verdict accepts it
+  // The continuous-time model drops the rows and accepts.
+  const FeasibilityReport continuous =
+      CheckFeasibility(d, AccelerationBound::kSound, TimeModel::kContinuous);
+  EXPECT_TRUE(continuous.feasible()) << continuous.failure_message();
+  for (const FeasibilityCondition& row : continuous.conditions) {
+    EXPECT_NE(row.name.rfind("sampled_funnel", 0), 0u);
+  }
+  EXPECT_EQ(continuous.sampled.index, r.sampled.index);  // still computed, for the comparison
+}
+
+TEST(SampledDataFunnel, NeedsTauBarAboveTheOneStepRequirementAsDtShrinks) {
+  // As dt -> 0 the jump vanishes and the index tends to 1 - (K_lo - D): from eps just below 1 the
+  // held full command must beat the drift of one step, i.e. tau_bar > the requirement with
+  // a_r,step. So a tau_bar at the continuous-time requirement fails, one a little above passes.
+  DesignInputs d = MobileRobot2DDesign();
+  d.sample_period = 1e-5;
+  FeasibilityReport r = CheckFeasibility(d);
+  ASSERT_TRUE(r.feasible()) << r.failure_message();
+  EXPECT_LT(r.sampled.index.maxCoeff(), 1.0);
+  EXPECT_GT(r.sampled.index.maxCoeff(), 0.95);
+  d.controller.tau_max = r.required_tau;
+  d.bounds.tau_max = r.required_tau;
+  r = CheckFeasibility(d);
+  EXPECT_TRUE(r.sound.feasible);  // continuous time: tau_bar = required passes
+  EXPECT_FALSE(r.sampled.holds);
+  d.controller.tau_max *= 1.001;
+  d.bounds.tau_max = d.controller.tau_max;
+  EXPECT_TRUE(CheckFeasibility(d).feasible()) << CheckFeasibility(d).failure_message();
+}
+
+TEST(SampledDataFunnel, FailsWithoutASamplePeriod) {
+  DesignInputs d = MobileRobot2DDesign();
+  d.sample_period = 0.0;
+  const FeasibilityReport r = CheckFeasibility(d);
+  EXPECT_FALSE(r.feasible());
+  EXPECT_FALSE(Find(r, "sampled_funnel[0]").holds);
+  EXPECT_TRUE(CheckFeasibility(d, AccelerationBound::kSound, TimeModel::kContinuous).feasible());
 }
 
 }  // namespace

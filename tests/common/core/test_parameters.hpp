@@ -73,6 +73,7 @@ inline DesignInputs MobileRobot2DDesign() {
   d.initial_set = Ball{V2(0.0, -0.3), 0.8};
   d.target_set = Ball{V2(3.0, 3.0), 0.8};
   d.initial_state = PlantState{0.0, V2(0.0, -0.3), V2(0.0, 0.0)};
+  d.sample_period = 0.001;  // sim.dt of the scenario
   return d;
 }
 

@@ -409,6 +409,7 @@ DesignInputs Assumption4Design() {
   d.initial_set = Ball{V2(0.0, 0.0), 0.5};
   d.target_set = Ball{V2(4.0, 0.0), 0.5};
   d.initial_state = PlantState{0.0, V2(0.0, 0.0), V2(0.0, 0.0)};
+  d.sample_period = 1e-3;  // the loop below steps at dt = 1e-3 s
   return d;
 }
 

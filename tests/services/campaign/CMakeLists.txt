@@ -12,7 +12,7 @@ function(stt_add_campaign_test name timeout)
 endfunction()
 
 foreach(plant planar quadrotor spacecraft)
-  # 8 runs, 40 s cap, the sampled-data condition on: any violation fails the test.
+  # 8 runs, 40 s cap, the certificate (with its sampled_funnel rows): any violation fails.
   stt_add_campaign_test(stt_campaign_small_${plant} 300 small ${plant} 8)
   stt_add_campaign_test(stt_campaign_long_${plant} 7200 small ${plant} 300)
   set_tests_properties(stt_campaign_long_${plant} PROPERTIES LABELS long)
@@ -20,8 +20,8 @@ endforeach()
 # A plant outside its stated bounds: violations, exit 3, failures/<index>.yaml that stt-sim
 # reproduces.
 stt_add_campaign_test(stt_campaign_failure_path 300 failures)
-# The certificate alone: every violation a plain campaign finds has a sampled-data index >= 1,
-# and its failure file reproduces it with stt-sim.
+# The continuous-time certificate (--continuous-time): every violation it lets through has a
+# sampled_funnel index >= 1, stt-check refuses its failure file, stt-sim reproduces it.
 stt_add_campaign_test(stt_campaign_sampled_data_gap 300 gap)
 stt_add_campaign_test(stt_campaign_bad_options 60 options)
 stt_add_campaign_test(stt_campaign_plot 120 plot)

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # End-to-end tests of stt-campaign (docs/CAMPAIGN.md).
-#   campaign.sh small PLANT RUNS  CAMPAIGN SIM SOURCE_DIR   certified campaign with the sampled-data
-#                                                           condition: exit 0, every output, and
-#                                                           stt-sim reproduces kept runs exactly
+#   campaign.sh small PLANT RUNS  CAMPAIGN SIM SOURCE_DIR   certified campaign (the certificate with
+#                                                           its sampled_funnel rows): exit 0, every
+#                                                           output, stt-sim reproduces kept runs
 #   campaign.sh failures          CAMPAIGN SIM SOURCE_DIR   --mass-factor breaks the plant bounds:
 #                                                           exit 3, failures/<i>.yaml reproduced
-#   campaign.sh gap               CAMPAIGN SIM SOURCE_DIR   the certificate alone: every violation
-#                                                           has a sampled-data index >= 1
+#   campaign.sh gap               CAMPAIGN SIM SOURCE_DIR   --continuous-time: every violation has a
+#                                                           sampled_funnel index >= 1, and stt-check
+#                                                           refuses its failure file
 #   campaign.sh options           CAMPAIGN SIM SOURCE_DIR   bad options: exit 2
 #   campaign.sh plot              CAMPAIGN SIM SOURCE_DIR   deploy/plot_campaign.py writes its PNGs
 set -uo pipefail
@@ -63,7 +64,7 @@ case $mode in
 small)
   out=$work/campaign
   expect_rc 0 "$campaign" --plant "$plant" --runs "$runs" --seed 1 --out "$out" --jobs 2 \
-    --duration-cap 40 --sampled-data-condition --keep-scenarios --quiet
+    --duration-cap 40 --keep-scenarios --quiet
   cat "$work/out"
   for f in runs.csv report.json report.md; do [[ -s $out/$f ]] || fail "no $f"; done
   rows=$(($(wc -l <"$out/runs.csv") - 1))
@@ -114,9 +115,9 @@ gap)
   out=$work/plain
   rc=0
   "$campaign" --plant quadrotor --runs 6 --seed 1 --out "$out" --jobs 2 --duration-cap 30 \
-    --quiet >"$work/out" 2>"$work/err" || rc=$?
+    --continuous-time --quiet >"$work/out" 2>"$work/err" || rc=$?
   (( rc == 0 || rc == 3 )) || fail "exit $rc: $(tail -c 600 "$work/err")"
-  python3 - "$out/runs.csv" <<'PY' || fail "a violation the sampled-data index does not explain"
+  python3 - "$out/runs.csv" <<'PY' || fail "a violation the sampled_funnel index does not explain"
 import csv, sys
 for r in csv.DictReader(open(sys.argv[1])):
     # The campaign's verdict is the rows' figures: a violation is any of these.
@@ -131,12 +132,20 @@ PY
   if (( rc == 3 )); then
     first=$(ls "$out"/failures/*.yaml | head -1)
     index=$(basename "$first" .yaml)
-    # The run fails in stt-sim too: its certificate monitor sees |eps_v| >= 1 (exit 3).
+    # The certificate (sampled at dt, the default) refuses the file, naming the sampled-data
+    # funnel; the continuous-time certificate accepts it.
+    check=$(dirname "$sim")/stt-check
+    expect_rc 1 "$check" "$first"
+    grep -q "sampled_funnel\[" "$work/err" || fail "stt-check's refusal does not name sampled_funnel"
+    expect_rc 0 "$check" "$first" --continuous-time
+    expect_rc 1 "$sim" "$first" --out "$work/refused" --quiet
+    # Run anyway, it leaves the funnel as the campaign saw.
     sim_rc=0
-    "$sim" "$first" --out "$work/sim" --quiet >/dev/null 2>"$work/sim.err" || sim_rc=$?
-    (( sim_rc == 3 )) || fail "stt-sim $first exited $sim_rc, expected 3 (task not met)"
-    grep -q '"certificate exceeded: funnel"' "$work/sim/summary.json" ||
-      fail "stt-sim's summary does not name the funnel exceedance"
+    "$sim" "$first" --out "$work/sim" --quiet --allow-infeasible >/dev/null 2>"$work/sim.err" ||
+      sim_rc=$?
+    [[ -f $work/sim/summary.json ]] || fail "stt-sim --allow-infeasible exited $sim_rc, no summary"
+    python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert s["max_funnel_ratio"] >= 1.0, s["max_funnel_ratio"]' \
+      "$work/sim/summary.json" || fail "stt-sim's run stays in the funnel"
     same_as_row "$out/runs.csv" "$index" "$work/sim/summary.json" || fail "stt-sim differs"
   fi
   echo "plain certificate campaign exit $rc"
@@ -161,7 +170,7 @@ plot)
   "$py" -c "import matplotlib" 2>/dev/null || { echo "SKIP: no matplotlib"; exit 77; }
   out=$work/planar
   expect_rc 0 "$campaign" --plant planar --runs 3 --seed 2 --out "$out" --jobs 2 \
-    --duration-cap 40 --sampled-data-condition --quiet
+    --duration-cap 40 --quiet
   expect_rc 0 "$py" "$src/deploy/plot_campaign.py" "$out" --gap "$work/gap.png"
   for png in "$out/reach_times.png" "$work/gap.png"; do
     [[ $(head -c 8 "$png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] || fail "$png is no PNG"

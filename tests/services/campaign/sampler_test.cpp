@@ -1,6 +1,6 @@
 // The campaign's draws: certified, deterministic per (seed, index), the plant inside the stated
 // bounds (the spacecraft's V_M^max checked against the Bullet plant), obstacles 2 r_a apart over
-// the whole run, and the sampled-data index as documented.
+// the whole run, and the runs of the sampled certificate's designs in their funnel.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign.hpp"
 #include "sampler.hpp"
 #include "stt/plant/plant.hpp"
 #include "stt/scenario_writer.hpp"
@@ -198,45 +199,66 @@ TEST(MinimumGapOverRun, IsTheClosestApproachWithinTheWindow) {
   EXPECT_NEAR(MinimumGapOverRun(a, b, 20.0), std::sqrt(101.0) - 0.75, 1e-12);
 }
 
-// Psi of Appendix A, written out here: tanh((B - A) / 2), A = (1 + s)^-a, B = (1 - s)^-a.
-double Psi(double s, double a) {
-  if (s >= 1.0) return 1.0;
-  return std::tanh((std::pow(1.0 - s, -a) - std::pow(1.0 + s, -a)) / 2.0);
-}
-
-TEST(TheSampledDataIndex, IsTheLargestOneStepJumpPlusTheDriftInFunnelWidths) {
-  Scenario s = DrawCertifiedScenario(CampaignPlant::kPlanar, 1, 0, kDuration).scenario;
-  s.sim.dt = 0.001;
-  s.bounds.m_i = 0.5;
-  s.bounds.m_lower = 0.25;
-  s.controller.psi_a = 1.5;
-  s.bounds.tau_max = Vec::Constant(2, 40.0);
-  s.controller.q_v << 0.01, 0.02;
-  Vec required(2);
-  required << 2.0, 30.0;
-  // Axis 0: K = 0.001 * 0.5 * 40 / 0.01 = 2, D = 0.001 * 0.25 * 2 / 0.01 = 0.05.
-  // Axis 1: K = 1, D = 0.001 * 0.25 * 30 / 0.02 = 0.375.
-  auto jump = [](double k, double a) {
-    double best = 0.0;
-    for (int g = 0; g <= 100000; ++g) best = std::max(best, k * Psi(g / 100000.0, a) - g / 1e5);
-    return best;
-  };
-  const double expected = std::max(jump(2.0, 1.5) + 0.05, jump(1.0, 1.5) + 0.375);
-  EXPECT_NEAR(SampledDataIndex(s, required), expected, 1e-3);
-  EXPECT_GT(jump(2.0, 1.5), 0.5);  // the case is not degenerate: the jump term matters
-  // A weak command (K Psi(s) <= s everywhere) leaves the drift alone.
-  s.bounds.tau_max = Vec::Constant(2, 1.0);
-  EXPECT_NEAR(SampledDataIndex(s, required), 0.375, 1e-12);
-}
-
-TEST(DrawsUnderTheSampledDataCondition, AllHaveAnIndexBelowOne) {
+TEST(CampaignDraws, CarryTheSampledFunnelRowsUnlessTheContinuousTimeCertificateIsAsked) {
   for (const CampaignPlant plant : kPlants) {
-    for (std::int64_t index = 0; index < 5; ++index) {
-      const CampaignDraw d = DrawCertifiedScenario(plant, 2, index, kDuration, true);
-      EXPECT_LT(SampledDataIndex(d.scenario, d.report.required_tau), 1.0)
-          << ToString(plant) << " run " << index;
+    SCOPED_TRACE(ToString(plant));
+    const CampaignDraw sampled = DrawCertifiedScenario(plant, 2, 0, kDuration);
+    EXPECT_TRUE(sampled.report.sampled.holds);
+    EXPECT_LT(sampled.report.sampled.index.maxCoeff(), 1.0);
+    int rows = 0;
+    for (const FeasibilityCondition& c : sampled.report.conditions) {
+      rows += c.name.rfind("sampled_funnel[", 0) == 0 ? 1 : 0;
+    }
+    EXPECT_EQ(rows, sampled.scenario.dimension);
+    const CampaignDraw continuous =
+        DrawCertifiedScenario(plant, 2, 0, kDuration, TimeModel::kContinuous);
+    for (const FeasibilityCondition& c : continuous.report.conditions) {
+      EXPECT_NE(c.name.rfind("sampled_funnel[", 0), 0u) << c.name;
     }
   }
+}
+
+// The property the sampled_funnel rows exist for, over random draws run in-process (the
+// campaign's own runner, short runs): every run of a design the certificate accepts stays in its
+// velocity funnel. Without the rows (the continuous-time certificate) most quadrotor draws of
+// these ranges leave it within the first seconds (docs/CAMPAIGN.md: 706 of 1000).
+TEST(RunsOfDesignsTheSampledCertificateAccepts, StayInTheVelocityFunnel) {
+  for (const CampaignPlant plant : kPlants) {
+    SCOPED_TRACE(ToString(plant));
+    CampaignOptions options;
+    options.plant = plant;
+    options.seed = 11;
+    options.duration_cap = 3.0;
+    for (std::int64_t index = 0; index < 8; ++index) {
+      const RunResult r = RunOne(options, index);
+      EXPECT_LT(r.summary.max_funnel_ratio, 1.0) << "run " << index;
+      EXPECT_FALSE(r.violation()) << "run " << index;
+    }
+  }
+}
+
+TEST(RunsOfDesignsOnlyTheContinuousTimeCertificateAccepts, LeaveTheFunnelWhenTheirIndexIsAboveOne) {
+  CampaignOptions options;
+  options.plant = CampaignPlant::kQuadrotor;
+  options.seed = 11;
+  options.duration_cap = 3.0;
+  options.time_model = TimeModel::kContinuous;
+  int refused_by_sampled = 0;
+  int exits = 0;
+  for (std::int64_t index = 0; index < 8; ++index) {
+    const RunResult r = RunOne(options, index);
+    const bool sampled_ok =
+        CheckScenarioFeasibility(r.draw.scenario, TimeModel::kSampled).feasible();
+    refused_by_sampled += sampled_ok ? 0 : 1;
+    if (r.funnel_exit) {
+      ++exits;
+      EXPECT_FALSE(sampled_ok) << "run " << index << " left the funnel, yet the sampled "
+                               << "certificate accepts it";
+    }
+  }
+  // The comparison is not empty: the continuous-time certificate lets funnel exits through.
+  EXPECT_GT(exits, 0);
+  EXPECT_GE(refused_by_sampled, exits);
 }
 
 }  // namespace

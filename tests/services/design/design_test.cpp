@@ -127,27 +127,24 @@ TEST(RunTube, StopsAtTheCapWithTheDistanceLeft) {
   EXPECT_GT(tube.distance_left, start - 5.0 * s.tube.k1 - 1e-9);  // ||c_dot|| < k1 in goal mode
 }
 
-TEST(CheckLimits, NamesTheSampledFunnelAndTheSpeedLimit) {
+TEST(CheckLimits, NamesTheSpeedLimitAndLeavesTheSampledFunnelToTheCertificate) {
   Scenario s = LoadScenario(kSmall);
   const FeasibilityReport report = CheckScenarioFeasibility(s);
   DesignLimits limits;
   limits.max_speed = 0.2;
   std::vector<FeasibilityCondition> rows = CheckLimits(s, report, limits);
+  ASSERT_EQ(rows.size(), 1u);
   const FeasibilityCondition* speed = Row(rows, "max_speed");
   ASSERT_NE(speed, nullptr);
   EXPECT_DOUBLE_EQ(speed->required, s.controller.v_max + s.controller.p_v.norm());
   EXPECT_FALSE(speed->holds);  // 0.2 + 0.057 > 0.2
-  const FeasibilityCondition* funnel = Row(rows, "sampled_funnel[1]");
-  ASSERT_NE(funnel, nullptr);
-  EXPECT_DOUBLE_EQ(funnel->required,
-                   s.sim.dt * report.psi.alpha * s.bounds.m_lower * s.controller.tau_max[1]);
-  EXPECT_TRUE(funnel->holds);  // q_v = 0.02 > 0.005 * alpha * 2.5
-  s.controller.q_v[1] = 0.5 * funnel->required;
-  rows = CheckLimits(s, report, limits);
-  EXPECT_FALSE(Row(rows, "sampled_funnel[1]")->holds);
-  limits = DesignLimits{};
-  limits.sampled_funnel = false;
-  EXPECT_TRUE(CheckLimits(s, report, limits).empty());
+  EXPECT_TRUE(CheckLimits(s, report, DesignLimits{}).empty());
+  // The sampled-data funnel is one of the certificate's own rows (one definition): a funnel
+  // too narrow for sim.dt makes Certify refuse the design, naming it.
+  s.controller.q_v[1] = 1e-4;
+  const CertificateFigures narrow = Certify(s);
+  EXPECT_FALSE(narrow.feasible);
+  EXPECT_NE(narrow.failure.find("sampled_funnel[1]"), std::string::npos) << narrow.failure;
 }
 
 TEST(VerifyDesign, RefusesADesignTheCertificateRefusesNamingTheCondition) {

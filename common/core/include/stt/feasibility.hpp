@@ -32,7 +32,34 @@ struct DesignInputs {
   PlantState initial_state;  // x(0), v(0) at t = 0
   // The unsafe sets at t = 0, when known (the scenario's); empty skips the start-clearance check.
   std::vector<Obstacle> initial_obstacles;
+  // s: the controller computes tau at t_k = k sample_period and the plant holds it until t_k+1
+  // (sim.dt in every run). Used by TimeModel::kSampled; must be > 0 there.
+  double sample_period = 0.0;
+  // N m, spacecraft only: the actuators' body-torque limit per axis (plant.body_torque_max); empty
+  // = no body_torque[i] rows. The allocator applies J T(q) J^-1 tau (common/plant).
+  Vec body_torque_max;
 };
+
+// The largest body torque |(J T(q) J^-1 tau)_i| of the spacecraft's allocation over every attitude
+// q (psi unrestricted: the certificate does not keep psi away from +-pi/2) and every principal
+// inertia with J_i / J_k <= inertia_ratio, for |tau_k| <= tau_bar_k (docs/CERTIFICATE.md,
+// "Spacecraft body torque"):
+//   axis 0: sqrt(tau_bar_0^2 + (rho tau_bar_2)^2)
+//   axis 1: tau_bar_1 + rho tau_bar_0
+//   axis 2: sqrt(tau_bar_2^2 + (rho tau_bar_0)^2)
+// The designer's bounds give rho = m_i / m_lower (1/m_i <= J_k <= 1/m_lower).
+Vec SpacecraftBodyTorqueBound(const Vec& tau_bar, double inertia_ratio);
+
+// How the command reaches the plant (docs/CERTIFICATE.md, "Sampled-data execution").
+enum class TimeModel : std::uint8_t {
+  // Every run: tau held for DesignInputs::sample_period. Adds the sampled_funnel[i] rows. The
+  // default.
+  kSampled = 0,
+  // The paper's continuous-time statement (no sampled_funnel rows). For comparison only: a design
+  // accepted this way can leave the velocity funnel when run.
+  kContinuous = 1,
+};
+const char* ToString(TimeModel model);  // "sampled" or "continuous"
 
 // Which bound on ||d v_r / dt|| (Lemma lemm:a_r) enters eqn:tau_bar_feas.
 enum class AccelerationBound : std::uint8_t {
@@ -87,8 +114,36 @@ struct AccelerationBoundFigures {
   bool feasible = false;                // the verdict with this bound: tau_holds and the rest
 };
 
+// The sampled-data funnel condition (docs/CERTIFICATE.md, "Sampled-data execution"), per axis i,
+// in units of the narrowest funnel half-width q_v,i:
+//   overshoot_i  = sup_{0<=s<=1} (K_hi,i Psi(s) - s),  K_hi,i = dt m_i tau_bar_i / q_v,i
+//   undershoot_i = sup_{0<=s<=1} (s - K_lo,i Psi(s)),  K_lo,i = dt m_lower tau_bar_i / q_v,i
+//   drift_i      = dt (V_M^max_i + m_i d_bar_i + mu_v (p_v,i - q_v,i) + a_r,step) / q_v,i
+//   index_i      = max(overshoot_i, undershoot_i) + drift_i + grid_i
+// with a_r,step = a_r + v_bar (alpha + theta) dt A / r_lo (the one-step difference of v_r, which
+// also sees the velocity change within the step, A = ||m_i tau_bar + V_M^max + m_i d_bar||) and
+// grid_i what bounding the suprema from above costs over their values on a grid of 4001 points
+// (cell by cell, from the monotonicity of Psi). index_i < 1 keeps
+// |eps_v,i| < 1 from one sample to the next (held command, diagonal M with m_lower <= 1/M_ii <=
+// m_i); the continuous-time certificate has no such condition.
+struct SampledDataFunnelFigures {
+  double sample_period = 0.0;                // s (dt)
+  double reference_acceleration_step = 0.0;  // a_r,step (units/s^2)
+  Vec overshoot;                             // on the grid
+  Vec undershoot;                            // on the grid
+  Vec drift;
+  Vec grid;            // index - max(overshoot, undershoot) - drift
+  Vec index;           // NaN when it cannot be computed (dt <= 0, bad psi_a, ...)
+  bool holds = false;  // index_i < 1 on every axis
+};
+SampledDataFunnelFigures ComputeSampledDataFunnel(const DesignInputs& design,
+                                                  const BoundedTransformConstants& psi,
+                                                  double reference_acceleration,
+                                                  double guaranteed_radius);
+
 struct FeasibilityReport {
   AccelerationBound bound = AccelerationBound::kSound;  // what `conditions` and the verdict use
+  TimeModel time_model = TimeModel::kSampled;  // kSampled: `conditions` has sampled_funnel rows
   TubeRateBounds rates;
   BoundedTransformConstants psi;
   double reference_acceleration = 0.0;  // a_r of `bound`
@@ -96,8 +151,15 @@ struct FeasibilityReport {
   double initial_radius = 0.0;          // r(0) of the tube at t = 0 (the start the run has)
   double required_v = 0.0;              // right-hand side of eqn:v_bar_feas
   Vec required_tau;                     // right-hand side of eqn:tau_bar_feas per axis (`bound`)
-  AccelerationBoundFigures sound;       // both bounds, whichever `bound` is
+  // Both bounds, whichever `bound` is; their `feasible` is the continuous-time verdict (every
+  // condition but the sampled_funnel rows), as the paper states it.
+  AccelerationBoundFigures sound;
   AccelerationBoundFigures paper;
+  // Computed with `bound`'s a_r whatever `time_model` is, so the report can show both verdicts.
+  SampledDataFunnelFigures sampled;
+  // SpacecraftBodyTorqueBound(tau_bar, m_i / m_lower) when DesignInputs::body_torque_max is given
+  // (N m, per body axis; the body_torque[i] rows compare it with the limit); empty otherwise.
+  Vec body_torque_bound;
   std::vector<FeasibilityCondition> conditions;
   bool feasible() const;
   // The first failing condition, or nullptr.
@@ -111,6 +173,7 @@ struct FeasibilityReport {
 // design (that is a report, not an error). Parameters the tube or the controller would refuse
 // make the start conditions fail, naming the parameter.
 FeasibilityReport CheckFeasibility(const DesignInputs& design,
-                                   AccelerationBound bound = AccelerationBound::kSound);
+                                   AccelerationBound bound = AccelerationBound::kSound,
+                                   TimeModel time_model = TimeModel::kSampled);
 
 }  // namespace stt

@@ -106,8 +106,10 @@ std::vector<Obstacle> InitialObstacles(const Scenario& scenario);
 DesignInputs DesignFromScenario(const Scenario& scenario);
 
 // The offline feasibility report of the scenario's design (CheckFeasibility of
-// DesignFromScenario, which includes the unsafe sets at t = 0).
-FeasibilityReport CheckScenarioFeasibility(const Scenario& scenario);
+// DesignFromScenario, which includes the unsafe sets at t = 0 and sample_period = sim.dt), with
+// the sound bound; sampled at sim.dt unless told otherwise (kContinuous: for comparison only).
+FeasibilityReport CheckScenarioFeasibility(const Scenario& scenario,
+                                           TimeModel time_model = TimeModel::kSampled);
 
 // The YAML spelling (ToString(PlantModel) is in stt/plant/plant_config.hpp).
 const char* ToString(Method m);

@@ -67,6 +67,22 @@ struct CertificateEntry {
   bool holds() const { return inside.exceedances == 0; }
 };
 
+// The spacecraft's body torque J T(x) J^-1 tau (the allocator's output, per body axis) against the
+// certificate's bound on it (FeasibilityReport::body_torque_bound, condition body_torque[i]).
+// Present only for a spacecraft whose scenario states plant.body_torque_max. Unlike the entries,
+// it is not split by Assumption 4: the bound is a property of the allocation at every attitude.
+struct BodyTorqueCheck {
+  bool present = false;
+  Vec observed;   // N m, max over the run of |tau_body,i|
+  Vec bound;      // N m, the certificate's bound (SpacecraftBodyTorqueBound)
+  Vec limit;      // N m, plant.body_torque_max
+  double t = -1;  // s, time of the largest observed / bound share
+  std::int64_t samples = 0;
+  std::int64_t exceedances = 0;  // steps with some |tau_body,i| beyond bound_i (tolerance below)
+  double ratio() const;          // max_i observed_i / bound_i; NaN when nothing was measured
+  bool holds() const { return exceedances == 0; }
+};
+
 struct CertificateReport {
   // The design passed stt-check and the run uses the method stt-check certifies (the paper's
   // input-constrained one): an exceedance inside the certificate's premises fails the run.
@@ -79,12 +95,13 @@ struct CertificateReport {
   std::int64_t flagged_pairs = 0;    // pairs not differenced: a command was not the law's
   std::int64_t held_samples = 0;     // repeated (held) tube samples, and commands in realtime
   std::array<CertificateEntry, kCertifiedQuantityCount> entries;
+  BodyTorqueCheck body_torque;
 
   const CertificateEntry& entry(CertifiedQuantity q) const {
     return entries[static_cast<std::size_t>(q)];
   }
-  // "certificate exceeded: <name>" for every judged entry that does not hold; empty unless
-  // certified.
+  // "certificate exceeded: <name>" for every judged entry that does not hold (and
+  // "certificate exceeded: body_torque"); empty unless certified.
   std::vector<std::string> exceeded() const;
 };
 
@@ -116,6 +133,7 @@ class CertificateMonitor {
   Eigen::Index dimension_;
   bool realtime_;
   Vec tau_max_;
+  Vec inertia_;  // kg m^2, spacecraft with a body_torque check: the plant's J
   // The previous tube sample and the previous command of the law. Vec has a fixed capacity
   // (kMaxDimension), so keeping them never allocates.
   bool have_tube_ = false;

@@ -48,7 +48,10 @@ class RunOutputWriter {
  public:
   // Creates the folder if needed and opens both CSV files; throws std::runtime_error naming the
   // path when it cannot.
-  RunOutputWriter(const std::string& directory, int dimension, OutputOptions options);
+  // `spacecraft_inertia` (kg m^2, the plant's J) non-empty: the trace also has the allocator's
+  // body torque J T(x) J^-1 tau, columns tau_body0..2 (N m).
+  RunOutputWriter(const std::string& directory, int dimension, OutputOptions options,
+                  const Vec& spacecraft_inertia = Vec());
 
   void write_step(const StepRecord& record, const std::vector<Obstacle>& truth);
   // Flushes the CSV files and writes summary.json.
@@ -59,6 +62,7 @@ class RunOutputWriter {
   std::string directory_;
   int n_;
   OutputOptions options_;
+  Vec spacecraft_inertia_;
   OutputFile trace_;
   OutputFile obstacles_;
   std::string line_;  // reused row buffer

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "stt/plant/plant_config.hpp"
+#include "stt/plant/spacecraft_allocation.hpp"
 #include "stt/types.hpp"
 
 namespace stt::plant {
@@ -73,12 +74,7 @@ std::unique_ptr<Plant> MakePlant(const PlantConfig& config, int dimension);
 Eigen::Matrix3d EulerRotation(const Vec& q);
 // Principal angles of R: phi, theta in (-pi, pi], psi in [-pi/2, pi/2].
 Vec EulerFromRotation(const Eigen::Matrix3d& rotation);
-// T(q) with omega_body = T(q) q_dot:
-//   [ cos(theta) cos(psi)  0  -sin(theta) ]
-//   [ -sin(psi)            1   0          ]
-//   [ sin(theta) cos(psi)  0   cos(theta) ]
-// det T = cos(psi).
-Eigen::Matrix3d EulerRateMatrix(const Vec& q);
+// T(q) with omega_body = T(q) q_dot: EulerRateMatrix, in stt/plant/spacecraft_allocation.hpp.
 // T(q)^-1 in closed form (undefined at cos(psi) = 0).
 Eigen::Matrix3d InverseEulerRateMatrix(const Vec& q);
 // The representation of `principal` (any Euler triple of the same rotation) nearest to

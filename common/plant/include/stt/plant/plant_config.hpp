@@ -28,8 +28,12 @@ struct DisturbanceConfig {
 
 struct PlantConfig {
   PlantModel model = PlantModel::kPlanarBody;
-  double mass = 0.0;     // kg (planar_body, quadrotor)
-  Vec inertia;           // kg m^2, principal moments (spacecraft)
+  double mass = 0.0;  // kg (planar_body, quadrotor)
+  Vec inertia;        // kg m^2, principal moments (spacecraft)
+  // N m, spacecraft: the actuators' limit on each body-torque axis, |(J T(q) J^-1 tau)_i| <=
+  // body_torque_max_i (the allocator's output, not the generalized command); empty = not stated.
+  // Read by the certificate (condition body_torque[i]) and the run's monitor, not by the plant.
+  Vec body_torque_max;
   double damping = 0.0;  // N s/m or N m s/rad, viscous
   DisturbanceConfig disturbance;
   Vec x0;  // configuration at t = 0
