@@ -211,7 +211,8 @@ TEST(CheckFeasibility, RefusesTheQuadrotorWithThePaperGainsThatThePaperStatement
   const FeasibilityReport sampled_paper =
       CheckFeasibility(QuadrotorPaperGains(), AccelerationBound::kPaper);
   EXPECT_FALSE(sampled_paper.feasible());
-  EXPECT_EQ(sampled_paper.first_failure()->name, "sampled_funnel[0]");
+  EXPECT_EQ(sampled_paper.first_failure()->name.rfind("sampled_funnel[", 0), 0u)
+      << sampled_paper.failure_message();
 }
 
 // exp(-nu r) underflows to 0 for nu r > ~745: the literal formula gave r_lo = +inf.

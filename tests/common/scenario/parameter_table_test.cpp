@@ -38,7 +38,8 @@ std::string Text(double value) {
 
 // The valid base scenario that holds `key`: the 3-D RT-STT spacecraft for its own keys.
 const std::string& BaseFor(const std::string& key) {
-  const bool spacecraft = key.rfind("rt_stt", 0) == 0 || key == "plant.inertia";
+  const bool spacecraft =
+      key.rfind("rt_stt", 0) == 0 || key == "plant.inertia" || key == "plant.body_torque_max";
   return spacecraft ? test::kValid3dRtStt : test::kValid2d;
 }
 

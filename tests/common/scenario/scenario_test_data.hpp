@@ -101,6 +101,7 @@ method: rt_stt
 plant:
   model: spacecraft
   inertia: [1.5, 1.2, 1.0]
+  body_torque_max: [5.0, 5.0, 5.0]
   damping: 0.05
   x0: [0.1, 0.0, -0.1]
 bounds:

@@ -56,6 +56,7 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.plant.model, b.plant.model);
   EXPECT_SAME_DOUBLE(a.plant.mass, b.plant.mass, "plant.mass");
   ExpectSameVec(a.plant.inertia, b.plant.inertia, "plant.inertia");
+  ExpectSameVec(a.plant.body_torque_max, b.plant.body_torque_max, "plant.body_torque_max");
   EXPECT_SAME_DOUBLE(a.plant.damping, b.plant.damping, "plant.damping");
   ExpectSameVec(a.plant.disturbance.bound, b.plant.disturbance.bound, "plant.disturbance.bound");
   EXPECT_EQ(a.plant.disturbance.seed, b.plant.disturbance.seed);
@@ -387,7 +388,7 @@ void CollectKeys(const YAML::Node& node, const std::string& path, std::set<std::
 
 TEST(WrittenScenarios, HoldEveryKeyOfTheParameterTableAndNoOther) {
   // Between them these write every optional key: disturbance, list, random, rt_stt, inertia,
-  // mass.
+  // body_torque_max, mass.
   Scenario planar = ParseScenario(test::kValid2d);
   planar.method = Method::kRtStt;
   planar.rt_stt = RtSttParameters{100.0, 2.0};

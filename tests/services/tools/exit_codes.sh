@@ -36,19 +36,25 @@ for s in mobile_robot_2d quadrotor_3d spacecraft_attitude comparison_input_const
   grep -q "FEASIBLE: every condition holds" "$work/out" || fail "stt-check $s printed no verdict"
 done
 # The paper's gains, refused by the sound bound of Lemma 3 (docs/CERTIFICATE.md). The quadrotor's
-# is certified by the paper's statement of the lemma (--bound paper), the spacecraft's by neither.
+# is certified by the paper's certificate (its statement of the lemma, --bound paper, in continuous
+# time, --continuous-time), the spacecraft's by neither; sampled at dt even --bound paper refuses
+# the quadrotor's (sampled_funnel).
 expect 1 "condition tau_bar[0] fails: required 15.43" "$check" \
   "$src/deploy/scenarios/spacecraft_paper_gains.yaml"
 grep -q "tau_bar\[2\] .* NO " "$work/out" || fail "stt-check table does not mark tau_bar[2] NO"
-expect 1 "(sound bound): condition tau_bar[0] fails: required 23.01" "$check" \
+expect 1 "(sound bound, sampled time): condition tau_bar[0] fails: required 23.01" "$check" \
   "$src/deploy/scenarios/quadrotor_3d_paper_gains.yaml"
 grep -qE "^verdict +INFEASIBLE +FEASIBLE" "$work/out" ||
   fail "stt-check does not print the sound and the paper's verdicts side by side"
 grep -qE "^required tau\[2\] +25\.05.* +9\.41.* +10" "$work/out" ||
   fail "stt-check does not print the required tau of both bounds"
-expect 0 "" "$check" --bound paper "$src/deploy/scenarios/quadrotor_3d_paper_gains.yaml"
+expect 0 "" "$check" --bound paper --continuous-time \
+  "$src/deploy/scenarios/quadrotor_3d_paper_gains.yaml"
 grep -q "this report uses: paper" "$work/out" || fail "stt-check --bound paper did not use it"
-expect 1 "(paper bound): condition tau_bar[0] fails: required 17.05" "$check" --bound paper \
+grep -q "this report uses: continuous time" "$work/out" || fail "--continuous-time not used"
+expect 1 "(paper bound, sampled time): condition sampled_funnel[" "$check" --bound paper \
+  "$src/deploy/scenarios/quadrotor_3d_paper_gains.yaml"
+expect 1 "(paper bound, sampled time): condition tau_bar[0] fails: required 17.05" "$check" --bound paper \
   "$src/deploy/scenarios/spacecraft_paper_gains.yaml"
 expect 2 "--bound" "$check" --bound loose "$src/deploy/scenarios/quadrotor_3d.yaml"
 
