@@ -3,7 +3,10 @@
 # stt-plant-sim, over Fast DDS with the loopback profile by default.
 #
 #   deploy/launch.sh SCENARIO [--realtime] [--out DIR] [--profile XML] [--domain ID]
-#                    [--timeout S] [-- EXTRA ARGS FOR EVERY PROCESS]
+#                    [--timeout S] [--record BAG] [-- EXTRA ARGS FOR EVERY PROCESS]
+#
+# --record BAG: stt-record records every rt/ topic of the run into the ROS 2 bag folder BAG
+# (created; docs/RECORDING.md), started before the stack and stopped (SIGINT) after it.
 #
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
@@ -27,6 +30,7 @@ out=""
 realtime=()
 timeout=5
 extra=()
+record=""
 
 usage() { sed -n '2,/^[^#]/s/^# \{0,1\}//p' "${BASH_SOURCE[0]}" >&2; exit "$EXIT_CONFIG"; }
 (( $# >= 1 )) || usage
@@ -38,6 +42,7 @@ while (( $# )); do
     --profile) profile=${2:?--profile needs a file}; shift 2 ;;
     --domain) domain=${2:?--domain needs an id}; shift 2 ;;
     --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
+    --record) record=${2:?--record needs a bag folder}; shift 2 ;;
     --) shift; extra=("$@"); break ;;
     -h|--help) usage ;;
     -*) echo "launch.sh: unknown option $1" >&2; usage ;;
@@ -89,6 +94,16 @@ stop_interrupted() {
   exit "$EXIT_INTERRUPTED"
 }
 
+if [[ -n $record ]]; then
+  [[ -x $bin_dir/stt-record ]] || { echo "launch.sh: $bin_dir/stt-record missing" >&2; stop_all; exit "$EXIT_CONFIG"; }
+  spawn "$out/stt-record.console.log" "$bin_dir/stt-record" --out "$record" --profile "$profile" \
+    --domain "$domain" --quiet --ready-file "$out/stt-record.ready"
+  recorder=$SPAWNED_PID
+  while [[ ! -f $out/stt-record.ready ]]; do
+    kill -0 "$recorder" 2>/dev/null || { cat "$out/stt-record.console.log" >&2; stop_all; exit "$EXIT_CONFIG"; }
+    sleep 0.05
+  done
+fi
 for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
 echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out"
 
@@ -137,6 +152,12 @@ deadline=$((SECONDS + 3))
 for n in stt-obstacle-tracker stt-tube-generator stt-controller; do
   while kill -0 "${pid_of[$n]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
 done
+if [[ -n $record ]]; then
+  sleep 0.5  # the last samples in flight
+  kill -INT "$recorder" 2>/dev/null
+  while kill -0 "$recorder" 2>/dev/null && (( SECONDS < deadline + 15 )); do sleep 0.1; done
+  tail -n 1 "$out/stt-record.console.log"
+fi
 stop_all
 echo "launch.sh: stt-plant-sim exited with $rc ($( ((rc == EXIT_TASK_MET)) && echo "task met" || echo "see $out/stt-plant-sim.log"))"
 exit $rc

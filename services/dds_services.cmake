@@ -4,3 +4,7 @@ add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/plant_simulator ${CMAKE_CURRENT_BINAR
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/obstacle_tracker ${CMAKE_CURRENT_BINARY_DIR}/obstacle_tracker)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/tube_generator ${CMAKE_CURRENT_BINARY_DIR}/tube_generator)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/controller ${CMAKE_CURRENT_BINARY_DIR}/controller)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/bag ${CMAKE_CURRENT_BINARY_DIR}/bag)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_record ${CMAKE_CURRENT_BINARY_DIR}/stt_record)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_bag ${CMAKE_CURRENT_BINARY_DIR}/stt_bag)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_replay ${CMAKE_CURRENT_BINARY_DIR}/stt_replay)

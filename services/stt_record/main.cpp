@@ -1,0 +1,472 @@
+// stt-record: records topics of a running stack into a ROS 2 bag (rosbag2 sqlite3 layout),
+// generically. A DomainParticipantListener sees every writer (and reader) announced in the
+// domain with its topic name, type name and QoS; for each topic that passes the filters the
+// recorder registers a raw-payload type under the discovered type name and creates a reader
+// matching the writer's reliability and durability (KEEP_ALL). No per-type code: a topic added
+// later is recorded without a rebuild, its definition looked up by type name in the IDL folders.
+// The DDS listener only copies the payload into a queue; one writer thread owns SQLite and
+// commits a batch every --batch messages or --batch-ms. Timestamps: receive time (system clock,
+// ns since the epoch, as rosbag2), or --source-timestamp.
+// SIGINT/SIGTERM stop it: the queue is drained, the last batch committed, metadata.yaml written.
+// Exit codes: 0 recorded and closed, 2 bad option/profile/output folder, 4 DDS or storage error.
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "stt/bag/bag.hpp"
+#include "stt/bag/dds_qos.hpp"
+#include "stt/bag/raw_type.hpp"
+#include "stt/dds/participant.hpp"
+#include "stt/dds/service.hpp"
+#include "stt/dds/topics.hpp"
+
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+using stt::bag::Qos;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kExitOk = 0, kExitConfig = 2, kExitFault = 4;
+
+std::int64_t WallNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+struct Options {
+  std::string out;
+  std::string profile;
+  int domain = 0;
+  std::vector<std::string> topics;   // exact names (ROS or DDS style); empty: all rt/ topics
+  std::vector<std::string> exclude;  // regexes on the ROS name
+  std::string regex;                 // include regex on the ROS name
+  int batch = 1000;
+  double batch_ms = 100.0;
+  std::vector<std::string> definitions;
+  bool source_timestamp = false;
+  double duration = 0.0;  // s, 0 = until a signal
+  std::string ready_file;
+  bool quiet = false;
+};
+
+// Decides which topics are recorded (ROS names).
+class TopicFilter {
+ public:
+  explicit TopicFilter(const Options& o) {
+    for (const std::string& t : o.topics)
+      exact_.insert(stt::bag::RosTopicName(stt::bag::DdsTopicName(t)));
+    for (const std::string& e : o.exclude) exclude_.emplace_back(e);
+    if (!o.regex.empty()) include_ = std::regex(o.regex);
+    has_include_ = !o.regex.empty();
+  }
+  bool operator()(const std::string& dds_topic) const {
+    if (dds_topic.rfind("rt/", 0) != 0) return false;  // ROS 2 topics only
+    const std::string name = stt::bag::RosTopicName(dds_topic);
+    for (const std::regex& r : exclude_) {
+      if (std::regex_match(name, r)) return false;
+    }
+    if (!exact_.empty() || has_include_) {
+      return exact_.count(name) > 0 || (has_include_ && std::regex_match(name, include_));
+    }
+    return true;
+  }
+
+ private:
+  std::set<std::string> exact_;
+  std::vector<std::regex> exclude_;
+  std::regex include_;
+  bool has_include_ = false;
+};
+
+// One item for the writer thread.
+struct Item {
+  std::size_t topic = 0;  // recorder topic index
+  std::int64_t stamp_ns = 0;
+  std::vector<std::uint8_t> bytes;
+};
+
+// The queue from the DDS listener threads to the writer thread: the listener holds the lock only
+// to append (it never waits for SQLite).
+class Queue {
+ public:
+  void push(Item&& item) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      items_.push_back(std::move(item));
+      max_depth_ = std::max(max_depth_, items_.size());
+    }
+    cv_.notify_one();
+  }
+  // Waits up to `wait` for items and takes them all.
+  std::deque<Item> take(std::chrono::milliseconds wait) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, wait, [this] { return !items_.empty(); });
+    std::deque<Item> out;
+    out.swap(items_);
+    return out;
+  }
+  std::size_t max_depth() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return max_depth_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<Item> items_;
+  std::size_t max_depth_ = 0;
+};
+
+struct TopicState {
+  std::string dds_name, ros_name, dds_type;
+  std::vector<Qos> writers;  // offered QoS of every writer seen (guarded by Recorder::mutex_)
+  std::set<std::string> writer_guids;
+  Qos reader_qos;
+  fdds::DataReader* reader = nullptr;
+};
+
+class Recorder;
+
+// Per-topic data listener: copies each valid sample into the queue.
+class SampleListener final : public fdds::DataReaderListener {
+ public:
+  SampleListener(std::size_t index, Queue& queue, bool source_timestamp)
+      : index_(index), queue_(queue), source_timestamp_(source_timestamp) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    stt::bag::RawSample sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const std::int64_t stamp =
+          source_timestamp_ ? static_cast<std::int64_t>(info.source_timestamp.to_ns()) : WallNs();
+      queue_.push(Item{index_, stamp, std::move(sample.bytes)});
+      sample.bytes = {};
+    }
+  }
+
+ private:
+  std::size_t index_;
+  Queue& queue_;
+  bool source_timestamp_;
+};
+
+class Recorder final : public fdds::DomainParticipantListener {
+ public:
+  Recorder(const Options& o, stt::bag::BagWriter& bag) : o_(o), filter_(o), bag_(bag) {}
+
+  // Discovery callbacks (Fast DDS threads): note what was seen; entities are created by the
+  // main thread (creating them inside a discovery callback can deadlock).
+  void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
+    const std::string topic = info.info.topicName().to_string();
+    if (!filter_(topic)) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.push_back({topic, info.info.typeName().to_string(), stt::bag::QosOfWriter(info.info),
+                        true, GuidText(info.info.guid())});
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant*,
+                               rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status != rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
+    const std::string topic = info.info.topicName().to_string();
+    if (!filter_(topic)) return;
+    // A reader tells the topic and type before its writer exists: subscribing then means the
+    // writer's first sample is not missed (volatile writers do not resend).
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.push_back(
+        {topic, info.info.typeName().to_string(), stt::bag::QosOfReader(info.info), false, ""});
+  }
+
+  int run() {
+    fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+    fdds::DomainParticipantQos pqos;
+    factory->get_participant_qos_from_profile(stt::dds::kParticipantProfile, pqos);
+    pqos.name("stt-record");
+    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(o_.domain), pqos, this,
+                                               fdds::StatusMask::none());
+    if (participant_ == nullptr) {
+      std::cerr << "stt-record: could not create the participant in domain " << o_.domain << "\n";
+      return kExitFault;
+    }
+    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (subscriber_ == nullptr) return shutdown("could not create the subscriber", kExitFault);
+    std::thread writer([this] { write_loop(); });
+    std::cout << "READY stt-record " << bag_.db_path() << std::endl;
+    if (!o_.ready_file.empty()) std::ofstream(o_.ready_file) << "stt-record recording\n";
+    const bool tty = !o_.quiet && ::isatty(STDERR_FILENO);
+    const auto start = Clock::now();
+    auto next_progress = start;
+    while (!stt::dds::StopRequested() && !writer_failed_) {
+      if (o_.duration > 0 && stt::dds::Seconds(Clock::now() - start) >= o_.duration) break;
+      create_pending();
+      if (tty && Clock::now() >= next_progress) {
+        progress(start);
+        next_progress += std::chrono::milliseconds(500);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (tty) std::fprintf(stderr, "\n");
+    // Readers first (no callback runs after this), then the writer thread drains the queue.
+    participant_->set_listener(nullptr);
+    for (auto& t : topics_) {
+      if (t->reader != nullptr) t->reader->set_listener(nullptr);
+    }
+    participant_->delete_contained_entities();
+    stop_writer_ = true;
+    writer.join();
+    const int code = writer_failed_ ? kExitFault : kExitOk;
+    factory->delete_participant(participant_);
+    participant_ = nullptr;
+    try {
+      bag_.close();
+    } catch (const stt::bag::BagError& e) {
+      std::cerr << "stt-record: " << e.what() << "\n";
+      return kExitFault;
+    }
+    if (!writer_error_.empty()) std::cerr << "stt-record: " << writer_error_ << "\n";
+    std::cout << "stt-record: " << bag_.message_count() << " messages on " << bag_.topics().size()
+              << " topics, " << bag_.bytes_written() << " bytes of payload, max queue "
+              << queue_.max_depth() << " -> " << bag_.db_path() << std::endl;
+    return code;
+  }
+
+ private:
+  struct Seen {
+    std::string topic, type;
+    Qos qos;
+    bool writer;
+    std::string guid;
+  };
+
+  static std::string GuidText(const rtps::GUID_t& g) {
+    std::ostringstream s;
+    s << g;
+    return s.str();
+  }
+
+  int shutdown(const std::string& why, int code) {
+    std::cerr << "stt-record: " << why << "\n";
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
+    return code;
+  }
+
+  void create_pending() {
+    std::vector<Seen> seen;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      seen.swap(pending_);
+    }
+    for (const Seen& s : seen) {
+      auto it = index_.find(s.topic);
+      if (it == index_.end()) {
+        if (!subscribe(s)) continue;
+        it = index_.find(s.topic);
+      }
+      TopicState& t = *topics_[it->second];
+      if (t.dds_type != s.type) {
+        std::cerr << "stt-record: " << s.topic << ": endpoint of type " << s.type
+                  << " ignored (recording type " << t.dds_type << ")\n";
+        continue;
+      }
+      if (s.writer) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (t.writer_guids.insert(s.guid).second) t.writers.push_back(s.qos);
+      }
+    }
+  }
+
+  bool subscribe(const Seen& s) {
+    if (participant_->find_type(s.type).empty()) {
+      fdds::TypeSupport type(new stt::bag::RawPayloadType(s.type));
+      if (type.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+        std::cerr << "stt-record: could not register type " << s.type << "\n";
+        return false;
+      }
+    }
+    fdds::Topic* topic = participant_->create_topic(s.topic, s.type, fdds::TOPIC_QOS_DEFAULT);
+    if (topic == nullptr) {
+      std::cerr << "stt-record: could not create topic " << s.topic << " (" << s.type << ")\n";
+      return false;
+    }
+    auto state = std::make_unique<TopicState>();
+    state->dds_name = s.topic;
+    state->ros_name = stt::bag::RosTopicName(s.topic);
+    state->dds_type = s.type;
+    state->reader_qos = s.qos;
+    if (!s.writer)
+      state->reader_qos.durability = 2;  // a reader's durability says nothing of the writer's
+    const std::size_t index = topics_.size();
+    listeners_.push_back(std::make_unique<SampleListener>(index, queue_, o_.source_timestamp));
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      topics_.push_back(std::move(state));
+      index_[s.topic] = index;
+    }
+    TopicState& t = *topics_[index];
+    t.reader =
+        subscriber_->create_datareader(topic, stt::bag::RecordingReaderQos(t.reader_qos),
+                                       listeners_.back().get(), fdds::StatusMask::data_available());
+    if (t.reader == nullptr) {
+      std::cerr << "stt-record: could not create a reader of " << s.topic << "\n";
+      return false;
+    }
+    if (!o_.quiet) {
+      std::cerr << "stt-record: subscribed to " << t.ros_name << " ["
+                << stt::bag::RosTypeName(s.type) << "] ("
+                << (t.reader_qos.reliability == 1 ? "reliable" : "best effort") << ", "
+                << (t.reader_qos.durability == 1 ? "transient local" : "volatile") << ")\n";
+    }
+    return true;
+  }
+
+  // Writer thread: the only user of the database.
+  void write_loop() {
+    std::map<std::size_t, std::int64_t> bag_ids;
+    try {
+      for (;;) {
+        const bool last = stop_writer_.load();
+        std::deque<Item> items = queue_.take(std::chrono::milliseconds(20));
+        for (Item& item : items) {
+          auto it = bag_ids.find(item.topic);
+          if (it == bag_ids.end()) it = bag_ids.emplace(item.topic, add_topic(item.topic)).first;
+          bag_.write(it->second, item.stamp_ns, item.bytes.data(), item.bytes.size());
+        }
+        bag_.maybe_commit();
+        messages_ = bag_.message_count();
+        bytes_ = bag_.bytes_written();
+        if (last && items.empty()) break;
+      }
+    } catch (const stt::bag::BagError& e) {
+      writer_error_ = e.what();
+      writer_failed_ = true;
+    }
+  }
+
+  // The bag's topic row: the QoS of the writers seen so far (the reader's when none yet).
+  std::int64_t add_topic(std::size_t index) {
+    std::string dds_name, dds_type;
+    std::vector<Qos> qos;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const TopicState& t = *topics_[index];
+      dds_name = t.dds_name;
+      dds_type = t.dds_type;
+      qos = t.writers.empty() ? std::vector<Qos>{t.reader_qos} : t.writers;
+    }
+    const std::string type = stt::bag::RosTypeName(dds_type);
+    return bag_.add_topic(stt::bag::RosTopicName(dds_name), type, stt::bag::QosProfilesYaml(qos),
+                          stt::bag::FindDefinition(type, o_.definitions));
+  }
+
+  void progress(Clock::time_point start) {
+    std::fprintf(stderr, "\rstt-record: %.1f s, %llu messages, %.2f MB, %zu topics   ",
+                 stt::dds::Seconds(Clock::now() - start),
+                 static_cast<unsigned long long>(messages_.load()),
+                 static_cast<double>(bytes_.load()) / 1e6, index_.size());
+  }
+
+  const Options& o_;
+  TopicFilter filter_;
+  stt::bag::BagWriter& bag_;
+  Queue queue_;
+  std::mutex mutex_;  // pending_, topics_ (vector and QoS lists), index_
+  std::vector<Seen> pending_;
+  std::vector<std::unique_ptr<TopicState>> topics_;
+  std::map<std::string, std::size_t> index_;
+  std::vector<std::unique_ptr<SampleListener>> listeners_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::atomic<bool> stop_writer_{false}, writer_failed_{false};
+  std::atomic<std::uint64_t> messages_{0}, bytes_{0};
+  std::string writer_error_;
+};
+
+std::string DefaultOut() {
+  const std::time_t now = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "rosbag2_%Y_%m_%d-%H_%M_%S", std::localtime(&now));
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  o.profile = std::getenv("STT_DDS_PROFILE") ? std::getenv("STT_DDS_PROFILE") : STT_DEFAULT_PROFILE;
+  o.definitions = {STT_IDL_DIR};
+  CLI::App app("stt-record: record topics of a running stack into a ROS 2 bag (rosbag2 sqlite3)");
+  app.add_option("-o,--out", o.out, "bag folder to create (default rosbag2_<date>-<time>)");
+  app.add_option("--profile", o.profile,
+                 "Fast DDS XML profile file (participant 'stt_participant')")
+      ->capture_default_str();
+  app.add_option("--domain", o.domain, "DDS domain id")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("--topics", o.topics, "record only these topics (/stt/plant_state or rt/stt/...)");
+  app.add_option("-e,--regex", o.regex, "record only topics whose ROS name matches this regex");
+  app.add_option("-x,--exclude", o.exclude,
+                 "skip topics whose ROS name matches (regex; repeatable)");
+  app.add_option("--batch", o.batch, "messages per transaction")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--batch-ms", o.batch_ms, "ms at most between commits")
+      ->check(CLI::Range(1.0, 60000.0))
+      ->capture_default_str();
+  app.add_option("--definitions", o.definitions, "IDL folders searched for message definitions")
+      ->capture_default_str();
+  app.add_flag("--source-timestamp", o.source_timestamp,
+               "store the writer's source timestamp instead of the receive time");
+  app.add_option("--duration", o.duration, "stop after this many s (0: at SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--ready-file", o.ready_file, "file written once the recorder is listening");
+  app.add_flag("-q,--quiet", o.quiet, "no progress line, no subscription messages");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitConfig;
+  }
+  try {
+    TopicFilter check(o);
+  } catch (const std::regex_error& e) {
+    std::cerr << "stt-record: --regex/--exclude: invalid regular expression: " << e.what() << "\n";
+    return kExitConfig;
+  }
+  if (o.out.empty()) o.out = DefaultOut();
+  try {
+    stt::dds::LoadProfiles(o.profile, {}, {});
+  } catch (const stt::dds::ConfigError& e) {
+    std::cerr << "stt-record: " << e.what() << "\n";
+    return kExitConfig;
+  }
+  std::unique_ptr<stt::bag::BagWriter> bag;
+  try {
+    bag = std::make_unique<stt::bag::BagWriter>(o.out, o.batch, o.batch_ms);
+  } catch (const stt::bag::BagError& e) {
+    std::cerr << "stt-record: " << e.what() << "\n";
+    return kExitConfig;
+  }
+  stt::dds::InstallStopHandlers();
+  Recorder recorder(o, *bag);
+  return recorder.run();
+}

@@ -1,0 +1,654 @@
+// stt-replay BAG: publishes a ROS 2 bag (rosbag2 sqlite3) with the recorded QoS at the recorded
+// timing (--rate, --loop, --topics, --start-offset, --duration, --start-paused, --remap), the
+// payloads as they were recorded (raw-payload type registered under each topic's type name, so
+// a type this tool was not built with is replayed too).
+// --lockstep: stands in for the plant simulator. It publishes the recorded plant state,
+// obstacle measurements and sim events of step k and waits for step k's command and tube from
+// fresh tracker, tube generator and controller processes, then compares them with the recorded
+// ones (decoded with the generated types; tolerance --tolerance, 1e-9 by default) and reports the
+// largest difference and the first differing step.
+// Exit codes: 0 replayed (lockstep: equal), 2 bad option, 3 lockstep: outputs differ,
+// 4 DDS fault (no match, a stage did not answer in --timeout), 5 the bag cannot be read.
+#include <poll.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "stt/bag/bag.hpp"
+#include "stt/bag/dds_qos.hpp"
+#include "stt/bag/raw_type.hpp"
+#include "stt/dds/participant.hpp"
+#include "stt/dds/service.hpp"
+#include "stt/dds/topics.hpp"
+#include "stt_msgs/msg/CommandPubSubTypes.h"
+#include "stt_msgs/msg/PlantStatePubSubTypes.h"
+#include "stt_msgs/msg/TubePubSubTypes.h"
+
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+constexpr int kExitOk = 0, kExitConfig = 2, kExitDiffer = 3, kExitFault = 4, kExitBadBag = 5;
+
+std::atomic<bool> g_resume{false};
+extern "C" void OnResumeSignal(int /*signal*/) { g_resume.store(true); }
+
+struct Options {
+  std::string bag;
+  std::string profile;
+  int domain = 0;
+  double rate = 1.0;
+  bool loop = false;
+  std::vector<std::string> topics;
+  double start_offset = 0.0;
+  double duration = 0.0;
+  bool start_paused = false;
+  std::vector<std::string> remaps;
+  bool lockstep = false;
+  double tolerance = 1e-9;
+  double timeout = 5.0;
+  double match_timeout = 30.0;
+  double wait_readers = 0.0;
+  bool quiet = false;
+};
+
+// The message's lockstep seq, wherever the type keeps it (beside the header or inside it).
+template <class M>
+auto SeqOf(const M& m, int) -> decltype(m.seq(), std::int64_t()) {
+  return m.seq();
+}
+template <class M>
+auto SeqOf(const M& m, long) -> decltype(m.header().seq(), std::int64_t()) {
+  return m.header().seq();
+}
+template <class M>
+std::int64_t SeqOf(const M& m) {
+  return SeqOf(m, 0);
+}
+
+template <class M, class PubSub>
+bool Decode(const std::vector<std::uint8_t>& bytes, M& out) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::copy(bytes.begin(), bytes.end(), payload.data);
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  PubSub type;
+  try {
+    return type.deserialize(&payload, &out);
+  } catch (...) {
+    return false;  // a truncated payload makes Fast CDR throw
+  }
+}
+
+// Largest difference between two decoded messages, field by field; non-numeric or length
+// mismatches count as infinite. `field` names the worst field.
+struct Diff {
+  double max = 0.0;
+  std::string field;
+  void num(const char* name, double a, double b) {
+    double d = 0.0;
+    if (std::isnan(a) || std::isnan(b)) {
+      d = std::isnan(a) && std::isnan(b) ? 0.0 : INFINITY;
+    } else if (a != b) {
+      d = std::isinf(a) || std::isinf(b) ? INFINITY : std::fabs(a - b);
+    }
+    if (d > max || (field.empty() && d > 0)) {
+      max = d;
+      field = name;
+    }
+  }
+  void vec(const char* name, const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return num(name, 0.0, INFINITY);
+    for (std::size_t i = 0; i < a.size(); ++i) num(name, a[i], b[i]);
+  }
+  void exact(const char* name, bool equal) {
+    if (!equal) num(name, 0.0, INFINITY);
+  }
+};
+
+Diff Compare(const stt_msgs::msg::Command& a, const stt_msgs::msg::Command& b) {
+  Diff d;
+  d.exact("seq", SeqOf(a) == SeqOf(b));
+  d.num("t", a.t(), b.t());
+  d.vec("tau", a.tau(), b.tau());
+  d.num("e1", a.e1(), b.e1());
+  d.vec("v_r", a.v_r(), b.v_r());
+  d.vec("e_v", a.e_v(), b.e_v());
+  d.vec("rho_v", a.rho_v(), b.rho_v());
+  d.vec("eps_v", a.eps_v(), b.eps_v());
+  d.exact("flags", a.flags() == b.flags());
+  return d;
+}
+
+Diff Compare(const stt_msgs::msg::Tube& a, const stt_msgs::msg::Tube& b) {
+  Diff d;
+  d.exact("seq", SeqOf(a) == SeqOf(b));
+  d.num("t", a.t(), b.t());
+  d.vec("center", a.center(), b.center());
+  d.vec("center_rate", a.center_rate(), b.center_rate());
+  d.num("radius", a.radius(), b.radius());
+  d.num("radius_rate", a.radius_rate(), b.radius_rate());
+  d.exact("mode", a.mode() == b.mode());
+  d.exact("nearest_obstacle", a.nearest_obstacle() == b.nearest_obstacle());
+  d.num("nearest_distance", a.nearest_distance(), b.nearest_distance());
+  d.exact("reached", a.reached() == b.reached());
+  d.exact("merges", a.merges() == b.merges());
+  d.exact("acting_sets", a.acting_sets() == b.acting_sets());
+  d.exact("crowded", a.crowded() == b.crowded());
+  d.exact("lambda_clamped", a.lambda_clamped() == b.lambda_clamped());
+  return d;
+}
+
+// --remap FROM:=TO (ROS names).
+std::map<std::string, std::string> ParseRemaps(const std::vector<std::string>& remaps) {
+  std::map<std::string, std::string> out;
+  for (const std::string& r : remaps) {
+    const auto pos = r.find(":=");
+    if (pos == std::string::npos || pos == 0 || pos + 2 >= r.size()) {
+      throw CLI::ValidationError("--remap", "'" + r + "' is not FROM:=TO");
+    }
+    out[stt::bag::RosTopicName(stt::bag::DdsTopicName(r.substr(0, pos)))] =
+        stt::bag::RosTopicName(stt::bag::DdsTopicName(r.substr(pos + 2)));
+  }
+  return out;
+}
+
+class Replayer {
+ public:
+  Replayer(const Options& o, const stt::bag::BagReader& bag) : o_(o), bag_(bag) {}
+  ~Replayer() {
+    if (participant_ == nullptr) return;
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+
+  int run() {
+    std::set<std::string> wanted;
+    for (const std::string& t : o_.topics) {
+      wanted.insert(stt::bag::RosTopicName(stt::bag::DdsTopicName(t)));
+    }
+    const auto remaps = ParseRemaps(o_.remaps);
+    for (const std::string& w : wanted) {
+      bool found = false;
+      for (const auto& t : bag_.topics()) found = found || t.name == w;
+      if (!found) {
+        std::cerr << "stt-replay: --topics: the bag has no topic " << w << "\n";
+        return kExitConfig;
+      }
+    }
+    if (!create_participant()) return kExitFault;
+    if (o_.lockstep) return lockstep();
+    for (const stt::bag::TopicInfo& t : bag_.topics()) {
+      if (!wanted.empty() && wanted.count(t.name) == 0) continue;
+      const auto it = remaps.find(t.name);
+      if (!add_writer(t, it == remaps.end() ? t.name : it->second)) return kExitFault;
+    }
+    if (writers_.empty()) {
+      std::cerr << "stt-replay: no topic to replay\n";
+      return kExitConfig;
+    }
+    if (!wait_for_readers()) return kExitFault;
+    if (o_.start_paused && !wait_resume()) return kExitOk;
+    return timed();
+  }
+
+ private:
+  struct Out {
+    fdds::DataWriter* writer = nullptr;
+    std::string name;
+  };
+
+  bool create_participant() {
+    fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+    fdds::DomainParticipantQos pqos;
+    factory->get_participant_qos_from_profile(stt::dds::kParticipantProfile, pqos);
+    pqos.name("stt-replay");
+    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(o_.domain), pqos);
+    if (participant_ == nullptr) {
+      std::cerr << "stt-replay: could not create the participant in domain " << o_.domain << "\n";
+      return false;
+    }
+    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher_ == nullptr || subscriber_ == nullptr) {
+      std::cerr << "stt-replay: could not create the publisher/subscriber\n";
+      return false;
+    }
+    return true;
+  }
+
+  fdds::Topic* topic(const std::string& ros_name, const std::string& ros_type) {
+    const std::string type = stt::bag::DdsTypeName(ros_type);
+    if (participant_->find_type(type).empty()) {
+      fdds::TypeSupport support(new stt::bag::RawPayloadType(type));
+      if (support.register_type(participant_) != ReturnCode::RETCODE_OK) return nullptr;
+    }
+    const std::string name = stt::bag::DdsTopicName(ros_name);
+    if (fdds::TopicDescription* d = participant_->lookup_topicdescription(name)) {
+      return dynamic_cast<fdds::Topic*>(d);
+    }
+    return participant_->create_topic(name, type, fdds::TOPIC_QOS_DEFAULT);
+  }
+
+  static stt::bag::Qos FirstQos(const stt::bag::TopicInfo& t) {
+    const auto all = stt::bag::ParseQosProfilesYaml(t.offered_qos_profiles);
+    return all.empty() ? stt::bag::Qos{} : all.front();
+  }
+
+  bool add_writer(const stt::bag::TopicInfo& t, const std::string& name) {
+    fdds::Topic* tp = topic(name, t.type);
+    fdds::DataWriter* w =
+        tp ? publisher_->create_datawriter(tp, stt::bag::ReplayWriterQos(FirstQos(t), 100))
+           : nullptr;
+    if (w == nullptr) {
+      std::cerr << "stt-replay: could not create a writer of " << name << " (" << t.type << ")\n";
+      return false;
+    }
+    writers_[t.id] = Out{w, name};
+    return true;
+  }
+
+  bool wait_for_readers() {
+    const auto start = Clock::now();
+    if (o_.wait_readers <= 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
+      return true;
+    }
+    for (;;) {
+      std::string missing;
+      for (const auto& [id, out] : writers_) {
+        fdds::PublicationMatchedStatus s;
+        out.writer->get_publication_matched_status(s);
+        if (s.current_count < 1) missing += " " + out.name;
+      }
+      if (missing.empty()) return true;
+      if (stt::dds::StopRequested()) return false;
+      if (stt::dds::Seconds(Clock::now() - start) > o_.wait_readers) {
+        std::cerr << "stt-replay: no reader within " << o_.wait_readers << " s for:" << missing
+                  << "\n";
+        return false;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+
+  // Paused until Enter on the terminal or SIGUSR1; false when stopped meanwhile.
+  bool wait_resume() {
+    std::cerr << "stt-replay: paused; press Enter or send SIGUSR1 (kill -USR1 " << ::getpid()
+              << ") to start\n";
+    bool stdin_open = true;
+    while (!g_resume.load()) {
+      if (stt::dds::StopRequested()) return false;
+      if (stdin_open) {
+        pollfd p{STDIN_FILENO, POLLIN, 0};
+        if (::poll(&p, 1, 20) > 0) {
+          char c = 0;
+          const ssize_t n = ::read(STDIN_FILENO, &c, 1);
+          if (n <= 0) stdin_open = false;  // EOF: only the signal can resume
+          if (n == 1 && c == '\n') break;
+        }
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    }
+    return true;
+  }
+
+  bool write(fdds::DataWriter* w, const std::vector<std::uint8_t>& bytes) {
+    stt::bag::RawSample sample{bytes};
+    return w->write(&sample);
+  }
+
+  int timed() {
+    const std::int64_t first = bag_.first_ns() + static_cast<std::int64_t>(o_.start_offset * 1e9);
+    const std::int64_t end =
+        o_.duration > 0 ? first + static_cast<std::int64_t>(o_.duration * 1e9) : INT64_MAX;
+    const bool tty = !o_.quiet && ::isatty(STDERR_FILENO);
+    std::uint64_t published = 0, failed = 0;
+    do {
+      const auto wall_start = Clock::now();
+      auto next_progress = wall_start;
+      bag_.for_each(first, end, [&](const stt::bag::BagMessage& m) {
+        const auto it = writers_.find(m.topic_id);
+        if (it == writers_.end()) return true;
+        const auto due = wall_start + std::chrono::nanoseconds(static_cast<std::int64_t>(
+                                          static_cast<double>(m.timestamp_ns - first) / o_.rate));
+        while (Clock::now() < due) {
+          if (stt::dds::StopRequested()) return false;
+          std::this_thread::sleep_until(
+              std::min(due, Clock::now() + std::chrono::milliseconds(50)));
+        }
+        if (stt::dds::StopRequested()) return false;
+        if (write(it->second.writer, m.data)) {
+          ++published;
+        } else {
+          ++failed;
+        }
+        if (tty && Clock::now() >= next_progress) {
+          std::fprintf(stderr, "\rstt-replay: %.3f s of %.3f s, %llu messages   ",
+                       static_cast<double>(m.timestamp_ns - first) / 1e9,
+                       static_cast<double>(std::min(end, bag_.last_ns()) - first) / 1e9,
+                       static_cast<unsigned long long>(published));
+          next_progress = Clock::now() + std::chrono::milliseconds(200);
+        }
+        return true;
+      });
+    } while (o_.loop && !stt::dds::StopRequested());
+    if (tty) std::fprintf(stderr, "\n");
+    for (const auto& [id, out] : writers_) {
+      static_cast<void>(out.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)));
+    }
+    std::cout << "stt-replay: published " << published << " messages"
+              << (failed ? ", " + std::to_string(failed) + " refused by DDS" : std::string())
+              << std::endl;
+    return failed ? kExitFault : kExitOk;
+  }
+
+  // ------------------------------------------------------------------------------ lockstep
+
+  const stt::bag::TopicInfo* find(const char* dds_topic) const {
+    const std::string name = stt::bag::RosTopicName(dds_topic);
+    for (const stt::bag::TopicInfo& t : bag_.topics()) {
+      if (t.name == name) return &t;
+    }
+    return nullptr;
+  }
+
+  fdds::DataReader* reader(const stt::bag::TopicInfo& t) {
+    fdds::Topic* tp = topic(t.name, t.type);
+    return tp ? subscriber_->create_datareader(tp, stt::bag::RecordingReaderQos(FirstQos(t)))
+              : nullptr;
+  }
+
+  static int Matched(fdds::DataWriter* w) {
+    fdds::PublicationMatchedStatus s;
+    w->get_publication_matched_status(s);
+    return s.current_count;
+  }
+  static int Matched(fdds::DataReader* r) {
+    fdds::SubscriptionMatchedStatus s;
+    r->get_subscription_matched_status(s);
+    return s.current_count;
+  }
+
+  int lockstep() {
+    using stt::dds::kCommandTopic, stt::dds::kTubeTopic, stt::dds::kPlantStateTopic,
+        stt::dds::kObstacleMeasurementsTopic, stt::dds::kSimEventsTopic;
+    const stt::bag::TopicInfo* state = find(kPlantStateTopic);
+    const stt::bag::TopicInfo* meas = find(kObstacleMeasurementsTopic);
+    const stt::bag::TopicInfo* events = find(kSimEventsTopic);
+    const stt::bag::TopicInfo* command = find(kCommandTopic);
+    const stt::bag::TopicInfo* tube = find(kTubeTopic);
+    std::string missing;
+    for (const auto& [t, name] : {std::pair{state, kPlantStateTopic},
+                                  {meas, kObstacleMeasurementsTopic},
+                                  {events, kSimEventsTopic},
+                                  {command, kCommandTopic},
+                                  {tube, kTubeTopic}}) {
+      if (t == nullptr || t->message_count == 0) missing += " " + stt::bag::RosTopicName(name);
+    }
+    if (!missing.empty()) {
+      std::cerr << "stt-replay: --lockstep: the bag is not a recording of a lockstep run (no "
+                   "messages on"
+                << missing << ")\n";
+      return kExitBadBag;
+    }
+    // The recorded outputs, by seq.
+    std::map<std::int64_t, stt_msgs::msg::Command> rec_commands;
+    std::map<std::int64_t, stt_msgs::msg::Tube> rec_tubes;
+    bool undecodable = false;
+    bag_.for_each(0, INT64_MAX, [&](const stt::bag::BagMessage& m) {
+      if (m.topic_id == command->id) {
+        stt_msgs::msg::Command c;
+        if (!Decode<stt_msgs::msg::Command, stt_msgs::msg::CommandPubSubType>(m.data, c)) {
+          undecodable = true;
+          return false;
+        }
+        rec_commands.emplace(SeqOf(c), c);
+      } else if (m.topic_id == tube->id) {
+        stt_msgs::msg::Tube t;
+        if (!Decode<stt_msgs::msg::Tube, stt_msgs::msg::TubePubSubType>(m.data, t)) {
+          undecodable = true;
+          return false;
+        }
+        rec_tubes.emplace(SeqOf(t), t);
+      }
+      return true;
+    });
+    if (undecodable) {
+      std::cerr << "stt-replay: --lockstep: a recorded command or tube does not decode as "
+                << command->type << " / " << tube->type << " (recorded with other types?)\n";
+      return kExitBadBag;
+    }
+    if (!add_writer(*state, state->name) || !add_writer(*meas, meas->name) ||
+        !add_writer(*events, events->name)) {
+      return kExitFault;
+    }
+    fdds::DataReader* commands = reader(*command);
+    fdds::DataReader* tubes = reader(*tube);
+    if (commands == nullptr || tubes == nullptr) {
+      std::cerr << "stt-replay: could not create the command/tube readers\n";
+      return kExitFault;
+    }
+    // The plant simulator's start condition (services/plant_simulator): state to the tube
+    // generator and the controller, measurements to the tracker, events to the three stages.
+    const auto start = Clock::now();
+    for (;;) {
+      if (Matched(writers_[state->id].writer) >= 2 && Matched(writers_[meas->id].writer) >= 1 &&
+          Matched(writers_[events->id].writer) >= 3 && Matched(commands) >= 1 &&
+          Matched(tubes) >= 1) {
+        break;
+      }
+      if (stt::dds::StopRequested()) return kExitFault;
+      if (stt::dds::Seconds(Clock::now() - start) > o_.match_timeout) {
+        std::cerr << "stt-replay: --lockstep: the tracker, tube generator and controller did not "
+                     "all match within "
+                  << o_.match_timeout << " s\n";
+        return kExitFault;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!o_.quiet) std::cerr << "stt-replay: --lockstep: stages matched\n";
+
+    std::map<std::int64_t, stt_msgs::msg::Command> got_commands;
+    std::map<std::int64_t, stt_msgs::msg::Tube> got_tubes;
+    auto drain = [&] {
+      stt::bag::RawSample s;
+      fdds::SampleInfo info;
+      while (commands->take_next_sample(&s, &info) == ReturnCode::RETCODE_OK) {
+        stt_msgs::msg::Command c;
+        if (info.valid_data &&
+            Decode<stt_msgs::msg::Command, stt_msgs::msg::CommandPubSubType>(s.bytes, c)) {
+          got_commands.emplace(SeqOf(c), c);
+        }
+      }
+      while (tubes->take_next_sample(&s, &info) == ReturnCode::RETCODE_OK) {
+        stt_msgs::msg::Tube t;
+        if (info.valid_data &&
+            Decode<stt_msgs::msg::Tube, stt_msgs::msg::TubePubSubType>(s.bytes, t)) {
+          got_tubes.emplace(SeqOf(t), t);
+        }
+      }
+    };
+    const bool tty = !o_.quiet && ::isatty(STDERR_FILENO);
+    std::int64_t steps = 0, first_diff = -1;
+    double max_command = 0.0, max_tube = 0.0;
+    std::string first_diff_what;
+    std::string fault;
+    bag_.for_each(0, INT64_MAX, [&](const stt::bag::BagMessage& m) {
+      const auto w = writers_.find(m.topic_id);
+      if (w == writers_.end()) return true;
+      if (!write(w->second.writer, m.data)) {
+        fault = "DDS refused a sample of " + w->second.name;
+        return false;
+      }
+      if (m.topic_id != state->id) return true;
+      stt_msgs::msg::PlantState s;
+      if (!Decode<stt_msgs::msg::PlantState, stt_msgs::msg::PlantStatePubSubType>(m.data, s)) {
+        fault = "a recorded plant state does not decode";
+        return false;
+      }
+      const std::int64_t k = SeqOf(s);
+      const auto asked = Clock::now();
+      for (drain(); !(got_commands.count(k) && got_tubes.count(k)); drain()) {
+        if (stt::dds::StopRequested()) {
+          fault = "stopped by a signal at step " + std::to_string(k);
+          return false;
+        }
+        if (stt::dds::Seconds(Clock::now() - asked) > o_.timeout) {
+          fault = std::string("stage timeout at step ") + std::to_string(k) + ": no " +
+                  (got_tubes.count(k) ? "command" : "tube") + " within " +
+                  std::to_string(o_.timeout) + " s";
+          return false;
+        }
+        static_cast<void>(
+            commands->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 10000000)));
+      }
+      ++steps;
+      for (const auto& [what, diff] :
+           {std::pair<std::string, Diff>{"command", rec_commands.count(k)
+                                                        ? Compare(got_commands[k], rec_commands[k])
+                                                        : Diff{INFINITY, "missing in bag"}},
+            {"tube", rec_tubes.count(k) ? Compare(got_tubes[k], rec_tubes[k])
+                                        : Diff{INFINITY, "missing in bag"}}}) {
+        (what == "command" ? max_command : max_tube) =
+            std::max(what == "command" ? max_command : max_tube, diff.max);
+        if (diff.max > o_.tolerance && first_diff < 0) {
+          first_diff = k;
+          first_diff_what = what + "." + diff.field;
+        }
+      }
+      got_commands.erase(k);
+      got_tubes.erase(k);
+      if (tty && steps % 50 == 0) {
+        std::fprintf(stderr, "\rstt-replay: --lockstep: step %lld of %zu   ",
+                     static_cast<long long>(k), rec_commands.size());
+      }
+      return true;
+    });
+    if (tty) std::fprintf(stderr, "\n");
+    static_cast<void>(writers_[events->id].writer->wait_for_acknowledgments(
+        eprosima::fastrtps::Duration_t(2, 0)));
+    std::printf(
+        "stt-replay: --lockstep: %lld steps replayed of %zu recorded; max |difference| command "
+        "%.3g, tube %.3g (tolerance %.3g)\n",
+        static_cast<long long>(steps), rec_commands.size(), max_command, max_tube, o_.tolerance);
+    if (!fault.empty()) {
+      std::printf("stt-replay: --lockstep: FAULT %s\n", fault.c_str());
+      return kExitFault;
+    }
+    if (first_diff >= 0) {
+      std::printf("stt-replay: --lockstep: DIFFERENT from the recording, first at step %lld (%s)\n",
+                  static_cast<long long>(first_diff), first_diff_what.c_str());
+      return kExitDiffer;
+    }
+    if (static_cast<std::size_t>(steps) != rec_commands.size()) {
+      std::printf("stt-replay: --lockstep: DIFFERENT: %lld steps replayed, %zu commands recorded\n",
+                  static_cast<long long>(steps), rec_commands.size());
+      return kExitDiffer;
+    }
+    std::printf("stt-replay: --lockstep: EQUAL to the recording at every step\n");
+    return kExitOk;
+  }
+
+  const Options& o_;
+  const stt::bag::BagReader& bag_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::map<std::int64_t, Out> writers_;  // by bag topic id
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  o.profile = std::getenv("STT_DDS_PROFILE") ? std::getenv("STT_DDS_PROFILE") : STT_DEFAULT_PROFILE;
+  CLI::App app(
+      "stt-replay: publish a ROS 2 bag (rosbag2 sqlite3) with its recorded QoS and timing");
+  app.add_option("bag", o.bag, "bag folder or .db3 file")->required();
+  app.add_option("--profile", o.profile, "Fast DDS XML profile file")->capture_default_str();
+  app.add_option("--domain", o.domain, "DDS domain id")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("-r,--rate", o.rate, "playback speed factor")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("-l,--loop", o.loop, "replay again from the start until stopped");
+  app.add_option("--topics", o.topics, "replay only these topics");
+  app.add_option("--start-offset", o.start_offset, "s after the bag's start to begin at")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--duration", o.duration, "s of the bag to replay (0: to its end)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--start-paused", o.start_paused, "wait for Enter or SIGUSR1 before publishing");
+  app.add_option("--remap", o.remaps, "publish topic FROM under the name TO (FROM:=TO)");
+  app.add_option("--wait-readers", o.wait_readers,
+                 "wait up to this many s until every topic has a reader (0: 0.5 s for discovery)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--lockstep", o.lockstep,
+               "stand in for the plant simulator: step by step, compare the stages' commands "
+               "and tubes with the recorded ones");
+  app.add_option("--tolerance", o.tolerance, "lockstep: largest accepted difference")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--timeout", o.timeout, "lockstep: s to wait for a step's command and tube")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--match-timeout", o.match_timeout, "lockstep: s to wait for the stages")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("-q,--quiet", o.quiet, "no progress line");
+  try {
+    app.parse(argc, argv);
+    ParseRemaps(o.remaps);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitConfig;
+  }
+  if (o.lockstep && (o.loop || !o.topics.empty() || !o.remaps.empty() || o.rate != 1.0 ||
+                     o.start_offset != 0.0 || o.duration != 0.0)) {
+    std::cerr << "stt-replay: --lockstep replays the whole run step by step: it takes none of "
+                 "--loop, --topics, --remap, --rate, --start-offset, --duration\n";
+    return kExitConfig;
+  }
+  std::unique_ptr<stt::bag::BagReader> bag;
+  try {
+    bag = std::make_unique<stt::bag::BagReader>(o.bag);
+  } catch (const stt::bag::BagError& e) {
+    std::cerr << "stt-replay: " << e.what() << "\n";
+    return kExitBadBag;
+  }
+  try {
+    stt::dds::LoadProfiles(o.profile, {}, {});
+  } catch (const stt::dds::ConfigError& e) {
+    std::cerr << "stt-replay: " << e.what() << "\n";
+    return kExitConfig;
+  }
+  stt::dds::InstallStopHandlers();
+  std::signal(SIGUSR1, OnResumeSignal);
+  try {
+    Replayer replayer(o, *bag);
+    return replayer.run();
+  } catch (const stt::bag::BagError& e) {
+    std::cerr << "stt-replay: " << e.what() << "\n";
+    return kExitBadBag;
+  }
+}
