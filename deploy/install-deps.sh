@@ -8,6 +8,7 @@ packages=(
   libnlopt-cxx-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libsqlite3-dev
   python3 python3-matplotlib python3-numpy
   iproute2 tcpdump procps
 )

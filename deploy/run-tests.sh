@@ -11,6 +11,13 @@ build=${STT_BUILD_DIR:-$root/build-tests}
 
 "$root/deploy/install-deps.sh"
 
+# Test-only npm packages (Foxglove's bag reader, pinned by package-lock.json), installed here
+# because the suite runs without network inside the guard; without node the test skips.
+if command -v npm > /dev/null; then
+  echo "== npm ci (tests/services/bag_reader)"
+  (cd "$root/tests/services/bag_reader" && npm ci --no-audit --no-fund --loglevel=error)
+fi
+
 echo "== clang-format check"
 cd "$root"
 mapfile -t sources < <(git ls-files '*.cpp' '*.hpp' '*.h' 2>/dev/null ||

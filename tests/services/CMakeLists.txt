@@ -74,3 +74,6 @@ set_tests_properties(stt_dds_multihost_discovery_server PROPERTIES SKIP_RETURN_C
 
 # Ctrl-C on a terminal (SIGINT to launch.sh's process group) leaves no process, no SHM file.
 stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)
+
+# Recording and replay (ROS 2 bags): tests/services/bag, domains 110-119.
+add_subdirectory(bag)

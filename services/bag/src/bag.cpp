@@ -64,6 +64,22 @@ bool DefinesStruct(const std::string& text, const std::string& name) {
   return std::regex_search(text, std::regex("\\bstruct\\s+" + name + "\\b"));
 }
 
+// The file without its preprocessor conditionals and macros (#ifndef/#define/#endif guards,
+// #pragma): fastddsgen needs them, a ros2idl definition lists every file once, and the ros2idl
+// parsers of other tools (e.g. Foxglove's) accept #include only. rosidl's own .idl have none.
+std::string WithoutIncludeGuards(const std::string& text) {
+  static const std::regex directive(
+      R"(^\s*#\s*(ifndef|ifdef|if|elif|else|endif|define|undef|pragma)\b.*$)");
+  std::istringstream in(text);
+  std::string out, line;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, directive)) continue;
+    out += line;
+    out += '\n';
+  }
+  return out;
+}
+
 struct Statement {
   Statement(sqlite3* db, const char* sql, const std::string& what) {
     if (sqlite3_prepare_v2(db, sql, -1, &stmt, nullptr) != SQLITE_OK) {
@@ -189,7 +205,7 @@ Definition FindDefinition(const std::string& ros_type, const std::vector<std::st
     todo.erase(todo.begin());
     const std::string key = fs::weakly_canonical(p, ec).string();
     if (!seen.insert(key).second) continue;
-    const std::string body = ReadFile(p);
+    const std::string body = WithoutIncludeGuards(ReadFile(p));
     text += std::string(80, '=') + "\nIDL: " + (p == found ? ros_type : ResourceNameOf(body, p)) +
             "\n" + body;
     if (!body.empty() && body.back() != '\n') text += "\n";
@@ -521,13 +537,13 @@ BagReader::BagReader(const std::string& path) {
   sqlite3_busy_timeout(db_, 2000);
   const std::string where = "bag file '" + db_path_ + "'";
   {
-    Statement s(db_, "PRAGMA quick_check;", where);
+    const std::string damaged = where + " is damaged (truncated or corrupted)";
+    Statement s(db_, "PRAGMA quick_check;", damaged);
     const int rc = sqlite3_step(s.stmt);
-    if (rc != SQLITE_ROW)
-      throw BagError(where + ": integrity check failed: " + sqlite3_errmsg(db_));
+    if (rc != SQLITE_ROW) throw BagError(damaged + ": " + sqlite3_errmsg(db_));
     const std::string result = ColumnText(s.stmt, 0);
     if (result != "ok") {
-      throw BagError(where + " is damaged (truncated or corrupted): " + result);
+      throw BagError(damaged + ": " + result);
     }
   }
   try {

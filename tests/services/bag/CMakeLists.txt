@@ -1,0 +1,44 @@
+# Bags: stt-record, stt-bag, stt-replay (docs/RECORDING.md). DDS tests run in the loopback guard
+# with their own domain ids (110-119).
+add_executable(stt_bag_plant_states plant_states.cpp)
+target_link_libraries(stt_bag_plant_states PRIVATE stt_bag stt_msgs stt_warnings)
+
+# A type the recorder was not built with: generated here, for this test only.
+set(probe_dir ${CMAKE_CURRENT_BINARY_DIR}/probe_generated)
+add_custom_command(
+  OUTPUT ${probe_dir}/Probe.cxx ${probe_dir}/Probe.h ${probe_dir}/ProbePubSubTypes.cxx
+         ${probe_dir}/ProbePubSubTypes.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${probe_dir}
+  COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -typeros2 -d ${probe_dir}
+          ${CMAKE_CURRENT_SOURCE_DIR}/Probe.idl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Probe.idl
+  COMMENT "fastddsgen: the test-only Probe type"
+  VERBATIM)
+add_executable(stt_bag_probe probe.cpp ${probe_dir}/Probe.cxx ${probe_dir}/ProbePubSubTypes.cxx)
+target_include_directories(stt_bag_probe SYSTEM PRIVATE ${probe_dir})
+target_link_libraries(stt_bag_probe PRIVATE fastrtps fastcdr)
+
+set(bag_env ${stt_env} STT_BAG_PLANT_STATES=$<TARGET_FILE:stt_bag_plant_states>
+            STT_BAG_PROBE=$<TARGET_FILE:stt_bag_probe>)
+function(stt_add_bag_test name domain script timeout)
+  add_test(NAME ${name}
+           COMMAND ${stt_guard} bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${domain} ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${bag_env}" TIMEOUT ${timeout}
+                                          RESOURCE_LOCK stt_dds_cpu)
+endfunction()
+
+# A lockstep run of the 2-D case study recorded; counts equal the steps, plant states equal
+# trace.csv; replayed as the plant into fresh stages, equal to the recording.
+stt_add_bag_test(stt_bag_record_replay_2d 110 record_replay.sh 600
+                 ${PROJECT_SOURCE_DIR}/deploy/scenarios/mobile_robot_2d.yaml 3.0)
+# SIGKILL of the recorder mid-run: the bag opens, loses at most the open batch.
+stt_add_bag_test(stt_bag_sigkill 111 sigkill.sh 600)
+# A topic type the recorder was not built with is recorded and replayed.
+stt_add_bag_test(stt_bag_unknown_type 112 unknown_type.sh 300)
+# Every bad input of stt-record, stt-bag and stt-replay: its message and exit code.
+stt_add_bag_test(stt_bag_bad_input 113 bad_input.sh 300)
+# Foxglove's reader (npm, installed by deploy/run-tests.sh) decodes every message from the bag's
+# stored definitions. Exit 77 = node is not installed.
+stt_add_bag_test(stt_bag_foxglove_reader 114 foxglove_reader.sh 600
+                 ${CMAKE_CURRENT_SOURCE_DIR}/../bag_reader)
+set_tests_properties(stt_bag_foxglove_reader PROPERTIES SKIP_RETURN_CODE 77)
