@@ -97,14 +97,24 @@ stop_interrupted() {
 if [[ -n $record ]]; then
   [[ -x $bin_dir/stt-record ]] || { echo "launch.sh: $bin_dir/stt-record missing" >&2; stop_all; exit "$EXIT_CONFIG"; }
   spawn "$out/stt-record.console.log" "$bin_dir/stt-record" --out "$record" --profile "$profile" \
-    --domain "$domain" --quiet --ready-file "$out/stt-record.ready"
+    --domain "$domain" --ready-file "$out/stt-record.ready"
   recorder=$SPAWNED_PID
   while [[ ! -f $out/stt-record.ready ]]; do
     kill -0 "$recorder" 2>/dev/null || { cat "$out/stt-record.console.log" >&2; stop_all; exit "$EXIT_CONFIG"; }
     sleep 0.05
   done
+  # The plant first: it steps once the stages match, and its volatile writers do not resend, so
+  # the recorder must have matched them before. The stages follow once it subscribed (or 5 s).
+  start stt-plant-sim
+  for _ in $(seq 50); do
+    grep -q "subscribed to /stt/plant_state " "$out/stt-record.console.log" && break
+    sleep 0.1
+  done
+  sleep 0.5
 fi
-for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
+for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
+  [[ -n ${pid_of[$n]:-} ]] || start "$n"
+done
 echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out"
 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).

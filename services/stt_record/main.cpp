@@ -15,6 +15,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -211,7 +212,8 @@ class Recorder final : public fdds::DomainParticipantListener {
     if (subscriber_ == nullptr) return shutdown("could not create the subscriber", kExitFault);
     std::thread writer([this] { write_loop(); });
     std::cout << "READY stt-record " << bag_.db_path() << std::endl;
-    if (!o_.ready_file.empty()) std::ofstream(o_.ready_file) << "stt-record recording\n";
+    if (!o_.ready_file.empty())
+      std::ofstream(o_.ready_file) << "stt-record pid " << ::getpid() << "\n";
     const bool tty = !o_.quiet && ::isatty(STDERR_FILENO);
     const auto start = Clock::now();
     auto next_progress = start;

@@ -391,19 +391,13 @@ class Replayer {
   }
 
   int lockstep() {
-    using stt::dds::kCommandTopic, stt::dds::kTubeTopic, stt::dds::kPlantStateTopic,
-        stt::dds::kObstacleMeasurementsTopic, stt::dds::kSimEventsTopic;
+    using stt::dds::kCommandTopic, stt::dds::kTubeTopic, stt::dds::kPlantStateTopic;
     const stt::bag::TopicInfo* state = find(kPlantStateTopic);
-    const stt::bag::TopicInfo* meas = find(kObstacleMeasurementsTopic);
-    const stt::bag::TopicInfo* events = find(kSimEventsTopic);
     const stt::bag::TopicInfo* command = find(kCommandTopic);
     const stt::bag::TopicInfo* tube = find(kTubeTopic);
     std::string missing;
-    for (const auto& [t, name] : {std::pair{state, kPlantStateTopic},
-                                  {meas, kObstacleMeasurementsTopic},
-                                  {events, kSimEventsTopic},
-                                  {command, kCommandTopic},
-                                  {tube, kTubeTopic}}) {
+    for (const auto& [t, name] :
+         {std::pair{state, kPlantStateTopic}, {command, kCommandTopic}, {tube, kTubeTopic}}) {
       if (t == nullptr || t->message_count == 0) missing += " " + stt::bag::RosTopicName(name);
     }
     if (!missing.empty()) {
@@ -439,9 +433,15 @@ class Replayer {
                 << command->type << " / " << tube->type << " (recorded with other types?)\n";
       return kExitBadBag;
     }
-    if (!add_writer(*state, state->name) || !add_writer(*meas, meas->name) ||
-        !add_writer(*events, events->name)) {
-      return kExitFault;
+    // The plant's side is everything the stages under test do not publish themselves: the plant
+    // state, the obstacle measurements, the sim events (and whatever else the recording has).
+    const std::set<std::string> stage_outputs = {
+        stt::bag::RosTopicName(kCommandTopic), stt::bag::RosTopicName(kTubeTopic),
+        stt::bag::RosTopicName(stt::dds::kObstacleEstimatesTopic),
+        stt::bag::RosTopicName(stt::dds::kHealthTopic)};
+    for (const stt::bag::TopicInfo& t : bag_.topics()) {
+      if (t.message_count == 0 || stage_outputs.count(t.name) > 0) continue;
+      if (!add_writer(t, t.name)) return kExitFault;
     }
     fdds::DataReader* commands = reader(*command);
     fdds::DataReader* tubes = reader(*tube);
@@ -449,15 +449,16 @@ class Replayer {
       std::cerr << "stt-replay: could not create the command/tube readers\n";
       return kExitFault;
     }
-    // The plant simulator's start condition (services/plant_simulator): state to the tube
-    // generator and the controller, measurements to the tracker, events to the three stages.
+    // The plant simulator's start condition (services/plant_simulator): its state matched by the
+    // tube generator and the controller, every other topic by a stage, the command and the tube
+    // writers found; then a moment for the remaining matches of the topics read by several.
     const auto start = Clock::now();
     for (;;) {
-      if (Matched(writers_[state->id].writer) >= 2 && Matched(writers_[meas->id].writer) >= 1 &&
-          Matched(writers_[events->id].writer) >= 3 && Matched(commands) >= 1 &&
-          Matched(tubes) >= 1) {
-        break;
+      bool all = Matched(commands) >= 1 && Matched(tubes) >= 1;
+      for (const auto& [id, out] : writers_) {
+        all = all && Matched(out.writer) >= (id == state->id ? 2 : 1);
       }
+      if (all) break;
       if (stt::dds::StopRequested()) return kExitFault;
       if (stt::dds::Seconds(Clock::now() - start) > o_.match_timeout) {
         std::cerr << "stt-replay: --lockstep: the tracker, tube generator and controller did not "
@@ -467,6 +468,7 @@ class Replayer {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
     if (!o_.quiet) std::cerr << "stt-replay: --lockstep: stages matched\n";
 
     std::map<std::int64_t, stt_msgs::msg::Command> got_commands;
@@ -546,8 +548,9 @@ class Replayer {
       return true;
     });
     if (tty) std::fprintf(stderr, "\n");
-    static_cast<void>(writers_[events->id].writer->wait_for_acknowledgments(
-        eprosima::fastrtps::Duration_t(2, 0)));
+    for (const auto& [id, out] : writers_) {
+      static_cast<void>(out.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)));
+    }
     std::printf(
         "stt-replay: --lockstep: %lld steps replayed of %zu recorded; max |difference| command "
         "%.3g, tube %.3g (tolerance %.3g)\n",

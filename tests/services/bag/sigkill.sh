@@ -8,24 +8,22 @@ source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 domain=${1:?domain id}
 : "${STT_BAG_PLANT_STATES:?path of stt_bag_plant_states}"
 batch_ms=100
-sed -E "s/^(  duration:).*/\1 6.0/" "$STT_SOURCE_DIR/deploy/scenarios/mobile_robot_2d.yaml" > "$WORK/scenario.yaml"
+sed -E "s/^(  duration:).*/\1 4.0/" "$STT_SOURCE_DIR/deploy/scenarios/mobile_robot_2d.yaml" > "$WORK/scenario.yaml"
 
-spawn "$WORK/record.log" "$STT_BIN_DIR/stt-record" --out "$WORK/bag" --domain "$domain" \
-  --profile "$PROFILE" --batch 100000 --batch-ms "$batch_ms" --quiet --ready-file "$WORK/record.ready"
-recorder=$SPAWNED_PID
-for _ in $(seq 100); do [[ -f $WORK/record.ready ]] && break; sleep 0.05; done
-[[ -f $WORK/record.ready ]] || fail "recorder not ready"
+# launch.sh --record starts the recorder (batches of --batch-ms, its default 100 ms) before the
+# stack; its ready file names its pid.
 spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
-  "$WORK/scenario.yaml" --out "$WORK/run" --domain "$domain"
+  "$WORK/scenario.yaml" --out "$WORK/run" --domain "$domain" --record "$WORK/bag"
 launcher=$SPAWNED_PID
 # Kill once the run is well under way (trace rows are written by the plant as it steps).
 for _ in $(seq 600); do
   (( $(wc -l < "$WORK/run/trace.csv" 2>/dev/null || echo 0) > 1500 )) && break
   sleep 0.05
 done
+recorder=$(sed -nE 's/^stt-record pid ([0-9]+)$/\1/p' "$WORK/run/stt-record.ready")
+[[ -n $recorder ]] || fail "no recorder pid in $WORK/run/stt-record.ready"
 kill_ns=$(date +%s%N)
 kill -KILL "$recorder"
-wait "$recorder" 2>/dev/null
 rc=0; wait_pid "$launcher" 300 || rc=$?
 (( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) || { cat "$WORK/launch.log"; fail "launch.sh exited with $rc"; }
 
