@@ -6,7 +6,8 @@
 #                    [--timeout S] [--record BAG] [-- EXTRA ARGS FOR EVERY PROCESS]
 #
 # --record BAG: stt-record records every rt/ topic of the run into the ROS 2 bag folder BAG
-# (created; docs/RECORDING.md), started before the stack and stopped (SIGINT) after it.
+# (created; docs/RECORDING.md), started before the stack and stopped (SIGINT) after it;
+# $STT_RECORD_ARGS adds options of stt-record (e.g. "--batch-ms 50 --exclude /stt/health").
 #
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
@@ -97,7 +98,7 @@ stop_interrupted() {
 if [[ -n $record ]]; then
   [[ -x $bin_dir/stt-record ]] || { echo "launch.sh: $bin_dir/stt-record missing" >&2; stop_all; exit "$EXIT_CONFIG"; }
   spawn "$out/stt-record.console.log" "$bin_dir/stt-record" --out "$record" --profile "$profile" \
-    --domain "$domain" --ready-file "$out/stt-record.ready"
+    --domain "$domain" --ready-file "$out/stt-record.ready" ${STT_RECORD_ARGS:-}
   recorder=$SPAWNED_PID
   while [[ ! -f $out/stt-record.ready ]]; do
     kill -0 "$recorder" 2>/dev/null || { cat "$out/stt-record.console.log" >&2; stop_all; exit "$EXIT_CONFIG"; }

@@ -10,9 +10,10 @@ domain=${1:?domain id}
 batch_ms=100
 sed -E "s/^(  duration:).*/\1 4.0/" "$STT_SOURCE_DIR/deploy/scenarios/mobile_robot_2d.yaml" > "$WORK/scenario.yaml"
 
-# launch.sh --record starts the recorder (batches of --batch-ms, its default 100 ms) before the
-# stack; its ready file names its pid.
-spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
+# launch.sh --record starts the recorder before the stack; its ready file names its pid.
+# --batch 100000: only the time limit commits, so the loss bound below is the batch period's.
+spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" STT_RECORD_ARGS="--batch 100000 --batch-ms $batch_ms" \
+  "$STT_SOURCE_DIR/deploy/launch.sh" \
   "$WORK/scenario.yaml" --out "$WORK/run" --domain "$domain" --record "$WORK/bag"
 launcher=$SPAWNED_PID
 # Kill once the run is well under way (trace rows are written by the plant as it steps).

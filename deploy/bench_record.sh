@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Recorder throughput on the stack's own traffic, beside SQLite's bulk insert of the same rows.
+#
+# Usage: deploy/bench_record.sh [BUILD_DIR] [DURATION_S]     (run it inside the loopback guard)
+#          BUILD_DIR   default <repo>/build (bin/stt-record and the four stack services)
+#          DURATION_S  simulated = wall seconds of the realtime run, default 10
+#   env STT_BENCH_DOMAIN  DDS domain (default 96); STT_BENCH_KEEP=DIR keeps the run and the bag
+#
+# Method: deploy/scenarios/mobile_robot_2d.yaml copied with sim.duration = DURATION_S and run in
+# realtime mode (plant at 1 kHz, controller at 1 kHz, every topic of the stack) by
+#   deploy/launch.sh COPY --realtime --record BAG
+# Recorder figures: messages and payload bytes in the bag over the span from its first to its
+# last message (receive time), the recorder's largest queue depth, and loss: plant states in the
+# bag vs the plant's steps (trace.csv rows). Baseline, same run, same machine: the bag's rows
+# (topic_id, timestamp, data) inserted by Python's sqlite3 into a fresh database with the same
+# schema and journal settings (WAL, synchronous=NORMAL) in one transaction, timed: SQLite's own
+# bulk-insert ceiling. "headroom" = bulk rate / recorder's sustained rate. The machine is shared:
+# absolute figures are noisy, the ratio within one run is what to compare.
+set -uo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo="$(cd "${here}/.." && pwd)"
+build="$(cd "${1:-${repo}/build}" && pwd)" || exit 2
+duration="${2:-10}"
+domain="${STT_BENCH_DOMAIN:-96}"
+for b in stt-record stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker; do
+  [[ -x "${build}/bin/${b}" ]] || { echo "bench_record.sh: ${build}/bin/${b} missing" >&2; exit 2; }
+done
+work=$(mktemp -d /tmp/stt-bench-record.XXXXXX)
+trap '[[ -n ${STT_BENCH_KEEP:-} ]] && cp -r "$work" "$STT_BENCH_KEEP"; rm -rf "$work"' EXIT
+sed -E "s/^(  duration:).*/\1 ${duration}/" "${repo}/deploy/scenarios/mobile_robot_2d.yaml" > "${work}/scenario.yaml"
+STT_BIN_DIR="${build}/bin" "${repo}/deploy/launch.sh" "${work}/scenario.yaml" --realtime \
+  --domain "${domain}" --out "${work}/run" --record "${work}/bag" > "${work}/launch.log" 2>&1
+rc=$?
+(( rc == 0 || rc == 3 )) || { cat "${work}/launch.log" >&2; echo "bench_record.sh: launch.sh exited with ${rc}" >&2; exit 1; }
+python3 - "${work}/bag" "${work}/run" "${work}/bulk.db3" <<'PY'
+import csv, glob, re, sqlite3, sys, time
+bag, run, bulk = sys.argv[1:]
+src = sqlite3.connect(glob.glob(f"{bag}/*.db3")[0])
+rows = src.execute("SELECT topic_id, timestamp, data FROM messages ORDER BY id").fetchall()
+n = len(rows)
+size = sum(len(r[2]) for r in rows)
+first, last = rows[0][1], rows[-1][1]
+span = (last - first) / 1e9
+per_topic = src.execute("SELECT t.name, COUNT(m.id) FROM topics t JOIN messages m ON m.topic_id = t.id GROUP BY t.id ORDER BY t.name").fetchall()
+states = dict(per_topic).get("/stt/plant_state", 0)
+steps = sum(1 for _ in csv.reader(open(f"{run}/trace.csv"))) - 1
+queue = re.search(r"max queue (\d+)", open(f"{run}/stt-record.console.log").read())
+schema = ";".join(r[0] for r in src.execute("SELECT sql FROM sqlite_master WHERE sql IS NOT NULL"))
+db = sqlite3.connect(bulk, isolation_level=None)
+db.execute("PRAGMA journal_mode=WAL"); db.execute("PRAGMA synchronous=NORMAL")
+db.executescript(schema)
+t0 = time.perf_counter()
+db.execute("BEGIN")
+db.executemany("INSERT INTO messages(topic_id, timestamp, data) VALUES (?, ?, ?)", rows)
+db.execute("COMMIT")
+bulk_s = time.perf_counter() - t0
+rec_rate, bulk_rate = n / span, n / bulk_s
+print(f"topics: " + ", ".join(f"{name} {c}" for name, c in per_topic))
+print(f"recorder: {n} messages, {size / 1e6:.2f} MB payload over {span:.2f} s = {rec_rate:.0f} msg/s, {size / 1e6 / span:.3f} MB/s; max queue {queue.group(1) if queue else '?'}")
+print(f"loss: {states} plant states recorded of {steps} plant steps ({steps - states} lost)")
+print(f"SQLite bulk insert (one transaction, WAL): {bulk_s * 1e3:.1f} ms = {bulk_rate:.0f} msg/s, {size / 1e6 / bulk_s:.1f} MB/s")
+print(f"headroom (bulk rate / recorder's sustained rate): {bulk_rate / rec_rate:.0f}x")
+PY
