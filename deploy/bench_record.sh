@@ -11,7 +11,7 @@
 #   deploy/launch.sh COPY --realtime --record BAG
 # Recorder figures: messages and payload bytes in the bag over the span from its first to its
 # last message (receive time), the recorder's largest queue depth, and loss: plant states in the
-# bag vs the plant's steps (trace.csv rows). Baseline, same run, same machine: the bag's rows
+# bag: every plant step k (trace.csv rows) must have a recorded plant state with seq k. Baseline, same run, same machine: the bag's rows
 # (topic_id, timestamp, data) inserted by Python's sqlite3 into a fresh database with the same
 # schema and journal settings (WAL, synchronous=NORMAL) in one transaction, timed: SQLite's own
 # bulk-insert ceiling. "headroom" = bulk rate / recorder's sustained rate. The machine is shared:
@@ -32,14 +32,19 @@ STT_BIN_DIR="${build}/bin" "${repo}/deploy/launch.sh" "${work}/scenario.yaml" --
   --domain "${domain}" --out "${work}/run" --record "${work}/bag" > "${work}/launch.log" 2>&1
 rc=$?
 (( rc == 0 || rc == 3 )) || { cat "${work}/launch.log" >&2; echo "bench_record.sh: launch.sh exited with ${rc}" >&2; exit 1; }
-python3 - "${work}/bag" "${work}/run" "${work}/bulk.db3" <<'PY'
-import csv, glob, re, sqlite3, sys, time
-bag, run, bulk = sys.argv[1:]
+tool="${build}/tests/services/bag/stt_bag_plant_states"
+[[ -x $tool ]] || tool=""
+python3 - "${work}/bag" "${work}/run" "${work}/bulk.db3" "${tool}" <<'PY'
+import csv, glob, re, sqlite3, subprocess, sys, time
+bag, run, bulk, tool = sys.argv[1:]
 src = sqlite3.connect(glob.glob(f"{bag}/*.db3")[0])
 rows = src.execute("SELECT topic_id, timestamp, data FROM messages ORDER BY id").fetchall()
 n = len(rows)
 size = sum(len(r[2]) for r in rows)
-first, last = rows[0][1], rows[-1][1]
+# The stepping window: first to last plant state (the recorder also sees the start-up).
+state_id = src.execute("SELECT id FROM topics WHERE name = '/stt/plant_state'").fetchone()[0]
+first, last = src.execute("SELECT MIN(timestamp), MAX(timestamp) FROM messages WHERE topic_id = ?", (state_id,)).fetchone()
+window = [r for r in rows if first <= r[1] <= last]
 span = (last - first) / 1e9
 per_topic = src.execute("SELECT t.name, COUNT(m.id) FROM topics t JOIN messages m ON m.topic_id = t.id GROUP BY t.id ORDER BY t.name").fetchall()
 states = dict(per_topic).get("/stt/plant_state", 0)
@@ -54,10 +59,19 @@ db.execute("BEGIN")
 db.executemany("INSERT INTO messages(topic_id, timestamp, data) VALUES (?, ?, ?)", rows)
 db.execute("COMMIT")
 bulk_s = time.perf_counter() - t0
-rec_rate, bulk_rate = n / span, n / bulk_s
+rec_rate, bulk_rate = len(window) / span, n / bulk_s
+wsize = sum(len(r[2]) for r in window)
 print(f"topics: " + ", ".join(f"{name} {c}" for name, c in per_topic))
-print(f"recorder: {n} messages, {size / 1e6:.2f} MB payload over {span:.2f} s = {rec_rate:.0f} msg/s, {size / 1e6 / span:.3f} MB/s; max queue {queue.group(1) if queue else '?'}")
-print(f"loss: {states} plant states recorded of {steps} plant steps ({steps - states} lost)")
+print(f"recorder: {len(window)} messages, {wsize / 1e6:.2f} MB payload while the plant stepped ({span:.2f} s) = {rec_rate:.0f} msg/s, {wsize / 1e6 / span:.3f} MB/s; {n} messages in all; max queue {queue.group(1) if queue else '?'}")
+seqs = None
+if tool:
+    out = subprocess.run([tool, bag], capture_output=True, text=True, check=True).stdout
+    seqs = {int(l.split(",")[0]) for l in out.splitlines() if l}
+if seqs is not None:
+    missing = [k for k in range(steps) if k not in seqs]
+    print(f"loss: {steps - len(missing)} of {steps} plant steps recorded ({len(missing)} missing); {states} plant state messages (the realtime plant repeats step 0 until the stack answers)")
+else:
+    print(f"loss: {states} plant state messages for {steps} plant steps (build stt_bag_plant_states for the per-step check)")
 print(f"SQLite bulk insert (one transaction, WAL): {bulk_s * 1e3:.1f} ms = {bulk_rate:.0f} msg/s, {size / 1e6 / bulk_s:.1f} MB/s")
 print(f"headroom (bulk rate / recorder's sustained rate): {bulk_rate / rec_rate:.0f}x")
 PY
