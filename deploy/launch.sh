@@ -7,7 +7,8 @@
 #
 # --record BAG: stt-record records every rt/ topic of the run into the ROS 2 bag folder BAG
 # (created; docs/RECORDING.md), started before the stack and stopped (SIGINT) after it;
-# $STT_RECORD_ARGS adds options of stt-record (e.g. "--batch-ms 50 --exclude /stt/health").
+# $STT_RECORD_ARGS adds options of stt-record (e.g. "--batch-ms 50 --exclude /stt/health"; the
+# plant waits until the recorder matched each of its writers, so keep its topics recorded).
 #
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
@@ -71,9 +72,9 @@ shm_snapshot "$shm_before"
 
 declare -A pid_of=()
 start() {
-  local name=$1
+  local name=$1; shift
   spawn "$out/$name.console.log" "$bin_dir/$name" --scenario "$scenario" --profile "$profile" \
-    --domain "$domain" --out "$out" --timeout "$timeout" "${realtime[@]}" "${extra[@]}"
+    --domain "$domain" --out "$out" --timeout "$timeout" "${realtime[@]}" "${extra[@]}" "$@"
   pid_of[$name]=$SPAWNED_PID
 }
 
@@ -104,9 +105,10 @@ if [[ -n $record ]]; then
     kill -0 "$recorder" 2>/dev/null || { cat "$out/stt-record.console.log" >&2; stop_all; exit "$EXIT_CONFIG"; }
     sleep 0.05
   done
-  # The plant first: it steps once the stages match, and its volatile writers do not resend, so
-  # the recorder must have matched them before. The stages follow once it subscribed (or 5 s).
-  start stt-plant-sim
+  # The plant first, counting the recorder among the readers it waits for (its volatile writers
+  # do not resend, and the recorder must not stand in for a stage); the stages once the recorder
+  # subscribed to the plant state (at most 5 s).
+  start stt-plant-sim --extra-readers 1
   for _ in $(seq 50); do
     grep -q "subscribed to /stt/plant_state " "$out/stt-record.console.log" && break
     sleep 0.1

@@ -30,11 +30,15 @@ PlantIo::PlantIo(const ServiceOptions& o, spdlog::logger& log)
                  HealthMonitor::HealthReader::Mode::kQueue),
       health_(participant_, kPlantSimNode, o.health_period) {}
 
-std::string PlantIo::wait_for_stack(double timeout_s) {
+std::string PlantIo::wait_for_stack(double timeout_s, int extra_readers) {
   // State: tube generator + controller; events: the three stages.
-  return WaitForMatches(
-      {{&state_writer_, 2}, {&meas_writer_, 1}, {&event_writer_, 3}, {&commands, 1}, {&tubes, 1}},
-      timeout_s, StopFlag());
+  const int x = extra_readers;
+  return WaitForMatches({{&state_writer_, 2 + x},
+                         {&meas_writer_, 1 + x},
+                         {&event_writer_, 3 + x},
+                         {&commands, 1},
+                         {&tubes, 1}},
+                        timeout_s, StopFlag());
 }
 
 void PlantIo::publish_step(std::int64_t k, std::int64_t stamp_ns, const PlantState& state,

@@ -28,7 +28,8 @@ class PlantIo {
 
   PlantIo(const ServiceOptions& options, spdlog::logger& log);
   // Waits until the tracker, the tube generator and the controller matched; "" or what did not.
-  std::string wait_for_stack(double timeout_s);
+  // `extra_readers`: readers outside the stack (a recorder) that also match each writer.
+  std::string wait_for_stack(double timeout_s, int extra_readers = 0);
   // Write: the measurements, then the state of step k (header: stamp of k, seq k).
   void publish_step(std::int64_t k, std::int64_t stamp_ns, const PlantState& state,
                     const MeasurementBatch& measurements);

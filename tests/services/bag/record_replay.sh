@@ -39,6 +39,8 @@ defs = {t: (e, d) for t, e, d in db.execute("SELECT topic_type, encoding, encode
 for t in set(types.values()):
     enc, text = defs[t]
     assert enc == "ros2idl" and text.startswith("=" * 80 + "\nIDL: " + t + "\n"), f"definition of {t}"
+    # Every stack type includes its header's IDL: two sections at least.
+    assert text.count("=" * 80 + "\nIDL: ") >= 2, f"definition of {t} without its includes"
 print(f"counts: {steps} per step topic, definitions of {len(defs)} types")
 PY
 
