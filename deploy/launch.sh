@@ -105,19 +105,11 @@ if [[ -n $record ]]; then
     kill -0 "$recorder" 2>/dev/null || { cat "$out/stt-record.console.log" >&2; stop_all; exit "$EXIT_CONFIG"; }
     sleep 0.05
   done
-  # The plant first, counting the recorder among the readers it waits for (its volatile writers
-  # do not resend, and the recorder must not stand in for a stage); the stages once the recorder
-  # subscribed to the plant state (at most 5 s).
-  start stt-plant-sim --extra-readers 1
-  for _ in $(seq 50); do
-    grep -q "subscribed to /stt/plant_state " "$out/stt-record.console.log" && break
-    sleep 0.1
-  done
-  sleep 0.5
 fi
-for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
-  [[ -n ${pid_of[$n]:-} ]] || start "$n"
-done
+# With a recorder the plant counts it among the readers of its writers (--extra-readers 1): its
+# volatile writers do not resend, and the recorder must not stand in for a stage at step 0.
+for n in stt-obstacle-tracker stt-tube-generator stt-controller; do start "$n"; done
+start stt-plant-sim ${record:+--extra-readers 1}
 echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out"
 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).
