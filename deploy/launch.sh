@@ -106,10 +106,11 @@ if [[ -n $record ]]; then
     sleep 0.05
   done
 fi
-# With a recorder the plant counts it among the readers of its writers (--extra-readers 1): its
-# volatile writers do not resend, and the recorder must not stand in for a stage at step 0.
-for n in stt-obstacle-tracker stt-tube-generator stt-controller; do start "$n"; done
-start stt-plant-sim ${record:+--extra-readers 1}
+# With a recorder every process counts it among the readers of its writers (--extra-readers 1):
+# the volatile writers do not resend, and the recorder must not stand in for a stage.
+for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
+  start "$n" ${record:+--extra-readers 1}
+done
 echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, profile $profile, out $out"
 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).

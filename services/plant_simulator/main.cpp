@@ -22,7 +22,6 @@ using Clock = std::chrono::steady_clock;
 
 struct PlantOptions {
   bool allow_infeasible = false;
-  int extra_readers = 0;  // readers outside the stack (stt-record) the writers also wait for
   stt::OutputOptions outputs;
 };
 
@@ -37,14 +36,13 @@ class PlantSimulator {
         brake_(s),
         plant_(stt::plant::MakePlant(s.plant, s.dimension)),
         initial_(stt::InitialObstacles(s)),
-        recorder_(s, feasibility, o.out, opt.outputs),
-        extra_readers_(opt.extra_readers) {
+        recorder_(s, feasibility, o.out, opt.outputs) {
     stack_.realtime = o.realtime;
   }
 
   int run() {
     io_.health_tick(health_, 0, 0, true);
-    if (const std::string unmatched = io_.wait_for_stack(o_.match_timeout, extra_readers_);
+    if (const std::string unmatched = io_.wait_for_stack(o_.match_timeout, o_.extra_readers);
         !unmatched.empty()) {
       log_.error("{}", unmatched);
       return kExitFault;
@@ -183,7 +181,6 @@ class PlantSimulator {
   std::int64_t k_ = 0, stamp_ = 0;
   std::string fault_;
   bool in_contact_ = false, command_stale_ = false, tube_stale_ = false;
-  const int extra_readers_;
 };
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const PlantOptions& opt,
@@ -211,10 +208,6 @@ int main(int argc, char** argv) {
       [](CLI::App& app, PlantOptions& o) {
         app.add_flag("--allow-infeasible", o.allow_infeasible,
                      "run even when the feasibility check fails");
-        app.add_option("--extra-readers", o.extra_readers,
-                       "readers outside the stack (e.g. stt-record) each writer must also match "
-                       "before step 0")
-            ->check(CLI::Range(0, 100));
         app.add_option("--trace-every", o.outputs.trace_every, "write every N-th step to trace.csv")
             ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
         app.add_option("--obstacles-every", o.outputs.obstacles_every,

@@ -57,6 +57,10 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
   app.add_option("--health-period", o.health_period, "s between health messages")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--extra-readers", o.extra_readers,
+                 "readers outside the stack (e.g. stt-record) each writer must also match before "
+                 "its first sample")
+      ->check(CLI::Range(0, 100));
 }
 
 void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_help) {
@@ -191,6 +195,9 @@ bool StageCommon::join(const std::vector<MatchRequirement>& endpoints, const std
                        spdlog::logger& log) {
   health.update(report, 0, 0, true);
   std::vector<MatchRequirement> all = endpoints;
+  for (MatchRequirement& r : all) {
+    if (r.endpoint->is_writer()) r.count += options.extra_readers;
+  }
   all.push_back({&events, 1});
   const std::string unmatched = WaitForMatches(all, options.match_timeout, StopFlag());
   if (!unmatched.empty()) {

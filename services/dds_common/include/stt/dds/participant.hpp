@@ -84,6 +84,8 @@ class Matchable {
   virtual ~Matchable() = default;
   virtual int matched() const = 0;
   virtual const std::string& description() const = 0;
+  // Writers' match counts also include readers outside the stack (ServiceOptions::extra_readers).
+  virtual bool is_writer() const { return false; }
 };
 
 template <class Msg, class PubSubType>
@@ -108,6 +110,7 @@ class Writer final : public Matchable {
     return status.current_count;
   }
   const std::string& description() const override { return description_; }
+  bool is_writer() const override { return true; }
 
  private:
   std::string description_;

@@ -38,6 +38,7 @@ struct ServiceOptions {
   double match_timeout = 30.0;  // --match-timeout s: waiting for the other processes
   double stale = 0.05;          // --stale s: realtime input age beyond which the stale brake acts
   double health_period = 1.0;   // --health-period s
+  int extra_readers = 0;  // --extra-readers N: readers outside the stack (stt-record) per writer
 };
 
 // Adds the shared options to `app`.
