@@ -4,7 +4,7 @@
 #
 #   deploy/launch.sh SCENARIO [--realtime] [--out DIR] [--profile XML] [--domain ID]
 #                    [--timeout S] [--secure DIR] [--partition NAME] [--restart-stages N]
-#                    [-- EXTRA ARGS FOR EVERY PROCESS]
+#                    [--record BAG] [-- EXTRA ARGS FOR EVERY PROCESS]
 #
 # --secure DIR: DDS-Security (authenticated, encrypted, access-controlled; docs/SECURITY.md) with
 # the files of deploy/security/make-keys.sh DIR; every process loads its own identity from it.
@@ -13,6 +13,10 @@
 # (realtime): a stage that dies while the plant runs is started again, at most N times each.
 # When the plant simulator itself dies without an exit code (a signal), the run is a fault
 # (exit 4): no summary.json, the reason in <out>/launch_fault.txt.
+# --record BAG: stt-record records every rt/ topic of the run into the ROS 2 bag folder BAG
+# (created; docs/RECORDING.md), started before the stack and stopped (SIGINT) after it;
+# $STT_RECORD_ARGS adds options of stt-record (e.g. "--batch-ms 50 --exclude /stt/health"; the
+# plant waits until the recorder matched each of its writers, so keep its topics recorded).
 #
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
@@ -39,6 +43,7 @@ timeout=5
 partition=""
 restarts=0
 extra=()
+record=""
 
 usage() { sed -n '2,/^[^#]/s/^# \{0,1\}//p' "${BASH_SOURCE[0]}" >&2; exit "$EXIT_CONFIG"; }
 (( $# >= 1 )) || usage
@@ -53,6 +58,7 @@ while (( $# )); do
     --secure) secure=(--secure "${2:?--secure needs the folder of make-keys.sh}"); shift 2 ;;
     --partition) partition=${2:?--partition needs a name}; shift 2 ;;
     --restart-stages) restarts=${2:?--restart-stages needs a count}; shift 2 ;;
+    --record) record=${2:?--record needs a bag folder}; shift 2 ;;
     --) shift; extra=("$@"); break ;;
     -h|--help) usage ;;
     -*) echo "launch.sh: unknown option $1" >&2; usage ;;
@@ -85,10 +91,10 @@ shm_snapshot "$shm_before"
 
 declare -A pid_of=()
 start() {
-  local name=$1
+  local name=$1; shift
   spawn "$out/$name.console.log" "$bin_dir/$name" --scenario "$scenario" --profile "$profile" \
     --domain "$domain" --partition "$partition" --out "$out" --timeout "$timeout" "${realtime[@]}" \
-    "${secure[@]}" "${extra[@]}"
+    "${secure[@]}" "${extra[@]}" "$@"
   pid_of[$name]=$SPAWNED_PID
 }
 
@@ -110,7 +116,21 @@ stop_interrupted() {
   exit "$EXIT_INTERRUPTED"
 }
 
-for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
+if [[ -n $record ]]; then
+  [[ -x $bin_dir/stt-record ]] || { echo "launch.sh: $bin_dir/stt-record missing" >&2; stop_all; exit "$EXIT_CONFIG"; }
+  spawn "$out/stt-record.console.log" "$bin_dir/stt-record" --out "$record" --profile "$profile" \
+    --domain "$domain" --partition "$partition" --ready-file "$out/stt-record.ready" ${STT_RECORD_ARGS:-}
+  recorder=$SPAWNED_PID
+  while [[ ! -f $out/stt-record.ready ]]; do
+    kill -0 "$recorder" 2>/dev/null || { cat "$out/stt-record.console.log" >&2; stop_all; exit "$EXIT_CONFIG"; }
+    sleep 0.05
+  done
+fi
+# With a recorder every process counts it among the readers of its writers (--extra-readers 1):
+# the volatile writers do not resend, and the recorder must not stand in for a stage.
+for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
+  start "$n" ${record:+--extra-readers 1}
+done
 echo "launch.sh: started ${names[*]} (pids ${SPAWNED_PIDS[*]}), domain $domain, partition $partition, profile $profile, out $out${secure[1]:+, DDS-Security from ${secure[1]}}"
 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).
@@ -184,6 +204,12 @@ deadline=$((SECONDS + 3))
 for n in stt-obstacle-tracker stt-tube-generator stt-controller; do
   while kill -0 "${pid_of[$n]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
 done
+if [[ -n $record ]]; then
+  sleep 0.5  # the last samples in flight
+  kill -INT "$recorder" 2>/dev/null
+  while kill -0 "$recorder" 2>/dev/null && (( SECONDS < deadline + 15 )); do sleep 0.1; done
+  tail -n 1 "$out/stt-record.console.log"
+fi
 stop_all
 echo "launch.sh: stt-plant-sim exited with $rc ($( ((rc == EXIT_TASK_MET)) && echo "task met" || echo "see $out/stt-plant-sim.log"))"
 exit $rc

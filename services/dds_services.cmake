@@ -5,3 +5,7 @@ add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/obstacle_tracker ${CMAKE_CURRENT_BINA
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/tube_generator ${CMAKE_CURRENT_BINARY_DIR}/tube_generator)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/controller ${CMAKE_CURRENT_BINARY_DIR}/controller)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_topic ${CMAKE_CURRENT_BINARY_DIR}/stt_topic)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/bag ${CMAKE_CURRENT_BINARY_DIR}/bag)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_record ${CMAKE_CURRENT_BINARY_DIR}/stt_record)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_bag ${CMAKE_CURRENT_BINARY_DIR}/stt_bag)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_replay ${CMAKE_CURRENT_BINARY_DIR}/stt_replay)

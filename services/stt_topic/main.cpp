@@ -180,8 +180,9 @@ class RawListener final : public fdds::DataReaderListener {
 struct Options {
   std::string profile = DefaultProfile();
   int domain = 0;
-  double timeout = 5.0;    // s to wait for the topic to be discovered
-  double spin_time = 2.0;  // s of discovery before list prints
+  std::string partition = "*";  // DDS partition to read in ("*": every partition)
+  double timeout = 5.0;         // s to wait for the topic to be discovered
+  double spin_time = 2.0;       // s of discovery before list prints
   bool show_types = false;
   std::string topic;
   bool once = false;
@@ -194,7 +195,7 @@ struct Options {
 // The tool's participant: the profile's participant QoS, the discovery listener, one subscriber.
 class Session {
  public:
-  explicit Session(const Options& o) {
+  explicit Session(const Options& o) : partition_(o.partition) {
     stt::dds::LoadProfiles(o.profile, {}, {});
     fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
     fdds::DomainParticipantQos qos;
@@ -238,7 +239,9 @@ class Session {
     }
     fdds::Topic* topic = participant_->create_topic(dds_name, type_name, fdds::TOPIC_QOS_DEFAULT);
     if (topic == nullptr) throw stt::dds::DdsError("topic: could not create '" + dds_name + "'");
-    fdds::Subscriber* subscriber = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+    if (!partition_.empty()) subscriber_qos.partition().push_back(partition_.c_str());
+    fdds::Subscriber* subscriber = participant_->create_subscriber(subscriber_qos);
     if (subscriber == nullptr) throw stt::dds::DdsError("subscriber: could not be created");
     fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
     qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
@@ -252,6 +255,7 @@ class Session {
 
  private:
   Discovery discovery_;
+  std::string partition_;  // subscriber partition (Options::partition)
   fdds::DomainParticipant* participant_ = nullptr;
 };
 
@@ -403,6 +407,9 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
+  app.add_option("--partition", o.partition,
+                 "DDS partition to read in (deploy/launch.sh gives each run its own; \"*\": every "
+                 "partition and the default one)");
   app.add_option("--timeout", o.timeout, "s to wait for the topic to be discovered")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -129,3 +129,5 @@ stt_add_stack_test(stt_dds_realtime_under_cpu_load_only_brakes 144 cpu_load.sh 6
 set_tests_properties(stt_dds_lossy_10_realtime_meets_the_2d_case
                      stt_dds_lossy_25_realtime_meets_the_2d_case
                      stt_dds_realtime_under_cpu_load_only_brakes PROPERTIES LABELS long)
+# Recording and replay (ROS 2 bags): tests/services/bag, domains 110-119.
+add_subdirectory(bag)

@@ -76,6 +76,10 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
   app.add_option("--partition", o.partition,
                  "DDS partition of the run (every publisher and subscriber; deploy/launch.sh "
                  "picks one per run so that two stacks on one domain never match)");
+  app.add_option("--extra-readers", o.extra_readers,
+                 "readers outside the stack (e.g. stt-record) each writer must also match before "
+                 "its first sample")
+      ->check(CLI::Range(0, 100));
 }
 
 void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_help) {
@@ -242,6 +246,9 @@ bool StageCommon::join(const std::vector<MatchRequirement>& endpoints, const std
                        spdlog::logger& log) {
   health.update(report, 0, 0, true);
   std::vector<MatchRequirement> all = endpoints;
+  for (MatchRequirement& r : all) {
+    if (r.endpoint->is_writer()) r.count += options.extra_readers;
+  }
   all.push_back({&events, 1});
   const std::string unmatched = WaitForMatches(all, options.match_timeout, StopFlag());
   if (!unmatched.empty()) {

@@ -41,6 +41,7 @@ struct ServiceOptions {
   double health_period = 1.0;   // --health-period s
   int rt_priority = 0;  // --rt-priority: realtime only, SCHED_FIFO priority of the process (0: off)
   std::string partition;        // --partition NAME: the run's DDS partition ("" = default)
+  int extra_readers = 0;  // --extra-readers N: readers outside the stack (stt-record) per writer
 };
 
 // Adds the shared options to `app`.
