@@ -4,15 +4,31 @@
 # the loopback profile by default.
 #
 #   deploy/launch.sh SCENARIO [--plant PLANT] [--realtime] [--out DIR] [--profile XML]
-#                    [--domain ID] [--timeout S] [-- EXTRA ARGS FOR EVERY PROCESS]
+#                    [--domain ID] [--timeout S] [--secure DIR] [--partition NAME]
+#                    [--restart-stages N] [--record BAG] [-- EXTRA ARGS FOR EVERY PROCESS]
 #
 # --plant: sim (default) the Bullet simulator stt-plant-sim, which ends the run and writes its
 # outputs; none: only the stages and the world, for a plant started elsewhere (runs until
 # interrupted); diffdrive: stt-diffdrive-bridge for a ROS 2 differential-drive robot on
 # rt/cmd_vel and rt/odom; diffdrive-sim: that bridge and the Bullet robot stt-diffdrive-sim; any
-# other value is a command line run as the plant (with --scenario, --profile, --domain, --out
-# appended; its exit code is the run's). Without the simulator the run ends when the plant
-# process exits (Ctrl-C to stop it).
+# other value is a command line run as the plant (with --scenario, --profile, --domain,
+# --partition, --out appended; its exit code is the run's). Without the simulator the run ends
+# when the plant process exits (Ctrl-C to stop it).
+#   deploy/launch.sh SCENARIO [--realtime] [--out DIR] [--profile XML] [--domain ID]
+#                    [--timeout S] [--secure DIR] [--partition NAME] [--restart-stages N]
+#                    [--record BAG] [-- EXTRA ARGS FOR EVERY PROCESS]
+#
+# --secure DIR: DDS-Security (authenticated, encrypted, access-controlled; docs/SECURITY.md) with
+# the files of deploy/security/make-keys.sh DIR; every process loads its own identity from it.
+# Every process joins the run's own DDS partition (default: stt-<host>-<pid of this script>), so
+# two launches on one domain never see each other's samples (docs/FAULTS.md). --restart-stages N
+# (realtime): a stage that dies while the plant runs is started again, at most N times each.
+# When the plant simulator itself dies without an exit code (a signal), the run is a fault
+# (exit 4): no summary.json, the reason in <out>/launch_fault.txt.
+# --record BAG: stt-record records every rt/ topic of the run into the ROS 2 bag folder BAG
+# (created; docs/RECORDING.md), started before the stack and stopped (SIGINT) after it;
+# $STT_RECORD_ARGS adds options of stt-record (e.g. "--batch-ms 50 --exclude /stt/health"; the
+# plant waits until the recorder matched each of its writers, so keep its topics recorded).
 #
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
@@ -34,9 +50,13 @@ profile=$here/profiles/loopback.xml
 domain=0
 out=""
 realtime=()
+secure=()
 timeout=5
+partition=""
+restarts=0
 extra=()
 plant=sim
+record=""
 
 usage() { sed -n '2,/^[^#]/s/^# \{0,1\}//p' "${BASH_SOURCE[0]}" >&2; exit "$EXIT_CONFIG"; }
 (( $# >= 1 )) || usage
@@ -49,6 +69,10 @@ while (( $# )); do
     --profile) profile=${2:?--profile needs a file}; shift 2 ;;
     --domain) domain=${2:?--domain needs an id}; shift 2 ;;
     --timeout) timeout=${2:?--timeout needs seconds}; shift 2 ;;
+    --secure) secure=(--secure "${2:?--secure needs the folder of make-keys.sh}"); shift 2 ;;
+    --partition) partition=${2:?--partition needs a name}; shift 2 ;;
+    --restart-stages) restarts=${2:?--restart-stages needs a count}; shift 2 ;;
+    --record) record=${2:?--record needs a bag folder}; shift 2 ;;
     --) shift; extra=("$@"); break ;;
     -h|--help) usage ;;
     -*) echo "launch.sh: unknown option $1" >&2; usage ;;
@@ -58,6 +82,10 @@ done
 [[ -n $scenario ]] || usage
 [[ -f $scenario ]] || { echo "launch.sh: scenario '$scenario' not found" >&2; exit "$EXIT_CONFIG"; }
 [[ -f $profile ]] || { echo "launch.sh: DDS profile '$profile' not found" >&2; exit "$EXIT_CONFIG"; }
+if (( ${#secure[@]} )); then
+  [[ -d ${secure[1]} ]] || { echo "launch.sh: --secure folder '${secure[1]}' not found" >&2; exit "$EXIT_CONFIG"; }
+  secure[1]=$(cd "${secure[1]}" && pwd)
+fi
 # The stack's processes (each writes <out>/<name>.ready once matched) and the one whose exit ends
 # the run (`main`; empty: none, the run lasts until interrupted).
 names=(stt-world stt-obstacle-tracker stt-tube-generator stt-controller)
@@ -76,7 +104,8 @@ done
 [[ -n $out ]] || out=$root/runs/$(basename "${scenario%.*}")-$(date +%Y%m%d-%H%M%S)
 mkdir -p "$out" || exit "$EXIT_FAULT"
 out=$(cd "$out" && pwd)
-rm -f "$out"/*.ready
+rm -f "$out"/*.ready "$out/launch_fault.txt"
+[[ -n $partition ]] || partition=stt-$(hostname -s 2>/dev/null || echo host)-$$
 profile=$(cd "$(dirname "$profile")" && pwd)/$(basename "$profile")
 
 # Belt and braces: the services load --profile explicitly; the factory default is the same file.
@@ -87,10 +116,10 @@ shm_snapshot "$shm_before"
 
 declare -A pid_of=()
 start() {
-  local name=$1
+  local name=$1; shift
   spawn "$out/$name.console.log" "$bin_dir/$name" --scenario "$scenario" --profile "$profile" \
-    --domain "$domain" --out "$out" --timeout "$timeout" "${realtime[@]}" "${wait_longer[@]}" \
-    "${extra[@]}"
+    --domain "$domain" --partition "$partition" --out "$out" --timeout "$timeout" "${realtime[@]}" \
+    "${secure[@]}" "${wait_longer[@]}" "${extra[@]}" "$@"
   pid_of[$name]=$SPAWNED_PID
 }
 
@@ -112,14 +141,28 @@ stop_interrupted() {
   exit "$EXIT_INTERRUPTED"
 }
 
-for n in "${names[@]}"; do start "$n"; done
+if [[ -n $record ]]; then
+  [[ -x $bin_dir/stt-record ]] || { echo "launch.sh: $bin_dir/stt-record missing" >&2; stop_all; exit "$EXIT_CONFIG"; }
+  spawn "$out/stt-record.console.log" "$bin_dir/stt-record" --out "$record" --profile "$profile" \
+    --domain "$domain" --partition "$partition" --ready-file "$out/stt-record.ready" ${STT_RECORD_ARGS:-}
+  recorder=$SPAWNED_PID
+  while [[ ! -f $out/stt-record.ready ]]; do
+    kill -0 "$recorder" 2>/dev/null || { cat "$out/stt-record.console.log" >&2; stop_all; exit "$EXIT_CONFIG"; }
+    sleep 0.05
+  done
+fi
+# With a recorder every process counts it among the readers of its writers (--extra-readers 1):
+# the volatile writers do not resend, and the recorder must not stand in for a stage.
+for n in "${names[@]}"; do
+  start "$n" ${record:+--extra-readers 1}
+done
 if (( ${#plant_cmd[@]} )); then
   # A foreign plant: started like a stage; it need not write a readiness file.
   spawn "$out/plant.console.log" "${plant_cmd[@]}" --scenario "$scenario" --profile "$profile" \
-    --domain "$domain" --out "$out" "${realtime[@]}"
+    --domain "$domain" --partition "$partition" --out "$out" "${realtime[@]}" "${secure[@]}"
   pid_of[plant]=$SPAWNED_PID
 fi
-echo "launch.sh: started ${names[*]} ${plant_cmd[*]} (pids ${SPAWNED_PIDS[*]}), plant $plant, domain $domain, profile $profile, out $out"
+echo "launch.sh: started ${names[*]} ${plant_cmd[*]} (pids ${SPAWNED_PIDS[*]}), plant $plant, domain $domain, partition $partition, profile $profile, out $out${secure[1]:+, DDS-Security from ${secure[1]}}"
 
 # Wait until every process has matched its peers (each writes <out>/<name>.ready).
 ready_deadline=$((SECONDS + 40))
@@ -168,8 +211,28 @@ plant_pid=${pid_of[$main]}
 duration=$(sed -nE 's/^  duration:[[:space:]]*([0-9.eE+-]+).*/\1/p' "$scenario" | head -n 1)
 started=$SECONDS
 next_report=$((SECONDS + 10))
+declare -A restarts_left=() gone=()
+for n in stt-obstacle-tracker stt-tube-generator stt-controller; do restarts_left[$n]=$restarts; done
 while kill -0 "$plant_pid" 2>/dev/null; do
   (( interrupted )) && stop_interrupted
+  # A stage that died mid-run: restarted (realtime, --restart-stages), else left to the plant,
+  # which faults in lockstep (no answer within --timeout) and brakes in realtime.
+  for n in stt-obstacle-tracker stt-tube-generator stt-controller; do
+    [[ -n ${gone[$n]:-} ]] || kill -0 "${pid_of[$n]}" 2>/dev/null && continue
+    wait "${pid_of[$n]}"; rc=$?
+    (( interrupted )) && stop_interrupted
+    kill -0 "$plant_pid" 2>/dev/null || break
+    if (( ${#realtime[@]} && rc != EXIT_TASK_MET && restarts_left[$n] > 0 )); then
+      restarts_left[$n]=$((restarts_left[$n] - 1))
+      rm -f "$out/$n.ready"
+      for f in "$n.log" "$n.console.log"; do mv -f "$out/$f" "$out/${f%.log}.$SECONDS.log" 2>/dev/null; done
+      start "$n"
+      echo "launch.sh: $n died (exit $rc), restarted (pid ${pid_of[$n]})"
+    else
+      gone[$n]=$rc
+      (( rc == EXIT_TASK_MET )) || echo "launch.sh: $n exited with $rc while the plant runs (see $out/$n.log)" >&2
+    fi
+  done
   if (( SECONDS >= next_report )); then
     t=$(tail -n 1 "$out/trace.csv" 2>/dev/null | cut -d, -f1)
     [[ $t =~ ^[0-9] ]] && printf 'launch.sh: t = %.1f s of at most %s s (%d s wall)\n' \
@@ -180,11 +243,23 @@ while kill -0 "$plant_pid" 2>/dev/null; do
 done
 wait "$plant_pid"; rc=$?
 (( interrupted )) && stop_interrupted
+if (( rc > 128 )); then
+  reason="$main died by signal $((rc - 128)) at t = $(tail -n 1 "$out/trace.csv" 2>/dev/null | cut -d, -f1) s: no summary.json, trace.csv holds the steps written before"
+  echo "$reason" > "$out/launch_fault.txt"
+  echo "launch.sh: FAULT $reason" >&2
+  rc=$EXIT_FAULT
+fi
 # The stages leave on the run-finished run control; give them a moment, then stop what is left.
 deadline=$((SECONDS + 3))
 for n in stt-world stt-obstacle-tracker stt-tube-generator stt-controller; do
   while kill -0 "${pid_of[$n]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
 done
+if [[ -n $record ]]; then
+  sleep 0.5  # the last samples in flight
+  kill -INT "$recorder" 2>/dev/null
+  while kill -0 "$recorder" 2>/dev/null && (( SECONDS < deadline + 15 )); do sleep 0.1; done
+  tail -n 1 "$out/stt-record.console.log"
+fi
 stop_all
 echo "launch.sh: $main exited with $rc ($( ((rc == EXIT_TASK_MET)) && echo "task met" || echo "see $out/$main.log"))"
 exit $rc

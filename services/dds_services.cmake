@@ -8,3 +8,8 @@ add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/world ${CMAKE_CURRENT_BINARY_DIR}/wor
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/diffdrive_bridge ${CMAKE_CURRENT_BINARY_DIR}/diffdrive_bridge)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/diffdrive_sim ${CMAKE_CURRENT_BINARY_DIR}/diffdrive_sim)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/plant_check ${CMAKE_CURRENT_BINARY_DIR}/plant_check)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_topic ${CMAKE_CURRENT_BINARY_DIR}/stt_topic)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/bag ${CMAKE_CURRENT_BINARY_DIR}/bag)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_record ${CMAKE_CURRENT_BINARY_DIR}/stt_record)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_bag ${CMAKE_CURRENT_BINARY_DIR}/stt_bag)
+add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/stt_replay ${CMAKE_CURRENT_BINARY_DIR}/stt_replay)

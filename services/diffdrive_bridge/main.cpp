@@ -167,7 +167,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
         stt_msgs::msg::PlantState m =
             ToMsg(stt::PlantState{sample.t, point.position, point.velocity},
                   Meta{TimeToNs(sample.t), seq, kDiffDriveBridgeNode});
-        stamp = m.header().stamp_ns();
+        stamp = NsFromStamp(m.header().stamp());
         if (!states.write(m)) log.warn("plant state {} not written", seq);
         recent[static_cast<std::size_t>(seq) % recent.size()] = {seq, point.position};
         ++seq;

@@ -199,9 +199,9 @@ class Checker {
     const auto period = std::chrono::duration<double>(1.0 / opt_.command_rate_hz);
     while (Clock::now() < end && take_inputs()) {
       msg::Command c;
-      c.header().stamp_ns(TimeToNs(last_.t));
-      c.header().seq(last_seq_);
-      c.header().source_id(source);
+      c.header().stamp(StampFromNs(TimeToNs(last_.t)));
+      c.seq(last_seq_);
+      c.source_id(source);
       c.t(last_.t);
       c.tau(std::vector<double>(tau.data(), tau.data() + tau.size()));
       static_cast<void>(commands_.write(c));

@@ -30,12 +30,16 @@ PlantIo::PlantIo(const ServiceOptions& o, spdlog::logger& log)
                  HealthMonitor::HealthReader::Mode::kQueue),
       health_(participant_, kPlantSimNode, o.health_period) {}
 
-std::string PlantIo::wait_for_stack(double timeout_s) {
+std::string PlantIo::wait_for_stack(double timeout_s, int extra_readers) {
   // State: world + tube generator + controller; run control: the three stages (the simulator
-  // ends the run, so it waits for them; a bridge need not).
-  return WaitForMatches(
-      {{&state_writer_, 3}, {&run_control_writer_, 3}, {&commands, 1}, {&tubes, 1}}, timeout_s,
-      StopFlag());
+  // ends the run, so it waits for them; a bridge need not); sim events: only the extra readers.
+  const int x = extra_readers;
+  return WaitForMatches({{&state_writer_, 3 + x},
+                         {&run_control_writer_, 3 + x},
+                         {&event_writer_, x},
+                         {&commands, 1},
+                         {&tubes, 1}},
+                        timeout_s, StopFlag());
 }
 
 void PlantIo::publish_step(std::int64_t k, std::int64_t stamp_ns, const PlantState& state) {

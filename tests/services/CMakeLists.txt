@@ -15,10 +15,12 @@ endif()
 
 stt_add_test(stt_dds_adapters_test adapters_test.cpp)
 # The service skeleton's middleware-free pieces.
-stt_add_test(stt_dds_skeleton_test seq_join_test.cpp realtime_buffer_test.cpp)
+stt_add_test(stt_dds_skeleton_test seq_join_test.cpp realtime_buffer_test.cpp input_watch_test.cpp)
 target_include_directories(stt_dds_skeleton_test PRIVATE ${PROJECT_SOURCE_DIR}/services/dds_common/include)
 target_link_libraries(stt_dds_skeleton_test PRIVATE Threads::Threads)
 target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)
+stt_add_test(stt_topic_format_test topic_format_test.cpp)
+target_link_libraries(stt_topic_format_test PRIVATE stt_topic_format stt_dds)
 
 set(STT_NO_OFFHOST "$ENV{STT_NO_OFFHOST}"
     CACHE FILEPATH "Loopback guard wrapped around every DDS test (empty: none)")
@@ -66,11 +68,19 @@ stt_add_stack_test(stt_dds_realtime_2d 63 realtime_run.sh 1000)
 set_tests_properties(stt_dds_realtime_2d PROPERTIES LABELS long)
 stt_add_stack_test(stt_dds_kill_restart 64 kill_restart.sh 1000)
 set_tests_properties(stt_dds_kill_restart PROPERTIES LABELS long)
+# Realtime: a killed tube generator, then plant, noticed by the controller within the liveliness
+# lease; the controller brakes, then exits with a fault after --stale-fault.
+stt_add_stack_test(stt_dds_realtime_liveliness 120 realtime_liveliness.sh 300)
 # Multi-host profile (Discovery Server) between two network namespaces the test creates inside
 # the guard: server, plant and tracker on "host A" (192.168.50.1), tube generator and controller
 # on "host B" (192.168.50.2); lockstep trace must equal stt-sim's. Exit 77 = no netns support.
 stt_add_stack_test(stt_dds_multihost_discovery_server 69 multihost_namespaces.sh 600)
 set_tests_properties(stt_dds_multihost_discovery_server PROPERTIES SKIP_RETURN_CODE 77)
+
+# stt-topic list/info/echo/hz on a live lockstep stack.
+stt_add_stack_test(stt_topic_tool 100 topic_tool.sh 300)
+# deploy/plot_run.py on a rosbag2 sqlite3 bag of a lockstep run (captured with stt-topic).
+stt_add_stack_test(stt_plot_run_reads_a_bag 101 plot_bag.sh 600)
 
 # Ctrl-C on a terminal (SIGINT to launch.sh's process group) leaves no process, no SHM file.
 stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)
@@ -88,3 +98,49 @@ stt_add_stack_test(stt_dds_ros_types_capture 172 ros_types_capture.sh 120)
 set_tests_properties(stt_dds_ros_types_capture PROPERTIES SKIP_RETURN_CODE 77)
 stt_add_stack_test(stt_dds_plant_check 173 plant_check.sh 400)
 set_tests_properties(stt_dds_plant_check PROPERTIES DISABLED TRUE)  # see the diffdrive tests
+# DDS-Security (deploy/security/make-keys.sh, --secure; docs/SECURITY.md), domains 150-159. Each
+# test makes its own keys in its work folder. stt-test-publisher is the intruder of the tests.
+add_executable(stt_test_publisher security/test_publisher.cpp)
+target_link_libraries(stt_test_publisher PRIVATE stt_dds stt_warnings)
+set_target_properties(stt_test_publisher PROPERTIES OUTPUT_NAME stt-test-publisher
+                                                    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# A missing, expired or mismatched file: exit 2 naming the file, before any entity exists.
+stt_add_stack_test(stt_dds_security_bad_files 150 security/bad_files.sh 300)
+# The secured stack meets the 2-D case (trace equal to stt-sim's) while an unauthenticated and an
+# authenticated-but-not-permitted participant try to publish rt/stt/command.
+stt_add_stack_test(stt_dds_security_stack_2d 151 security/secure_stack.sh 600)
+# Loopback capture (tcpdump + tshark) of a plain and a secured run: clear samples in the plain
+# one (the control), none in the secured one.
+stt_add_stack_test(stt_dds_security_capture 152 security/capture.sh 600)
+# Faults (docs/FAULTS.md). The kill matrix: SIGKILL of each process at a random step (seed
+# printed; STT_KILL_SEED=... reruns it), lockstep (a named fault, exit 4) and realtime (launch.sh
+# restarts the stage, the run brakes and meets the task; the plant's death is a fault), with no
+# hang, no process and no /dev/shm file left, readable outputs. About 15 s (lockstep) and 25 s
+# (realtime) each.
+set(stt_kill_domain 131)
+foreach(mode lockstep realtime)
+  foreach(victim tracker tube controller plant)
+    stt_add_stack_test(stt_dds_kill_${mode}_${victim} ${stt_kill_domain} kill_matrix.sh 300
+                       ${mode} ${victim})
+    math(EXPR stt_kill_domain "${stt_kill_domain} + 1")
+  endforeach()
+endforeach()
+# Two launches on one domain at once, different scenarios: own partitions, no foreign sample,
+# both traces equal stt-sim's.
+stt_add_stack_test(stt_dds_two_stacks_on_one_domain 139 two_stacks.sh 600)
+# Lossy network: Fast DDS's test UDPv4 transport dropping 10% / 25% of DATA submessages.
+stt_add_stack_test(stt_dds_lossy_10_lockstep_trace_is_bit_identical 140 lossy_network.sh 600 10
+                   lockstep)
+stt_add_stack_test(stt_dds_lossy_25_lockstep_trace_is_bit_identical 141 lossy_network.sh 600 25
+                   lockstep)
+stt_add_stack_test(stt_dds_lossy_10_realtime_meets_the_2d_case 142 lossy_network.sh 1000 10
+                   realtime)
+stt_add_stack_test(stt_dds_lossy_25_realtime_meets_the_2d_case 143 lossy_network.sh 1000 25
+                   realtime)
+# A realtime run while busy loops saturate every core: only braking, no bound violated.
+stt_add_stack_test(stt_dds_realtime_under_cpu_load_only_brakes 144 cpu_load.sh 600)
+set_tests_properties(stt_dds_lossy_10_realtime_meets_the_2d_case
+                     stt_dds_lossy_25_realtime_meets_the_2d_case
+                     stt_dds_realtime_under_cpu_load_only_brakes PROPERTIES LABELS long)
+# Recording and replay (ROS 2 bags): tests/services/bag, domains 110-119.
+add_subdirectory(bag)

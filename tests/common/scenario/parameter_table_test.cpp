@@ -45,7 +45,8 @@ const std::string& BaseFor(const std::string& key) {
       "alpha_max: 8.0, watchdog_time: 0.1, tracking_error_bound: 0.05, odom_jump: 0.05, "
       "command_rate: 100.0}\n";
   if (key.rfind("bridge", 0) == 0) return with_bridge;
-  const bool spacecraft = key.rfind("rt_stt", 0) == 0 || key == "plant.inertia";
+  const bool spacecraft =
+      key.rfind("rt_stt", 0) == 0 || key == "plant.inertia" || key == "plant.body_torque_max";
   return spacecraft ? test::kValid3dRtStt : test::kValid2d;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,8 +34,13 @@ class OutputFile {
 
  private:
   [[noreturn]] void fail(const char* what, int error) const;
+  // Each write() (one trace row) reaches the file whole: the stream's buffer is flushed before
+  // a write that would not fit in it, so a killed process leaves complete rows only.
+  static constexpr std::size_t kBufferBytes = 4096;
   std::filesystem::path path_;
+  std::unique_ptr<char[]> buffer_;  // the stream's buffer; outlives file_ (closed in ~OutputFile)
   std::FILE* file_ = nullptr;
+  std::size_t buffered_ = 0;  // bytes in it
 };
 
 // Writes `text` to `path` whole or not at all (a temporary file renamed over it), so a killed
@@ -48,7 +54,10 @@ class RunOutputWriter {
  public:
   // Creates the folder if needed and opens both CSV files; throws std::runtime_error naming the
   // path when it cannot.
-  RunOutputWriter(const std::string& directory, int dimension, OutputOptions options);
+  // `spacecraft_inertia` (kg m^2, the plant's J) non-empty: the trace also has the allocator's
+  // body torque J T(x) J^-1 tau, columns tau_body0..2 (N m).
+  RunOutputWriter(const std::string& directory, int dimension, OutputOptions options,
+                  const Vec& spacecraft_inertia = Vec());
 
   void write_step(const StepRecord& record, const std::vector<Obstacle>& truth);
   // Flushes the CSV files and writes summary.json.
@@ -59,6 +68,7 @@ class RunOutputWriter {
   std::string directory_;
   int n_;
   OutputOptions options_;
+  Vec spacecraft_inertia_;
   OutputFile trace_;
   OutputFile obstacles_;
   std::string line_;  // reused row buffer

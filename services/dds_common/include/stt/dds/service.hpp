@@ -26,7 +26,7 @@
 #include "stt/step_clock.hpp"
 #include "stt_msgs/msg/HealthPubSubTypes.h"
 #include "stt_msgs/msg/RunControlPubSubTypes.h"
-#include "stt_msgs/msg/SimEventsPubSubTypes.h"
+#include "stt_msgs/msg/SimEventPubSubTypes.h"
 
 namespace stt::dds {
 
@@ -35,11 +35,15 @@ struct ServiceOptions {
   std::string profile;  // --profile XML (default: $STT_DDS_PROFILE or deploy/profiles/loopback.xml)
   int domain = 0;       // --domain ID
   std::string out;      // --out DIR: log file and readiness file ("" = stderr only)
+  std::string secure;   // --secure DIR: DDS-Security files (stt/dds/security.hpp); "" = plain
   bool realtime = false;        // --realtime (also when the scenario says sim.clock: realtime)
   double timeout = 5.0;         // --timeout s: lockstep stage timeout (a missing answer is a fault)
   double match_timeout = 30.0;  // --match-timeout s: waiting for the other processes
   double stale = 0.05;          // --stale s: realtime input age beyond which the stale brake acts
   double health_period = 1.0;   // --health-period s
+  int rt_priority = 0;  // --rt-priority: realtime only, SCHED_FIFO priority of the process (0: off)
+  std::string partition;        // --partition NAME: the run's DDS partition ("" = default)
+  int extra_readers = 0;  // --extra-readers N: readers outside the stack (stt-record) per writer
 };
 
 // Adds the shared options to `app`.
@@ -102,8 +106,9 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
 struct StageOptions {
   double rate_hz = 1000.0;       // realtime loop rate
   double idle_timeout_s = 60.0;  // lockstep: no input this long after the start is a fault
+  double stale_fault_s = 10.0;   // realtime: inputs stale continuously this long is a fault
 };
-// --rate-hz (described by `rate_help`) and --idle-timeout.
+// --rate-hz (described by `rate_help`), --idle-timeout and --stale-fault.
 void AddStageOptions(CLI::App& app, StageOptions& options, const std::string& rate_help);
 
 // Writes DIR/<node>.ready (one line) after matching, and prints "READY <node>" on stdout.
