@@ -243,6 +243,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
       eprosima::fastdds::dds::DataReader* /*reader*/,
       const eprosima::fastdds::dds::LivelinessChangedStatus& /*s*/) override {
     if (wake_ != nullptr) wake_->notify();
+  }
   // The writer check (kWriterSilence); called by the one thread that takes from this reader.
   bool from_followed_writer(const eprosima::fastdds::dds::SampleInfo& info) {
     if (!single_writer_) return true;
