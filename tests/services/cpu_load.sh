@@ -3,7 +3,7 @@
 # the stack) saturate every core. The stack may degrade, but only by braking: the stale commands
 # (the plant's bounded brake) and flagged commands (the controller's) are counted and printed,
 # and the run has zero tube exits, zero collisions and |tau| <= tau_max at every step, and
-# reaches the target (the known realtime funnel gap, lib.sh realtime_outcome_ok, accepted).
+# reaches the target (under loss or load the funnel is not guaranteed: lib.sh degraded_realtime_outcome_ok).
 #   cpu_load.sh DOMAIN [SCENARIO]
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
@@ -27,6 +27,6 @@ print(f"under load: {s['steps']} steps, stale commands (plant brake) {r['stale_c
       f"tube exits {s['tube_exits']}, collisions {s['collisions']}")
 assert s["tube_exits"] == 0 and s["collisions"] == 0 and s["max_tau_ratio"] <= 1.0
 PY
-realtime_outcome_ok "$rc" "$WORK/rt/summary.json" ||
+degraded_realtime_outcome_ok "$rc" "$WORK/rt/summary.json" ||
   { tail -n 5 "$WORK"/rt/*.log >&2; fail "realtime run under load exited $rc ($(exit_name "$rc"))"; }
 echo "PASS realtime under CPU load (launch.sh exit $rc)"

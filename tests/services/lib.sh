@@ -48,3 +48,27 @@ exit_name() {
     *) echo "unexpected" ;;
   esac
 }
+
+# degraded_realtime_outcome_ok RC SUMMARY_JSON: the verdict of a realtime run under a DEGRADED
+# condition the certificate does not cover (DATA submessages dropped by the lossy test transport,
+# every core saturated by a CPU hog): acceptable when the task was met, or when the one criterion
+# it missed is the certificate monitor's funnel bound while reached, tube, collision and input
+# bound all hold. Under loss or starvation the plant holds a command longer than the sample period
+# dt the sampled-data funnel condition assumes (docs/CERTIFICATE.md), so Stage 2's funnel is not
+# guaranteed there (docs/FAULTS.md); the undegraded realtime run must meet the task in full
+# (realtime_run.sh).
+degraded_realtime_outcome_ok() {
+  local rc=$1 summary=$2
+  (( rc == EXIT_TASK_MET )) && return 0
+  (( rc == EXIT_TASK_NOT_MET )) || return 1
+  python3 - "$summary" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+ok = (s["unmet"] == ["certificate exceeded: funnel"] and s["reached"] and s["tube_exits"] == 0
+      and s["collisions"] == 0 and s["max_tau_ratio"] <= 1.0)
+if ok:
+    print(f"DEGRADED run: funnel not held, max |eps_v| = {s['max_funnel_ratio']:.3g} "
+          "(reached, no tube exit, no collision, |tau| within tau_max)")
+sys.exit(0 if ok else 1)
+PY
+}

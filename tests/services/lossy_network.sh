@@ -6,7 +6,7 @@
 #     equal stt-sim's to the last bit (compare_runs.py).
 #   lossy_network.sh DOMAIN PERCENT realtime [SCENARIO]: best effort loses samples, the zero-order
 #     hold covers them; the 2-D case still meets its task with zero tube exits, collisions and
-#     input violations (the known realtime funnel gap, lib.sh realtime_outcome_ok, accepted).
+#     input violations (under loss or load the funnel is not guaranteed: lib.sh degraded_realtime_outcome_ok).
 # Each process must log the lossy transport (a run that silently used shared memory or the plain
 # UDP transport would prove nothing).
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -42,7 +42,7 @@ if [[ $mode == lockstep ]]; then
     fail "trace differs from stt-sim's at $percent% loss"
 else
   cat "$WORK/dds/summary.json"
-  realtime_outcome_ok "$rc" "$WORK/dds/summary.json" ||
+  degraded_realtime_outcome_ok "$rc" "$WORK/dds/summary.json" ||
     { tail -n 5 "$WORK"/dds/*.log >&2; fail "realtime run at $percent% loss exited $rc ($(exit_name "$rc"))"; }
 fi
 echo "PASS lossy network: $mode at $percent% DATA loss, $((SECONDS - start)) s wall, launch.sh exit $rc"
