@@ -210,7 +210,13 @@ class Recorder final : public fdds::DomainParticipantListener {
       return kExitFault;
     }
     fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-    if (!o_.partition.empty()) subscriber_qos.partition().push_back(o_.partition.c_str());
+    if (o_.partition == "*") {
+      // Every partition: "*" matches every named one, "" the default partition (no partition).
+      subscriber_qos.partition().push_back("");
+      subscriber_qos.partition().push_back("*");
+    } else if (!o_.partition.empty()) {
+      subscriber_qos.partition().push_back(o_.partition.c_str());
+    }
     subscriber_ = participant_->create_subscriber(subscriber_qos);
     if (subscriber_ == nullptr) return shutdown("could not create the subscriber", kExitFault);
     std::thread writer([this] { write_loop(); });

@@ -240,7 +240,13 @@ class Session {
     fdds::Topic* topic = participant_->create_topic(dds_name, type_name, fdds::TOPIC_QOS_DEFAULT);
     if (topic == nullptr) throw stt::dds::DdsError("topic: could not create '" + dds_name + "'");
     fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-    if (!partition_.empty()) subscriber_qos.partition().push_back(partition_.c_str());
+    if (partition_ == "*") {
+      // Every partition: "*" matches every named one, "" the default partition (no partition).
+      subscriber_qos.partition().push_back("");
+      subscriber_qos.partition().push_back("*");
+    } else if (!partition_.empty()) {
+      subscriber_qos.partition().push_back(partition_.c_str());
+    }
     fdds::Subscriber* subscriber = participant_->create_subscriber(subscriber_qos);
     if (subscriber == nullptr) throw stt::dds::DdsError("subscriber: could not be created");
     fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;

@@ -224,6 +224,9 @@ Definition FindDefinition(const std::string& ros_type, const std::vector<std::st
       }
       // idl/msg/<X>.idl includes "pkg/msg/X.idl" of a package folder above it.
       candidates.push_back(p.parent_path().parent_path().parent_path() / inc);
+      // "stt_msgs/msg/X.idl" from a sibling in the same msg/ folder (the package folder need not
+      // be named after the package: in this repository it is idl/).
+      candidates.push_back(p.parent_path() / fs::path(inc).filename());
       for (const fs::path& c : candidates) {
         if (resolved.empty() && fs::is_regular_file(c, ec)) resolved = c;
       }

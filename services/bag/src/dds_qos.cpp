@@ -66,6 +66,11 @@ fdds::DataWriterQos ReplayWriterQos(const Qos& q, int default_depth) {
   qos.liveliness().kind =
       q.liveliness == 3 ? fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS : fdds::AUTOMATIC_LIVELINESS_QOS;
   qos.liveliness().lease_duration = FromNs(q.liveliness_lease_ns);
+  // The bag holds the lease, not the writer's announcement period (Fast DDS's default, 3 s, is
+  // refused for any lease up to 3 s): announce three times per lease, as the stack's profiles do.
+  if (q.liveliness_lease_ns != Qos::kInfiniteNs && q.liveliness_lease_ns > 0) {
+    qos.liveliness().announcement_period = FromNs(q.liveliness_lease_ns / 3);
+  }
   return qos;
 }
 

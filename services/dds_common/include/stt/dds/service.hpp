@@ -40,7 +40,7 @@ struct ServiceOptions {
   double stale = 0.05;          // --stale s: realtime input age beyond which the stale brake acts
   double health_period = 1.0;   // --health-period s
   int rt_priority = 0;  // --rt-priority: realtime only, SCHED_FIFO priority of the process (0: off)
-  std::string partition;        // --partition NAME: the run's DDS partition ("" = default)
+  std::string partition;  // --partition NAME: the run's DDS partition ("" = default)
   int extra_readers = 0;  // --extra-readers N: readers outside the stack (stt-record) per writer
 };
 
