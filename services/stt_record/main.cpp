@@ -424,7 +424,7 @@ std::string DefaultOut() {
 
 int main(int argc, char** argv) {
   Options o;
-  o.profile = std::getenv("STT_DDS_PROFILE") ? std::getenv("STT_DDS_PROFILE") : STT_DEFAULT_PROFILE;
+  o.profile = stt::dds::DefaultProfilePath();
   o.definitions = {STT_IDL_DIR};
   CLI::App app("stt-record: record topics of a running stack into a ROS 2 bag (rosbag2 sqlite3)");
   app.add_option("-o,--out", o.out, "bag folder to create (default rosbag2_<date>-<time>)");

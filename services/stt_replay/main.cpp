@@ -73,20 +73,6 @@ struct Options {
   bool quiet = false;
 };
 
-// The message's lockstep seq, wherever the type keeps it (beside the header or inside it).
-template <class M>
-auto SeqOf(const M& m, int) -> decltype(m.seq(), std::int64_t()) {
-  return m.seq();
-}
-template <class M>
-auto SeqOf(const M& m, long) -> decltype(m.header().seq(), std::int64_t()) {
-  return m.header().seq();
-}
-template <class M>
-std::int64_t SeqOf(const M& m) {
-  return SeqOf(m, 0);
-}
-
 template <class M, class PubSub>
 bool Decode(const std::vector<std::uint8_t>& bytes, M& out) {
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
@@ -128,7 +114,7 @@ struct Diff {
 
 Diff Compare(const stt_msgs::msg::Command& a, const stt_msgs::msg::Command& b) {
   Diff d;
-  d.exact("seq", SeqOf(a) == SeqOf(b));
+  d.exact("seq", a.seq() == b.seq());
   d.num("t", a.t(), b.t());
   d.vec("tau", a.tau(), b.tau());
   d.num("e1", a.e1(), b.e1());
@@ -142,7 +128,7 @@ Diff Compare(const stt_msgs::msg::Command& a, const stt_msgs::msg::Command& b) {
 
 Diff Compare(const stt_msgs::msg::Tube& a, const stt_msgs::msg::Tube& b) {
   Diff d;
-  d.exact("seq", SeqOf(a) == SeqOf(b));
+  d.exact("seq", a.seq() == b.seq());
   d.num("t", a.t(), b.t());
   d.vec("center", a.center(), b.center());
   d.vec("center_rate", a.center_rate(), b.center_rate());
@@ -424,14 +410,14 @@ class Replayer {
           undecodable = true;
           return false;
         }
-        rec_commands.emplace(SeqOf(c), c);
+        rec_commands.emplace(c.seq(), c);
       } else if (m.topic_id == tube->id) {
         stt_msgs::msg::Tube t;
         if (!Decode<stt_msgs::msg::Tube, stt_msgs::msg::TubePubSubType>(m.data, t)) {
           undecodable = true;
           return false;
         }
-        rec_tubes.emplace(SeqOf(t), t);
+        rec_tubes.emplace(t.seq(), t);
       }
       return true;
     });
@@ -487,14 +473,14 @@ class Replayer {
         stt_msgs::msg::Command c;
         if (info.valid_data &&
             Decode<stt_msgs::msg::Command, stt_msgs::msg::CommandPubSubType>(s.bytes, c)) {
-          got_commands.emplace(SeqOf(c), c);
+          got_commands.emplace(c.seq(), c);
         }
       }
       while (tubes->take_next_sample(&s, &info) == ReturnCode::RETCODE_OK) {
         stt_msgs::msg::Tube t;
         if (info.valid_data &&
             Decode<stt_msgs::msg::Tube, stt_msgs::msg::TubePubSubType>(s.bytes, t)) {
-          got_tubes.emplace(SeqOf(t), t);
+          got_tubes.emplace(t.seq(), t);
         }
       }
     };
@@ -516,7 +502,7 @@ class Replayer {
         fault = "a recorded plant state does not decode";
         return false;
       }
-      const std::int64_t k = SeqOf(s);
+      const std::int64_t k = s.seq();
       const auto asked = Clock::now();
       for (drain(); !(got_commands.count(k) && got_tubes.count(k)); drain()) {
         if (stt::dds::StopRequested()) {
@@ -592,7 +578,7 @@ class Replayer {
 
 int main(int argc, char** argv) {
   Options o;
-  o.profile = std::getenv("STT_DDS_PROFILE") ? std::getenv("STT_DDS_PROFILE") : STT_DEFAULT_PROFILE;
+  o.profile = stt::dds::DefaultProfilePath();
   CLI::App app(
       "stt-replay: publish a ROS 2 bag (rosbag2 sqlite3) with its recorded QoS and timing");
   app.add_option("bag", o.bag, "bag folder or .db3 file")->required();

@@ -54,15 +54,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kExitUnknownTopic = 1;
 
-std::string DefaultProfile() {
-  if (const char* env = std::getenv("STT_DDS_PROFILE")) return env;
-#ifdef STT_DEFAULT_PROFILE
-  return STT_DEFAULT_PROFILE;
-#else
-  return "deploy/profiles/loopback.xml";
-#endif
-}
-
 std::string GuidText(const rtps::GUID_t& guid) {
   std::ostringstream out;
   out << guid;
@@ -178,7 +169,7 @@ class RawListener final : public fdds::DataReaderListener {
 };
 
 struct Options {
-  std::string profile = DefaultProfile();
+  std::string profile = stt::dds::DefaultProfilePath();
   int domain = 0;
   std::string partition = "*";  // DDS partition to read in ("*": every partition)
   double timeout = 5.0;         // s to wait for the topic to be discovered

@@ -26,7 +26,9 @@ static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs 
 
 extern "C" void OnStopSignal(int /*signal*/) { g_stop.store(true); }
 
-std::string DefaultProfile() {
+}  // namespace
+
+std::string DefaultProfilePath() {
   if (const char* env = std::getenv("STT_DDS_PROFILE")) return env;
 #ifdef STT_DEFAULT_PROFILE
   return STT_DEFAULT_PROFILE;
@@ -35,10 +37,8 @@ std::string DefaultProfile() {
 #endif
 }
 
-}  // namespace
-
 void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
-  o.profile = DefaultProfile();
+  o.profile = DefaultProfilePath();
   app.add_option("--scenario", o.scenario, "scenario YAML file")->required();
   app.add_option("--profile", o.profile,
                  "Fast DDS XML profile file (participant profile 'stt_participant' and the "

@@ -6,19 +6,6 @@
 #include "stt/bag/bag.hpp"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
 
-namespace {
-
-template <class M>
-auto SeqOf(const M& m, int) -> decltype(m.seq(), std::int64_t()) {
-  return m.seq();
-}
-template <class M>
-auto SeqOf(const M& m, long) -> decltype(m.header().seq(), std::int64_t()) {
-  return m.header().seq();
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::cerr << "usage: stt_bag_plant_states BAG\n";
@@ -47,7 +34,7 @@ int main(int argc, char** argv) {
         ++bad;
         return true;
       }
-      std::printf("%lld,%.17g", static_cast<long long>(SeqOf(s, 0)), s.t());
+      std::printf("%lld,%.17g", static_cast<long long>(s.seq()), s.t());
       for (double x : s.x()) std::printf(",%.17g", x);
       for (double v : s.v()) std::printf(",%.17g", v);
       std::printf("\n");

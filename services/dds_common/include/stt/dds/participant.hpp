@@ -47,6 +47,10 @@ class DdsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The profile file every process and tool loads unless told otherwise: $STT_DDS_PROFILE, else the
+// repository's deploy/profiles/loopback.xml (the build's path).
+std::string DefaultProfilePath();
+
 // Loads the XML profile file into the participant factory (before any entity exists) and checks
 // that it defines the participant profile kParticipantProfile and every endpoint profile in
 // `endpoint_profiles` (writer or reader profile names). Throws ConfigError naming the file and
