@@ -210,7 +210,13 @@ class Recorder final : public fdds::DomainParticipantListener {
       return kExitFault;
     }
     fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-    if (!o_.partition.empty()) subscriber_qos.partition().push_back(o_.partition.c_str());
+    if (o_.partition == "*") {
+      // Every partition: "*" matches every named one, "" the default partition (no partition).
+      subscriber_qos.partition().push_back("");
+      subscriber_qos.partition().push_back("*");
+    } else if (!o_.partition.empty()) {
+      subscriber_qos.partition().push_back(o_.partition.c_str());
+    }
     subscriber_ = participant_->create_subscriber(subscriber_qos);
     if (subscriber_ == nullptr) return shutdown("could not create the subscriber", kExitFault);
     std::thread writer([this] { write_loop(); });
@@ -418,7 +424,7 @@ std::string DefaultOut() {
 
 int main(int argc, char** argv) {
   Options o;
-  o.profile = std::getenv("STT_DDS_PROFILE") ? std::getenv("STT_DDS_PROFILE") : STT_DEFAULT_PROFILE;
+  o.profile = stt::dds::DefaultProfilePath();
   o.definitions = {STT_IDL_DIR};
   CLI::App app("stt-record: record topics of a running stack into a ROS 2 bag (rosbag2 sqlite3)");
   app.add_option("-o,--out", o.out, "bag folder to create (default rosbag2_<date>-<time>)");

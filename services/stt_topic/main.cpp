@@ -54,15 +54,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kExitUnknownTopic = 1;
 
-std::string DefaultProfile() {
-  if (const char* env = std::getenv("STT_DDS_PROFILE")) return env;
-#ifdef STT_DEFAULT_PROFILE
-  return STT_DEFAULT_PROFILE;
-#else
-  return "deploy/profiles/loopback.xml";
-#endif
-}
-
 std::string GuidText(const rtps::GUID_t& guid) {
   std::ostringstream out;
   out << guid;
@@ -178,7 +169,7 @@ class RawListener final : public fdds::DataReaderListener {
 };
 
 struct Options {
-  std::string profile = DefaultProfile();
+  std::string profile = stt::dds::DefaultProfilePath();
   int domain = 0;
   std::string partition = "*";  // DDS partition to read in ("*": every partition)
   double timeout = 5.0;         // s to wait for the topic to be discovered
@@ -240,7 +231,13 @@ class Session {
     fdds::Topic* topic = participant_->create_topic(dds_name, type_name, fdds::TOPIC_QOS_DEFAULT);
     if (topic == nullptr) throw stt::dds::DdsError("topic: could not create '" + dds_name + "'");
     fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-    if (!partition_.empty()) subscriber_qos.partition().push_back(partition_.c_str());
+    if (partition_ == "*") {
+      // Every partition: "*" matches every named one, "" the default partition (no partition).
+      subscriber_qos.partition().push_back("");
+      subscriber_qos.partition().push_back("*");
+    } else if (!partition_.empty()) {
+      subscriber_qos.partition().push_back(partition_.c_str());
+    }
     fdds::Subscriber* subscriber = participant_->create_subscriber(subscriber_qos);
     if (subscriber == nullptr) throw stt::dds::DdsError("subscriber: could not be created");
     fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;

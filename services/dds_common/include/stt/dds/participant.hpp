@@ -27,8 +27,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include "stt/dds/input_watch.hpp"
 #include <spdlog/spdlog.h>
+#include "stt/dds/input_watch.hpp"
 
 #include "stt/dds/realtime_buffer.hpp"
 #include "stt/dds/topics.hpp"
@@ -46,6 +46,10 @@ class DdsError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The profile file every process and tool loads unless told otherwise: $STT_DDS_PROFILE, else the
+// repository's deploy/profiles/loopback.xml (the build's path).
+std::string DefaultProfilePath();
 
 // Loads the XML profile file into the participant factory (before any entity exists) and checks
 // that it defines the participant profile kParticipantProfile and every endpoint profile in
