@@ -1,7 +1,9 @@
 # The 2-D case study's task on a differential-drive robot (docs/BRIDGE.md): the stack controls the
 # virtual control point L = 0.1 m ahead of the axle of the Bullet robot stt-diffdrive-sim through
 # stt-diffdrive-bridge (deploy/launch.sh THIS --plant diffdrive-sim). Realtime (a robot has no
-# lockstep), started close to the target so a run takes about a minute of wall time. The point mass
+# lockstep), started close to the target, with one moving obstacle the tube bends around (stt-sim
+# settles at 41 s, 31 s with the obstacle out of the way), so a run takes under a minute of wall
+# time; sim.duration leaves room for the robot's lag. The point mass
 # the stack designs for is the bridge's virtual mass (4 kg = 1 / bounds.m_lower); plant.x0 is the
 # control point's start (the robot faces the target). The robot's limits allow a point speed of
 # min(v_max, L omega_max) = 0.4 m/s > controller.v_max + |p_v| = 0.32 m/s.
@@ -43,10 +45,10 @@ obstacles:
   measurement_noise: 0.01
   measurement_seed: 11
   list:
-    - {center: [1.0, 0.3], radius: 0.15, velocity: [0.0, 0.01]}
+    - {center: [0.3, 0.7], radius: 0.15, velocity: [-0.01, 0.0]}
 sim:
   dt: 0.001
-  duration: 120.0
+  duration: 90.0
   settle_time: 2.0
   clock: realtime
 bridge:

@@ -11,7 +11,8 @@
 // every exceedance of bridge.tracking_error_bound reported (the guarantee rests on it).
 // It also reads the tube (optional) to count the control point's tube exits. Realtime only. The
 // run ends (RUN_FINISHED, then a stop within the limits) once the point and the tube have been in
-// the target for sim.settle_time, or sim.duration after the first odometry sample; the counts go
+// the target for sim.settle_time, or sim.duration after the first odometry sample (reached when
+// the point is then inside the target, as stt-sim judges it); the counts go
 // to <out>/stt-diffdrive-bridge.json. Exit 0 when reached without a tube exit, 3 otherwise.
 #include <array>
 #include <chrono>
@@ -304,6 +305,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
       break;
     }
     if (started && last_odom && last_odom->t - first_t >= scenario.sim.duration) {
+      // As stt-sim and the simulator judge it: reached when the point ends inside the target.
+      n.reached =
+          (point.position - scenario.target_set.center).norm() <= scenario.target_set.radius;
       log.info("run finished: sim.duration {} s after the first odometry", scenario.sim.duration);
       announce(RunControlKind::kFinished, last_odom->t, "duration reached");
       break;

@@ -90,14 +90,9 @@ stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)
 stt_add_stack_test(stt_dds_diffdrive_run 170 diffdrive_run.sh 600)
 stt_add_stack_test(stt_dds_diffdrive_watchdog 171 diffdrive_watchdog.sh 300)
 set_tests_properties(stt_dds_diffdrive_run stt_dds_diffdrive_watchdog PROPERTIES LABELS long)
-# DISABLED until fixed: in the last run the bridge's rt/cmd_vel writer / rt/odom reader did not
-# match stt-diffdrive-sim's endpoints (both announced with the right types, see the tshark test),
-# so the bridge timed out matching. The plant check against the bridge needs the same fix.
-set_tests_properties(stt_dds_diffdrive_run stt_dds_diffdrive_watchdog PROPERTIES DISABLED TRUE)
 stt_add_stack_test(stt_dds_ros_types_capture 172 ros_types_capture.sh 120)
 set_tests_properties(stt_dds_ros_types_capture PROPERTIES SKIP_RETURN_CODE 77)
 stt_add_stack_test(stt_dds_plant_check 173 plant_check.sh 400)
-set_tests_properties(stt_dds_plant_check PROPERTIES DISABLED TRUE)  # see the diffdrive tests
 # DDS-Security (deploy/security/make-keys.sh, --secure; docs/SECURITY.md), domains 150-159. Each
 # test makes its own keys in its work folder. stt-test-publisher is the intruder of the tests.
 add_executable(stt_test_publisher security/test_publisher.cpp)
