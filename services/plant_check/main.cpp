@@ -200,6 +200,7 @@ class Checker {
     while (Clock::now() < end && take_inputs()) {
       msg::Command c;
       c.header().stamp(StampFromNs(TimeToNs(last_.t)));
+      c.header().frame_id(kWorldFrame);  // as the controller sends it (checked by the plants)
       c.seq(last_seq_);
       c.source_id(source);
       c.t(last_.t);
