@@ -30,6 +30,8 @@
 # $STT_RECORD_ARGS adds options of stt-record (e.g. "--batch-ms 50 --exclude /stt/health"; the
 # plant waits until the recorder matched each of its writers, so keep its topics recorded).
 #
+# $STT_DIFFDRIVE_SIM_ARGS adds options of stt-diffdrive-sim (--plant diffdrive-sim; tests: e.g.
+# "--odom-faults 4").
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
 # the plant simulator writes summary.json, trace.csv, obstacles.csv and stack_report.json there.
@@ -154,7 +156,9 @@ fi
 # With a recorder every process counts it among the readers of its writers (--extra-readers 1):
 # the volatile writers do not resend, and the recorder must not stand in for a stage.
 for n in "${names[@]}"; do
-  start "$n" ${record:+--extra-readers 1}
+  plant_args=()
+  [[ $n == stt-diffdrive-sim ]] && read -r -a plant_args <<<"${STT_DIFFDRIVE_SIM_ARGS:-}"
+  start "$n" ${record:+--extra-readers 1} "${plant_args[@]}"
 done
 if (( ${#plant_cmd[@]} )); then
   # A foreign plant: started like a stage; it need not write a readiness file.

@@ -6,6 +6,10 @@
 // true obstacles (the world is a deterministic function of the scenario and the run's time) only
 // to test the chassis against them with Bullet; every contact is logged and counted in
 // <out>/stt-diffdrive-sim.json. Realtime only; runs until stopped.
+// Tests: --odom-faults P injects, in every period of P s of robot time, an odometry dropout of
+// 100 ms (from P/4), one sample stamped 0.3 s in the past (at P/2) and one sample with the pose
+// shifted by 0.5 m (at 3P/4), counted in the JSON; the bridge must ride through the dropout and
+// reject the other two (docs/BRIDGE.md, "What a plant must do", item 4).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,7 +33,22 @@ struct SimOptions {
   double clock_epoch_s = 1000.0;
   double cmd_timeout_s = 0.5;
   double contact_period_s = 0.01;
+  double odom_faults_period_s = 0.0;  // 0: no injected odometry faults
 };
+
+// The odometry fault injected at robot time t_run (s) for --odom-faults.
+enum class OdomFault { kNone, kDropout, kBackInTime, kJump };
+OdomFault InjectedFault(double t_run, double period_s, double odom_period_s) {
+  if (period_s <= 0.0 || t_run < period_s) return OdomFault::kNone;  // a clean first period
+  const double phase = std::fmod(t_run, period_s);
+  constexpr double kDropout = 0.1;  // s
+  if (phase >= period_s / 4 && phase < period_s / 4 + kDropout) return OdomFault::kDropout;
+  // One odometry sample each: the first at or after the phase.
+  if (phase >= period_s / 2 && phase < period_s / 2 + odom_period_s) return OdomFault::kBackInTime;
+  if (phase >= 3 * period_s / 4 && phase < 3 * period_s / 4 + odom_period_s)
+    return OdomFault::kJump;
+  return OdomFault::kNone;
+}
 
 nav_msgs::msg::Odometry ToOdometry(double t, const stt::UnicyclePose& pose,
                                    const stt::UnicycleTwist& twist) {
@@ -89,6 +108,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const SimOptions
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt));
   const auto start = Clock::now();
   std::uint64_t contacts = 0, commands = 0, timeouts = 0;
+  std::uint64_t dropouts = 0, back_in_time = 0, jumps = 0;  // injected (--odom-faults)
+  OdomFault previous_fault = OdomFault::kNone;
   bool in_contact = false, timed_out = true;
   double min_clearance = 1e300;
   for (long k = 0; !StopRequested(); ++k) {
@@ -108,10 +129,25 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const SimOptions
     }
     robot.step(command, dt);
     if (k % odom_every == 0) {
-      nav_msgs::msg::Odometry m =
-          ToOdometry(opt.clock_epoch_s + t_run, robot.pose(), robot.twist());
-      if (!odom.write(m)) log.warn("odometry not written");
-      ++report.processed;
+      const OdomFault fault =
+          InjectedFault(t_run, opt.odom_faults_period_s, static_cast<double>(odom_every) * dt);
+      double stamp_s = opt.clock_epoch_s + t_run;
+      stt::UnicyclePose pose = robot.pose();
+      if (fault == OdomFault::kDropout && previous_fault != OdomFault::kDropout) ++dropouts;
+      if (fault == OdomFault::kBackInTime) {
+        stamp_s -= 0.3;
+        ++back_in_time;
+      }
+      if (fault == OdomFault::kJump) {
+        pose.x += 0.5;
+        ++jumps;
+      }
+      previous_fault = fault;
+      if (fault != OdomFault::kDropout) {
+        nav_msgs::msg::Odometry m = ToOdometry(stamp_s, pose, robot.twist());
+        if (!odom.write(m)) log.warn("odometry not written");
+        ++report.processed;
+      }
     }
     if (k % contact_every == 0) {
       std::vector<stt::Ball> balls;
@@ -138,7 +174,10 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const SimOptions
   if (!o.out.empty()) {
     std::ofstream(o.out + "/stt-diffdrive-sim.json")
         << "{\"contacts\": " << contacts << ", \"cmd_vel_timeouts\": " << timeouts
-        << ", \"min_axle_clearance\": " << min_clearance << "}\n";
+        << ", \"min_axle_clearance\": " << min_clearance
+        << ", \"injected_odom_dropouts\": " << dropouts
+        << ", \"injected_odom_back_in_time\": " << back_in_time
+        << ", \"injected_odom_jumps\": " << jumps << "}\n";
   }
   log.info("stopped: {} chassis contacts, {} cmd_vel timeouts", contacts, timeouts);
   return kExitOk;
@@ -160,6 +199,11 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         app.add_option("--cmd-timeout", o.cmd_timeout_s, "s without cmd_vel before the wheels stop")
             ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+        app.add_option("--odom-faults", o.odom_faults_period_s,
+                       "tests: s between injected odometry faults (a 100 ms dropout, a sample "
+                       "back in time, a jump); 0 = none")
+            ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
       },
       Run);

@@ -88,8 +88,13 @@ stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)
 # The plant contract (docs/BRIDGE.md): the stack through stt-diffdrive-bridge and the Bullet
 # robot stt-diffdrive-sim, with stt-world as the obstacle source (realtime, about a minute each).
 stt_add_stack_test(stt_dds_diffdrive_run 170 diffdrive_run.sh 600)
+# A second task, while the robot injects an odometry dropout (100 ms), a sample back in time and a
+# jump every 4 s: the task is met and exactly the bad samples are rejected.
+stt_add_stack_test(stt_dds_diffdrive_run_with_odometry_faults 174 diffdrive_run.sh 600
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/diffdrive_2d_up_left.yaml 4)
 stt_add_stack_test(stt_dds_diffdrive_watchdog 171 diffdrive_watchdog.sh 300)
-set_tests_properties(stt_dds_diffdrive_run stt_dds_diffdrive_watchdog PROPERTIES LABELS long)
+set_tests_properties(stt_dds_diffdrive_run stt_dds_diffdrive_run_with_odometry_faults
+                     stt_dds_diffdrive_watchdog PROPERTIES LABELS long)
 stt_add_stack_test(stt_dds_ros_types_capture 172 ros_types_capture.sh 120)
 set_tests_properties(stt_dds_ros_types_capture PROPERTIES SKIP_RETURN_CODE 77)
 stt_add_stack_test(stt_dds_plant_check 173 plant_check.sh 400)
