@@ -85,7 +85,10 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
   using CommandReader = Reader<stt_msgs::msg::Command, stt_msgs::msg::CommandPubSubType>;
   using TubeReader = Reader<stt_msgs::msg::Tube, stt_msgs::msg::TubePubSubType>;
   Participant participant(kDiffDriveBridgeNode, o.domain);
-  OdomReader odom(participant, kOdomTopic, QosProfileName(kOdomTopic, true, Endpoint::kReader),
+  // The robot side in the default partition, where a ROS 2 base driver publishes (ROS 2 uses no
+  // partitions); the stack side in the run's partition.
+  Participant robot_side(kDiffDriveBridgeNode, o.domain, "");
+  OdomReader odom(robot_side, kOdomTopic, QosProfileName(kOdomTopic, true, Endpoint::kReader),
                   OdomReader::Mode::kMailbox);
   CommandReader commands(participant, kCommandTopic,
                          QosProfileName(kCommandTopic, true, Endpoint::kReader),
@@ -93,7 +96,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
   TubeReader tubes(participant, kTubeTopic, QosProfileName(kTubeTopic, true, Endpoint::kReader),
                    TubeReader::Mode::kMailbox);
   Writer<geometry_msgs::msg::Twist, geometry_msgs::msg::TwistPubSubType> cmd_vel(
-      participant, kCmdVelTopic, QosProfileName(kCmdVelTopic, true, Endpoint::kWriter));
+      robot_side, kCmdVelTopic, QosProfileName(kCmdVelTopic, true, Endpoint::kWriter));
   Writer<stt_msgs::msg::PlantState, stt_msgs::msg::PlantStatePubSubType> states(
       participant, kPlantStateTopic, QosProfileName(kPlantStateTopic, true, Endpoint::kWriter));
   Writer<stt_msgs::msg::RunControl, stt_msgs::msg::RunControlPubSubType> run_control(

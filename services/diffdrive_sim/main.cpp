@@ -85,7 +85,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const SimOptions
   const std::vector<stt::Obstacle> initial = stt::InitialObstacles(scenario);
 
   using TwistReader = Reader<geometry_msgs::msg::Twist, geometry_msgs::msg::TwistPubSubType>;
-  Participant participant(kDiffDriveSimNode, o.domain);
+  // The default partition, as a ROS 2 base driver (ROS 2 uses no partitions): the bridge must
+  // reach the robot there whatever the run's --partition.
+  Participant participant(kDiffDriveSimNode, o.domain, "");
   TwistReader cmd_vel(participant, kCmdVelTopic,
                       QosProfileName(kCmdVelTopic, true, Endpoint::kReader),
                       TwistReader::Mode::kMailbox);

@@ -117,7 +117,11 @@ int LossyDropPercentFromEnvironment() {
   return static_cast<int>(percent);
 }
 
-Participant::Participant(const std::string& name, int domain) : name_(name) {
+Participant::Participant(const std::string& name, int domain)
+    : Participant(name, domain, g_setup.partition) {}
+
+Participant::Participant(const std::string& name, int domain, const std::string& partition)
+    : name_(name) {
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
@@ -151,9 +155,9 @@ Participant::Participant(const std::string& name, int domain) : name_(name) {
   }
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-  if (!g_setup.partition.empty()) {
-    publisher_qos.partition().push_back(g_setup.partition.c_str());
-    subscriber_qos.partition().push_back(g_setup.partition.c_str());
+  if (!partition.empty()) {
+    publisher_qos.partition().push_back(partition.c_str());
+    subscriber_qos.partition().push_back(partition.c_str());
   }
   publisher_ = participant_->create_publisher(publisher_qos);
   if (publisher_ == nullptr) {

@@ -88,6 +88,9 @@ class Participant {
   // Creates the participant from kParticipantProfile (named `name`) in `domain`, one publisher
   // and one subscriber. Throws DdsError.
   Participant(const std::string& name, int domain);
+  // The same in `partition` instead of the run's: "" is the default partition, the one ROS 2
+  // nodes use (the diff-drive bridge's robot side, rt/cmd_vel and rt/odom).
+  Participant(const std::string& name, int domain, const std::string& partition);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
