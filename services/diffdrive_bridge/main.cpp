@@ -129,6 +129,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
   double brake_began_s = 0.0;                   // wall s since start of the last valid command
   stt::Vec brake_began_at = stt::Vec::Zero(2);  // m, the point when the brake began
   double brake_speed = 0.0;  // m/s, the robot's forward speed when the brake began
+  double brake_turn = 0.0;   // rad/s, its turn rate then (the brake stops both at their limits)
   std::optional<Clock::time_point> last_valid_command;
   stt::Vec tau = stt::Vec::Zero(2), u = stt::Vec::Zero(2);
   stt::UnicycleTwist twist;
@@ -258,17 +259,24 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
         brake_began_s = Seconds(*last_valid_command - start);
         brake_began_at = point.position;
         brake_speed = std::abs(last_odom->twist.v);
+        brake_turn = std::abs(last_odom->twist.omega);
       }
       if (brake_active && last_odom && std::abs(last_odom->twist.v) < 1e-3 &&
           std::abs(last_odom->twist.omega) < 1e-2) {
-        // Measured from odometry: how long and how far since the last valid command.
+        // Measured from odometry: how long and how far since the last valid command. The brake
+        // takes max(v / a_max, |omega| / alpha_max); the point travels at most the axle's
+        // braking distance plus L omega^2 / (2 alpha_max) of its turn about the axle.
+        const double brake_time =
+            std::max(brake_speed / robot.limits.a_max, brake_turn / robot.limits.alpha_max);
+        const double brake_distance =
+            stt::BrakingDistance(brake_speed, robot.limits) +
+            robot.offset * brake_turn * brake_turn / (2.0 * robot.limits.alpha_max);
         log.warn(
             "watchdog: robot stopped {:.3f} s after the last valid command, {:.4f} m from where "
-            "the brake began (limits: watchdog {:.3f} s + v/a_max {:.3f} s; braking distance "
+            "the brake began (limits: watchdog {:.3f} s + brake {:.3f} s; braking distance "
             "{:.4f} m)",
             Seconds(now - start) - brake_began_s, (point.position - brake_began_at).norm(),
-            robot.watchdog_time, brake_speed / robot.limits.a_max,
-            stt::BrakingDistance(brake_speed, robot.limits));
+            robot.watchdog_time, brake_time, brake_distance);
         brake_active = false;
       }
       twist = stt::BrakeTwist(twist, dt, robot.limits);

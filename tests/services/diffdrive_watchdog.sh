@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Killing the controller mid-run: the bridge's watchdog brakes the robot to a stop within its
-# watchdog time plus its braking time, within its braking distance (measured by the bridge from
-# odometry), and the run reports the fault (bridge log and run control).
+# watchdog time plus its braking time (max(v / a_max, |omega| / alpha_max) at the moment), within
+# its braking distance (the point's, measured by the bridge from odometry), and the run reports
+# the fault (bridge log and run control).
 #   diffdrive_watchdog.sh DOMAIN [SCENARIO]
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
@@ -38,7 +39,7 @@ python3 - "$out/stt-diffdrive-bridge.log" <<'PY' || fail "the stop exceeded the 
 import re, sys
 line = next(l for l in open(sys.argv[1]) if "watchdog: robot stopped" in l)
 print(line.strip())
-m = re.search(r"stopped ([\d.]+) s after .*?, ([\d.]+) m from .*watchdog ([\d.]+) s \+ v/a_max ([\d.]+) s; braking distance ([\d.]+) m", line)
+m = re.search(r"stopped ([\d.]+) s after .*?, ([\d.]+) m from .*watchdog ([\d.]+) s \+ brake ([\d.]+) s; braking distance ([\d.]+) m", line)
 t, d, wd, tb, dist = map(float, m.groups())
 # Margins: one odometry period (20 ms) and one bridge cycle (10 ms) of detection, the wheels'
 # own lag behind the commanded twist (50 ms), and 5 mm of the point's rotation while stopping.
