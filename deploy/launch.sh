@@ -158,6 +158,8 @@ fi
 for n in "${names[@]}"; do
   plant_args=()
   [[ $n == stt-diffdrive-sim ]] && read -r -a plant_args <<<"${STT_DIFFDRIVE_SIM_ARGS:-}"
+  # The simulator and the diff-drive bridge read the tube; another plant need not.
+  [[ $n == stt-tube-generator && ( $plant == none || ${#plant_cmd[@]} -gt 0 ) ]] && plant_args=(--tube-readers 1)
   start "$n" ${record:+--extra-readers 1} "${plant_args[@]}"
 done
 if (( ${#plant_cmd[@]} )); then

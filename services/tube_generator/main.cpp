@@ -24,6 +24,7 @@ using Clock = std::chrono::steady_clock;
 
 struct TubeGeneratorOptions : StageOptions {
   double resume_after_s = 0.1;  // realtime: a first state later than this (s) is a restart
+  int tube_readers = 2;         // the controller and the plant (see --tube-readers)
 };
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGeneratorOptions& opt,
@@ -44,9 +45,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   Writer<msg::Tube, msg::TubePubSubType> tubes(participant, kTubeTopic,
                                                QosProfileName(kTubeTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kTubeGeneratorNode, o);
-  // The tube's reader is the controller; a plant may read it too, but need not (docs/BRIDGE.md).
-  if (!common.join({{&states, 1}, {&estimates, 1}, {&tubes, 1}},
-                   "plant state, estimates, tube (controller)", log))
+  // The tube's readers: the controller and, by default, the plant (the simulator and the
+  // diff-drive bridge read it). A plant that does not (docs/BRIDGE.md) runs with --tube-readers 1.
+  // Waiting for just one when the plant reads it too would be a race in lockstep: the first
+  // tube, written once the plant's reader matched, is lost for a controller matched later.
+  if (!common.join({{&states, 1}, {&estimates, 1}, {&tubes, opt.tube_readers}},
+                   "plant state, estimates, tube", log))
     return common.failed_start_code();
 
   const stt::TubeStage stage(scenario);
@@ -178,6 +182,12 @@ int main(int argc, char** argv) {
                        "announced by run control) means a restart in a running run; the tube then "
                        "resumes on the plant's configuration")
             ->check(CLI::NonNegativeNumber)
+            ->capture_default_str();
+        app.add_option("--tube-readers", o.tube_readers,
+                       "readers of rt/stt/tube to wait for before the first tube: the controller "
+                       "and the plant (1: a plant that ignores the tube; deploy/launch.sh passes 1 "
+                       "with --plant none or CMD)")
+            ->check(CLI::Range(1, 100))
             ->capture_default_str();
       },
       Run);

@@ -20,7 +20,7 @@ mkdir -p "$out"
 args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$out" --realtime
       --rt-priority 20 --stale "$stale")
 declare -A pid
-names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
+names=(stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
 for n in "${names[@]}"; do
   own=(); [[ $n == stt-plant-sim ]] || own=(--stale-fault "$stale_fault")
   spawn "$out/$n.console.log" "$STT_BIN_DIR/$n" "${args[@]}" "${own[@]}"
