@@ -41,7 +41,8 @@ launch_pid=$SPAWNED_PID
 # same moment, Fast DDS 2.9.1 did not finish every handshake within the match timeout in our runs
 # (docs/SECURITY.md, "Not protected"); joining a running stack is the attack that matters anyway.
 deadline=$((SECONDS + 120))
-until (( $(ls "$WORK"/dds/*.ready 2>/dev/null | wc -l) == 4 )); do
+# Five ready files: stt-world (the obstacle source since issue 9), the three stages, the plant.
+until (( $(ls "$WORK"/dds/*.ready 2>/dev/null | wc -l) >= 5 )); do
   kill -0 "$launch_pid" 2>/dev/null || { cat "$WORK/launch.log" >&2; fail "the secured stack stopped before it was ready"; }
   (( SECONDS > deadline )) && fail "the secured stack was not ready after 120 s"
   sleep 0.05
