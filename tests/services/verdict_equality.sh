@@ -10,7 +10,8 @@ duration=${2:-2.0}
 fields=(feasible reached tube_exits collisions max_tau_ratio task_met outcome exit_code unmet)
 cases=("$STT_SOURCE_DIR/tests/services/data/verdict_met_2d.yaml")
 for s in "$STT_SOURCE_DIR"/deploy/scenarios/*.yaml; do
-  sed -E "s/^(  duration:).*/\1 $duration/" "$s" >"$WORK/$(basename "$s")"
+  # Lockstep (a realtime run is not bit-equal to stt-sim; mobile_robot_2d_diffdrive is realtime).
+  sed -E "s/^(  duration:).*/\1 $duration/; s/^(  clock:).*/\1 lockstep/" "$s" >"$WORK/$(basename "$s")"
   cases+=("$WORK/$(basename "$s")")
 done
 (( ${#cases[@]} >= 7 )) || fail "only ${#cases[@]} scenarios found"
