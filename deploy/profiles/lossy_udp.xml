@@ -163,5 +163,30 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_reader>
+    <!-- run_control as sim_events; cmd_vel and odom as in loopback.xml (docs/BRIDGE.md). -->
+    <data_writer profile_name="stt.run_control.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="stt.run_control.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_reader>
+    <data_writer profile_name="stt.cmd_vel.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>10000000</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="stt.cmd_vel.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_reader>
+    <data_writer profile_name="stt.odom.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>10000000</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="stt.odom.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_reader>
   </profiles>
 </dds>
