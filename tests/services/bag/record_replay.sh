@@ -31,7 +31,7 @@ counts = dict(db.execute("SELECT t.name, COUNT(m.id) FROM topics t LEFT JOIN mes
 for t in ["/stt/plant_state", "/stt/obstacle_measurements", "/stt/obstacle_estimates", "/stt/tube", "/stt/command"]:
     assert counts.get(t) == steps, f"{t}: {counts.get(t)} messages, {steps} steps"
     assert re.search(rf"Topic: {t} \| Type: \S+ \| Count: {steps} \|", info), f"stt-bag info: {t}"
-assert counts.get("/stt/sim_events") == 2, f"sim_events: {counts.get('/stt/sim_events')} (run started, finished)"
+assert counts.get("/stt/run_control") == 2, f"run_control: {counts.get('/stt/run_control')} (run started, finished; the plant contract's run control since issue 9)"
 assert f"Messages:          {sum(counts.values())}" in info, "stt-bag info: total"
 types = dict(db.execute("SELECT name, type FROM topics"))
 assert types["/stt/plant_state"] == "stt_msgs/msg/PlantState", types
