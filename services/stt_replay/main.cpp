@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <thread>
@@ -39,6 +40,7 @@
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
 #include "stt_msgs/msg/CommandPubSubTypes.h"
+#include "stt_msgs/msg/ObstacleMeasurementsPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
 #include "stt_msgs/msg/TubePubSubTypes.h"
 
@@ -402,6 +404,11 @@ class Replayer {
     // The recorded outputs, by seq.
     std::map<std::int64_t, stt_msgs::msg::Command> rec_commands;
     std::map<std::int64_t, stt_msgs::msg::Tube> rec_tubes;
+    // stt-world's obstacle measurements of step k answer the plant state k; the recorder's
+    // readers receive them in any order relative to the next state, so they are replayed by
+    // their seq, right after the state of their step.
+    const stt::bag::TopicInfo* measurements = find(stt::dds::kObstacleMeasurementsTopic);
+    std::map<std::int64_t, std::vector<std::vector<std::uint8_t>>> rec_measurements;
     bool undecodable = false;
     bag_.for_each(0, INT64_MAX, [&](const stt::bag::BagMessage& m) {
       if (m.topic_id == command->id) {
@@ -418,6 +425,14 @@ class Replayer {
           return false;
         }
         rec_tubes.emplace(t.seq(), t);
+      } else if (measurements != nullptr && m.topic_id == measurements->id) {
+        stt_msgs::msg::ObstacleMeasurements batch;
+        if (!Decode<stt_msgs::msg::ObstacleMeasurements,
+                    stt_msgs::msg::ObstacleMeasurementsPubSubType>(m.data, batch)) {
+          undecodable = true;
+          return false;
+        }
+        rec_measurements[batch.seq()].push_back(m.data);
       }
       return true;
     });
@@ -489,20 +504,9 @@ class Replayer {
     double max_command = 0.0, max_tube = 0.0;
     std::string first_diff_what;
     std::string fault;
-    bag_.for_each(0, INT64_MAX, [&](const stt::bag::BagMessage& m) {
-      const auto w = writers_.find(m.topic_id);
-      if (w == writers_.end()) return true;
-      if (!write(w->second.writer, m.data)) {
-        fault = "DDS refused a sample of " + w->second.name;
-        return false;
-      }
-      if (m.topic_id != state->id) return true;
-      stt_msgs::msg::PlantState s;
-      if (!Decode<stt_msgs::msg::PlantState, stt_msgs::msg::PlantStatePubSubType>(m.data, s)) {
-        fault = "a recorded plant state does not decode";
-        return false;
-      }
-      const std::int64_t k = s.seq();
+    // Step k's command and tube, compared with the recorded ones; false (and `fault`) when they
+    // do not come.
+    auto await_step = [&](std::int64_t k) {
       const auto asked = Clock::now();
       for (drain(); !(got_commands.count(k) && got_tubes.count(k)); drain()) {
         if (stt::dds::StopRequested()) {
@@ -539,7 +543,47 @@ class Replayer {
                      static_cast<long long>(k), rec_commands.size());
       }
       return true;
+    };
+    // A step's inputs are its state, its obstacle measurements (by seq, written after the state)
+    // and whatever else the plant's side published up to the next state; so the outputs of step
+    // k are awaited only before the next state or a run-control message (the run's end) is
+    // written, and after the last message.
+    const std::set<std::string> step_ends = {stt::bag::RosTopicName(kPlantStateTopic),
+                                             stt::bag::RosTopicName(stt::dds::kRunControlTopic),
+                                             stt::bag::RosTopicName(stt::dds::kSimEventsTopic)};
+    std::optional<std::int64_t> pending;
+    bag_.for_each(0, INT64_MAX, [&](const stt::bag::BagMessage& m) {
+      const auto w = writers_.find(m.topic_id);
+      if (w == writers_.end()) return true;
+      if (measurements != nullptr && m.topic_id == measurements->id) return true;  // by seq
+      if (pending && step_ends.count(w->second.name) > 0) {
+        if (!await_step(*pending)) return false;
+        pending.reset();
+      }
+      if (!write(w->second.writer, m.data)) {
+        fault = "DDS refused a sample of " + w->second.name;
+        return false;
+      }
+      if (m.topic_id != state->id) return true;
+      stt_msgs::msg::PlantState s;
+      if (!Decode<stt_msgs::msg::PlantState, stt_msgs::msg::PlantStatePubSubType>(m.data, s)) {
+        fault = "a recorded plant state does not decode";
+        return false;
+      }
+      pending = s.seq();
+      if (measurements != nullptr) {
+        const auto batches = rec_measurements.find(*pending);
+        if (batches == rec_measurements.end()) return true;
+        for (const std::vector<std::uint8_t>& batch : batches->second) {
+          if (!write(writers_.at(measurements->id).writer, batch)) {
+            fault = "DDS refused a sample of " + measurements->name;
+            return false;
+          }
+        }
+      }
+      return true;
     });
+    if (fault.empty() && pending) static_cast<void>(await_step(*pending));
     if (tty) std::fprintf(stderr, "\n");
     for (const auto& [id, out] : writers_) {
       static_cast<void>(out.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)));
