@@ -63,6 +63,17 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   stt::RunTimeBase time_base;
   std::uint64_t seen_wake = 0;
   StaleGuard guard({opt.stale_fault_s}, Seconds(Clock::now().time_since_epoch()));
+  // Realtime: run control's RUN_STARTED reaches a restarted generator from the plant writer's
+  // transient-local history, which Fast DDS resends on the writer's heartbeat (3 s by default):
+  // measured 1.4 s after the match, later than the first states (another writer). Taking a
+  // state's time as the origin then restarts the tube at t = 0 instead of resuming the run. So
+  // while the run-control writer is matched and its start not yet heard, no state sets the
+  // origin (no tube: the controller brakes), for at most this long; then the first state's time,
+  // as for a plant without run control. A first start never waits: the plant writes RUN_STARTED
+  // to matched readers before its first state.
+  constexpr double kRunStartWaitS = 5.0;
+  const auto joined_at = Clock::now();
+  bool origin_wait_logged = false;
   const auto supervise_period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.stale / 2.0));
 
@@ -135,7 +146,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
       if (g.state == StaleGuard::State::kStale) ++common.report.stale;
       common.report.state =
           g.state == StaleGuard::State::kFresh ? HealthState::kRunning : HealthState::kDegraded;
-      if (fresh && state->count != last_state_count) {
+      const bool origin_pending = !time_base.has_origin() && common.events.matched() > 0 &&
+                                  Seconds(now - joined_at) < kRunStartWaitS;
+      if (origin_pending && fresh && !origin_wait_logged) {
+        origin_wait_logged = true;
+        log.info("a state before run control's start ({} run-control writer matched): waiting",
+                 common.events.matched());
+      }
+      if (fresh && !origin_pending && state->count != last_state_count) {
         last_state_count = state->count;
         const auto s = FromMsg(state->msg, n, common.drops);
         const auto e = FromMsg(est->msg, n, common.drops);

@@ -225,6 +225,8 @@ bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::log
     const auto e = FromMsg(m, drops);
     if (!e) continue;
     if (e->value.kind == RunControlKind::kStarted && time_base != nullptr) {
+      log.info("run control: run started at plant time {:.3f} s{}", e->value.t,
+               time_base->has_origin() ? " (after the first state; origin kept)" : "");
       time_base->announce_start(e->value.t);
     } else if (e->value.kind == RunControlKind::kFinished ||
                e->value.kind == RunControlKind::kAborted) {
