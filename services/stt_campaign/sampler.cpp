@@ -106,7 +106,9 @@ SamplerRanges SpacecraftRanges() {
   r.set_radius_factor = {1.0, 2.0};
   r.x0_offset_factor = {0.0, 0.5};
   r.v0_factor = {-0.5, 0.5};
-  r.acting_radius = {0.3, 0.6};
+  // Smaller than the other plants' so that obstacles fit beside the path with their acting
+  // regions inside the |psi| <= psi_limit domain the certificate requires (DrawObstacles).
+  r.acting_radius = {0.2, 0.45};
   r.r_max_factor = {0.6, 1.0};
   r.r_min_factor = {0.5, 1.0};
   r.nu = {10.0, 100.0};
@@ -130,7 +132,7 @@ SamplerRanges SpacecraftRanges() {
   r.obstacles_max = 3;
   r.obstacle_radius = {0.05, 0.3};
   r.region_margin = 0.8;
-  r.psi_limit = 1.2;
+  r.psi_limit = 1.4;
   r.default_duration_cap = 150.0;
   return r;
 }
@@ -164,6 +166,20 @@ std::optional<std::vector<ExplicitObstacle>> DrawObstacles(Draws& draws, const S
       o.velocity = draws.Direction(n) * (s.obstacles.speed_bound * draws.Unit());
       // Rounding in speed * direction can overshoot the bound by an ulp.
       while (o.velocity.norm() > s.obstacles.speed_bound) o.velocity *= 1.0 - 1e-15;
+      // Where the scenario states a domain (the spacecraft's |psi| window), the set's acting
+      // region, swept over the run, and a tube ball around it stay inside: otherwise the
+      // certificate refuses the draw (domain[i], docs/CERTIFICATE.md) and most multi-set draws go.
+      if (s.bounds.domain_lower.size() == n && s.bounds.domain_upper.size() == n) {
+        const Vec end = o.center + duration * o.velocity;
+        const double reach = o.radius + s.tube.r_min + s.tube.acting_radius + s.tube.r_max;
+        const bool inside =
+            (o.center.cwiseMin(end).array() - reach >= s.bounds.domain_lower.array()).all() &&
+            (o.center.cwiseMax(end).array() + reach <= s.bounds.domain_upper.array()).all();
+        if (!inside) {
+          ++redraws;
+          continue;
+        }
+      }
       ok = !Touches(o.center, o.radius, s.initial_set.center, keep_out) &&
            !Touches(o.center, o.radius, s.target_set.center, keep_out) &&
            std::all_of(placed.begin(), placed.end(), [&](const ExplicitObstacle& other) {
@@ -256,8 +272,15 @@ std::optional<Scenario> DrawScenario(Draws& draws, CampaignPlant plant, const Sa
     family.tau_margin(i) = draws.In(r.tau_margin);
   }
   if (spacecraft) {
+    // The certificate's own V_M bound (stt/feasibility.hpp) over the attitudes the domain allows;
+    // phi and theta do not enter it, so their range is left wide open.
     b.vm_max =
         SpacecraftVmBound(mass_low, mass_high, damping_high, c.v_max + c.p_v.norm(), r.psi_limit);
+    constexpr double kUnrestrictedAngle = 1000.0;  // rad
+    b.domain_lower = Vec::Constant(3, -kUnrestrictedAngle);
+    b.domain_upper = Vec::Constant(3, kUnrestrictedAngle);
+    b.domain_lower(2) = -r.psi_limit;
+    b.domain_upper(2) = r.psi_limit;
   } else {
     // V_M = -(damping v + m g e_z) / m and |v_i| <= v_bar + p_v,i inside the funnel.
     b.vm_max = Vec(n);
@@ -342,23 +365,6 @@ double MinimumGapOverRun(const ExplicitObstacle& a, const ExplicitObstacle& b, d
   const double vv = v.squaredNorm();
   const double t = vv > 0.0 ? std::clamp(-p.dot(v) / vv, 0.0, duration_s) : 0.0;
   return (p + t * v).norm() - a.radius - b.radius;
-}
-
-Vec SpacecraftVmBound(double j_low, double j_high, double damping_high, double speed,
-                      double psi_limit) {
-  // V_M = -T^-1 g, g = J^-1 (w x J w) + T_dot q_dot + J^-1 b w, w = T q_dot (common/plant).
-  // ||T||_2 = sqrt(1 + |sin psi|); ||dT/dtheta||_2 = ||dT/dpsi||_2 = 1, so
-  // ||T_dot q_dot|| <= (|theta_dot| + |psi_dot|) ||q_dot|| <= sqrt(2) ||q_dot||^2;
-  // w x J w = w x (J - c I) w with c = (j_low + j_high) / 2, so
-  // ||J^-1 (w x J w)|| <= (j_high - j_low) / (2 j_low) ||w||^2; the rows of T^-1 have norms
-  // 1 / cos psi, 1 / cos psi and 1.
-  const double t_norm = std::sqrt(1.0 + std::sin(psi_limit));
-  const double w = t_norm * speed;
-  const double g = (j_high - j_low) / (2.0 * j_low) * w * w + std::sqrt(2.0) * speed * speed +
-                   damping_high / j_low * w;
-  Vec bound(3);
-  bound << g / std::cos(psi_limit), g / std::cos(psi_limit), g;
-  return bound;
 }
 
 CampaignDraw DrawCertifiedScenario(CampaignPlant plant, std::uint64_t campaign_seed,

@@ -103,10 +103,4 @@ CampaignDraw DrawCertifiedScenario(CampaignPlant plant, std::uint64_t campaign_s
 // The smallest surface gap between two constant-velocity balls over [0, duration_s].
 double MinimumGapOverRun(const ExplicitObstacle& a, const ExplicitObstacle& b, double duration_s);
 
-// The V_M^max the spacecraft sampler states: a bound on |V_M,i(q, q_dot)| (docs/CAMPAIGN.md) for
-// every J = diag(J_i) with J_i in [j_low, j_high], body damping in [0, damping_high],
-// ||q_dot|| <= speed and |psi| <= psi_limit.
-Vec SpacecraftVmBound(double j_low, double j_high, double damping_high, double speed,
-                      double psi_limit);
-
 }  // namespace stt::campaign

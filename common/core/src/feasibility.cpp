@@ -11,6 +11,9 @@
 namespace stt {
 namespace {
 
+constexpr double kHalfPi = 1.5707963267948966;  // rad: the Euler singularity psi = pi/2
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 constexpr const char* kTauDescription =
     "eqn:tau_bar_feas: tau_bar >= (V_M^max + m_i d_bar + mu_v (p_v - q_v) + a_r) / m";
 
@@ -214,6 +217,81 @@ Vec SpacecraftBodyTorqueBound(const Vec& tau_bar, double inertia_ratio) {
   return out;
 }
 
+TubeEnclosure ComputeTubeEnclosure(const TubeParameters& tube,
+                                   const std::vector<Obstacle>& unsafe_at_start, double horizon_s,
+                                   double step_margin) {
+  const Eigen::Index n = tube.start.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  TubeEnclosure e;
+  e.lower = Vec::Constant(n, -inf);
+  e.upper = Vec::Constant(n, inf);
+  if (tube.target.size() != n || !(step_margin >= 0.0)) return e;
+  // The box spanned by s and eta; the goal branch keeps c in the box it spans with eta.
+  Vec lo = tube.start.cwiseMin(tube.target);
+  Vec hi = tube.start.cwiseMax(tube.target);
+  struct Swept {
+    Vec lo, hi;  // box of the acting region swept over the horizon
+    std::int32_t id = 0;
+    bool included = false;
+  };
+  std::vector<Swept> swept;
+  for (const Obstacle& o : unsafe_at_start) {
+    if (o.center.size() != n) return e;
+    const bool moving = o.velocity.size() == n && o.velocity.norm() > 0.0;
+    if (moving && !(horizon_s >= 0.0 && std::isfinite(horizon_s))) return e;
+    const Vec end = moving ? Vec(o.center + horizon_s * o.velocity) : o.center;
+    // Avoid branch: d1 - r_min <= r_a, i.e. ||c - o|| <= r_o + r_min + r_a (tube.cpp); one Euler
+    // step of the centre (step_margin) may carry it that much further before the next sample.
+    const double reach = o.radius + tube.r_min + tube.acting_radius + step_margin;
+    swept.push_back({o.center.cwiseMin(end).array() - reach, o.center.cwiseMax(end).array() + reach,
+                     o.id, false});
+  }
+  // Include every acting region whose box meets the region's box, until none does: an excluded
+  // region is disjoint from the centre's region, so the avoid branch never acts through it.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (Swept& w : swept) {
+      if (w.included) continue;
+      const bool meets = (w.lo.array() <= hi.array() + step_margin).all() &&
+                         (w.hi.array() >= lo.array() - step_margin).all();
+      if (!meets) continue;
+      w.included = true;
+      lo = lo.cwiseMin(w.lo);  // the hull with eta adds nothing: eta is inside [lo, hi] already
+      hi = hi.cwiseMax(w.hi);
+      e.reachable_sets.push_back(w.id);
+      grew = true;
+    }
+  }
+  // r(t) <= r_max (the smooth minimum never exceeds its arguments); a step of the centre adds
+  // step_margin.
+  e.lower = lo.array() - tube.r_max - step_margin;
+  e.upper = hi.array() + tube.r_max + step_margin;
+  e.bounded = e.lower.allFinite() && e.upper.allFinite();
+  return e;
+}
+
+Vec SpacecraftVmBound(double j_low, double j_high, double damping_max, double speed,
+                      double psi_limit) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!(psi_limit >= 0.0 && psi_limit < kHalfPi) || !(j_low > 0.0 && j_high >= j_low) ||
+      !(damping_max >= 0.0) || !(speed >= 0.0)) {
+    return Vec::Constant(3, inf);
+  }
+  // V_M = -T^-1 g, g = J^-1 (w x J w) + T_dot q_dot + J^-1 b w, w = T q_dot (common/plant).
+  // ||T||_2 = sqrt(1 + |sin psi|); ||dT/dtheta||_2 = ||dT/dpsi||_2 = 1, so
+  // ||T_dot q_dot|| <= (|theta_dot| + |psi_dot|) ||q_dot|| <= sqrt(2) ||q_dot||^2;
+  // w x J w = w x (J - c I) w with c = (j_low + j_high) / 2, so
+  // ||J^-1 (w x J w)|| <= (j_high - j_low) / (2 j_low) ||w||^2; the rows of T^-1 have norms
+  // 1 / cos psi, 1 / cos psi and 1.
+  const double t_norm = std::sqrt(1.0 + std::sin(psi_limit));
+  const double w = t_norm * speed;
+  const double g = (j_high - j_low) / (2.0 * j_low) * w * w + std::sqrt(2.0) * speed * speed +
+                   damping_max / j_low * w;
+  Vec bound(3);
+  bound << g / std::cos(psi_limit), g / std::cos(psi_limit), g;
+  return bound;
+}
+
 const char* ToString(AccelerationBound bound) {
   switch (bound) {
     case AccelerationBound::kSound:
@@ -348,6 +426,51 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design, AccelerationBound
           i < r.body_torque_bound.size() ? r.body_torque_bound[i]
                                          : std::numeric_limits<double>::quiet_NaN(),
           design.body_torque_max[i], false);
+    }
+  }
+  // Where the tube can go, and whether the designer's bounds hold there (docs/CERTIFICATE.md,
+  // "Where the tube can go"): the certificate's premises are stated on the tube.
+  r.enclosure = ComputeTubeEnclosure(tube, design.initial_obstacles, design.horizon,
+                                     r.rates.center_rate * std::max(design.sample_period, 0.0));
+  const PlantBounds& b = design.bounds;
+  const bool has_domain = b.domain_lower.size() > 0 || b.domain_upper.size() > 0;
+  if (has_domain) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double dom_lo = i < b.domain_lower.size() ? b.domain_lower[i] : -kInf;
+      const double dom_hi = i < b.domain_upper.size() ? b.domain_upper[i] : kInf;
+      const double enc_lo = i < r.enclosure.lower.size() ? r.enclosure.lower[i] : -kInf;
+      const double enc_hi = i < r.enclosure.upper.size() ? r.enclosure.upper[i] : kInf;
+      // How far the tube can reach past the domain (<= 0 holds); inf - inf cannot occur (the
+      // domain bounds are finite or absent).
+      const double excess = std::max(dom_lo == -kInf ? -kInf : dom_lo - enc_lo,
+                                     dom_hi == kInf ? -kInf : enc_hi - dom_hi);
+      std::ostringstream what;
+      what << "every tube ball inside bounds.domain, where the designer's bounds hold: the tube "
+              "can reach ["
+           << enc_lo << ", " << enc_hi << "] on axis " << i << ", the domain is [" << dom_lo << ", "
+           << dom_hi << "] (required: how far the tube reaches past it, <= 0)";
+      Add(r, Indexed("domain", i), what.str(), excess, 0.0, false);
+    }
+  }
+  if (design.spacecraft) {
+    // V_M of Euler's equations grows as 1 / cos psi: bounded only on a domain that keeps |psi|
+    // below pi/2, which only bounds.domain (with the domain[i] rows) provides.
+    double psi_limit = kInf;
+    if (b.domain_lower.size() > 2 && b.domain_upper.size() > 2) {
+      psi_limit = std::max(std::abs(b.domain_lower[2]), std::abs(b.domain_upper[2]));
+    }
+    const double speed = ctl.v_max + p_v_norm;  // ||q_dot|| <= v_bar + ||p_v|| in the funnel
+    r.spacecraft_vm_bound = SpacecraftVmBound(1.0 / b.m_i, 1.0 / b.m_lower,
+                                              design.spacecraft->damping_max, speed, psi_limit);
+    std::ostringstream what;
+    what << "spacecraft V_M over |psi| <= " << psi_limit
+         << " rad (bounds.domain; unbounded at psi = pi/2), ||q_dot|| <= v_bar + ||p_v|| = "
+         << speed
+         << " rad/s, J in [1/m_i, 1/m_lower], damping <= plant.damping: bounds.vm_max "
+            "must cover it";
+    for (Eigen::Index i = 0; i < std::min<Eigen::Index>(n, 3); ++i) {
+      Add(r, Indexed("vm_max", i), what.str(), r.spacecraft_vm_bound[i],
+          i < b.vm_max.size() ? b.vm_max[i] : std::numeric_limits<double>::quiet_NaN(), false);
     }
   }
   AddStartConditions(r, design);

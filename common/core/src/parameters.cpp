@@ -188,6 +188,16 @@ std::vector<Parameter> MakeTable() {
              "per axis.")
           .AtLeast(0)
           .Unit("u/s^2"));
+  add(Section("bounds.domain",
+              "The box of configurations where the bounds above hold: the certificate requires "
+              "every tube ball to stay inside it (condition domain[i], docs/CERTIFICATE.md). A "
+              "spacecraft needs one that keeps |psi| = |x2| below pi/2, where V_M is unbounded "
+              "(condition vm_max[i]).")
+          .Optional("everywhere (no domain[i] rows; a spacecraft is then refused by vm_max[i])"));
+  add(Vector("bounds.domain.min", L::kDimension, "Lower corner.").Unit("u"));
+  add(Vector("bounds.domain.max", L::kDimension, "Upper corner.")
+          .Rule(Rel(C::kGreater, "bounds.domain.min[i]"))
+          .Unit("u"));
 
   add(Section("task", "The reach-avoid task: start in S, reach T."));
   add(Section("task.initial", "The initial set S = B(center, radius)."));

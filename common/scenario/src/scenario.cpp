@@ -461,6 +461,16 @@ void Parser::ParseBounds(const Field& f, Scenario& s) const {
   b.m_i = Number(bounds.Required("m_i"));
   b.d_max = Vector(bounds.Required("d_max"));
   b.vm_max = Vector(bounds.Required("vm_max"));
+  if (const auto domain_field = bounds.Optional("domain")) {
+    const MapView domain(*this, *domain_field);
+    b.domain_lower = Vector(domain.Required("min"));
+    const Field max = domain.Required("max");
+    b.domain_upper = Vector(max);
+    for (int i = 0; i < n_; ++i) {
+      CheckRelation(Element(max, static_cast<std::size_t>(i)), b.domain_upper(i), b.domain_lower(i),
+                    i);
+    }
+  }
 }
 
 void Parser::ParseTube(const Field& f, Scenario& s) const {
@@ -676,8 +686,10 @@ DesignInputs DesignFromScenario(const Scenario& scenario) {
   // The report's start-clearance check needs the true unsafe sets at t = 0.
   d.initial_obstacles = InitialObstacles(scenario);
   d.sample_period = scenario.sim.dt;  // every runner holds the command for one step of sim.dt
+  d.horizon = scenario.sim.duration;  // the enclosure sweeps moving unsafe sets over the run
   if (scenario.plant.model == PlantModel::kSpacecraft) {
     d.body_torque_max = scenario.plant.body_torque_max;
+    d.spacecraft = SpacecraftModel{scenario.plant.damping};
   }
   return d;
 }

@@ -136,6 +136,13 @@ void WriteBounds(Writer& w, const PlantBounds& b) {
   w.NumberEntry("bounds", "m_i", b.m_i);
   w.VectorEntry("bounds", "d_max", b.d_max);
   w.VectorEntry("bounds", "vm_max", b.vm_max);
+  if (b.domain_lower.size() > 0 || b.domain_upper.size() > 0) {
+    w.Key("domain");
+    w.out() << YAML::Flow << YAML::BeginMap;
+    w.VectorEntry("bounds.domain", "min", b.domain_lower);
+    w.VectorEntry("bounds.domain", "max", b.domain_upper);
+    w.out() << YAML::EndMap;
+  }
   w.out() << YAML::EndMap;
 }
 

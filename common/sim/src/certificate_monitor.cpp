@@ -11,6 +11,7 @@ namespace stt {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
 // Rounding allowance of a finite difference (a - b) / dt: each of a and b carries a rounding
@@ -74,6 +75,7 @@ std::vector<std::string> CertificateReport::exceeded() const {
   }
   if (body_torque.present && !body_torque.holds())
     out.push_back("certificate exceeded: body_torque");
+  if (domain.present && !domain.holds()) out.push_back("certificate exceeded: domain");
   return out;
 }
 
@@ -138,6 +140,18 @@ CertificateMonitor::CertificateMonitor(const Scenario& scenario, const Feasibili
     b.limit = scenario.plant.body_torque_max;
     inertia_ = scenario.plant.inertia;
   }
+  const Eigen::Index n = scenario.dimension;
+  if (scenario.bounds.domain_lower.size() == n && scenario.bounds.domain_upper.size() == n &&
+      report.enclosure.lower.size() == n && report.enclosure.upper.size() == n) {
+    DomainCheck& d = report_.domain;
+    d.present = true;
+    d.tube_lower = d.state_lower = Vec::Constant(n, kInf);
+    d.tube_upper = d.state_upper = Vec::Constant(n, -kInf);
+    d.enclosure_lower = report.enclosure.lower;
+    d.enclosure_upper = report.enclosure.upper;
+    d.domain_lower = scenario.bounds.domain_lower;
+    d.domain_upper = scenario.bounds.domain_upper;
+  }
 }
 
 void CertificateMonitor::measure(CertifiedQuantity q, double value, double absolute_tolerance,
@@ -193,6 +207,30 @@ void CertificateMonitor::add(const StepRecord& r) {
     if (beyond) ++b.exceedances;
     if (!(share <= before)) b.t = t;
     ++b.samples;
+  }
+  if (report_.domain.present && r.state.x.size() == dimension_ &&
+      r.tube.center.size() == dimension_) {
+    DomainCheck& d = report_.domain;
+    bool beyond = false;
+    for (Eigen::Index i = 0; i < dimension_; ++i) {
+      const double lo = r.tube.center[i] - r.tube.radius;
+      const double hi = r.tube.center[i] + r.tube.radius;
+      const double x = r.state.x[i];
+      if (!(lo >= d.tube_lower[i])) d.tube_lower[i] = lo;  // NaN wins
+      if (!(hi <= d.tube_upper[i])) d.tube_upper[i] = hi;
+      if (!(x >= d.state_lower[i])) d.state_lower[i] = x;
+      if (!(x <= d.state_upper[i])) d.state_upper[i] = x;
+      const double slack = kRelativeTolerance * (1.0 + std::fabs(d.enclosure_upper[i]) +
+                                                 std::fabs(d.enclosure_lower[i]));
+      beyond = beyond || !(lo >= d.enclosure_lower[i] - slack) ||
+               !(hi <= d.enclosure_upper[i] + slack) || !(x >= d.domain_lower[i]) ||
+               !(x <= d.domain_upper[i]);
+    }
+    if (beyond && !outside) {
+      if (d.exceedances == 0) d.t = t;
+      ++d.exceedances;
+    }
+    ++d.samples;
   }
   add_tube(r, outside);
   add_command(r, outside);

@@ -224,6 +224,26 @@ nlohmann::ordered_json CertificateToJson(const CertificateReport& c) {
     entry["exceedances"] = b.exceedances;
     j["body_torque"] = std::move(entry);
   }
+  // Scenarios with bounds.domain only.
+  if (c.domain.present) {
+    const DomainCheck& d = c.domain;
+    auto box = [](const Vec& lower, const Vec& upper) {
+      nlohmann::ordered_json b;
+      b["min"] = JsonVec(lower);
+      b["max"] = JsonVec(upper);
+      return b;
+    };
+    nlohmann::ordered_json entry;
+    entry["tube"] = box(d.tube_lower, d.tube_upper);
+    entry["enclosure"] = box(d.enclosure_lower, d.enclosure_upper);
+    entry["state"] = box(d.state_lower, d.state_upper);
+    entry["domain"] = box(d.domain_lower, d.domain_upper);
+    entry["holds"] = d.holds();
+    entry["t"] = d.exceedances > 0 ? JsonNumber(d.t) : nullptr;
+    entry["samples"] = d.samples;
+    entry["exceedances"] = d.exceedances;
+    j["domain"] = std::move(entry);
+  }
   return j;
 }
 

@@ -7,7 +7,8 @@ stt_add_test(core_tests
   obstacle_tracker_test.cpp
   parameters_test.cpp
   demand_test.cpp
-  tube_extrapolation_test.cpp)
+  tube_extrapolation_test.cpp
+  tube_enclosure_test.cpp)
 target_link_libraries(core_tests PRIVATE stt_core)
 
 # docs/SCENARIO.md is generated from the parameter table and checked in; this test keeps it so.

@@ -239,7 +239,7 @@ TEST(TheParameterTable, HasEveryCrossKeyRuleEnforcedByTheLoader) {
     EXPECT_NE(what.find(expected), std::string::npos) << "'" << expected << "' not in " << what;
     ++checked;
   }
-  EXPECT_EQ(checked, 6);
+  EXPECT_EQ(checked, 7);
 }
 
 TEST(TheParameterTable, ListsTheRequiredKeysTheLoaderAsksFor) {

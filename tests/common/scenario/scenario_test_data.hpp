@@ -24,6 +24,7 @@ bounds:
   m_i: 0.25
   d_max: [0.1, 0.1]
   vm_max: [0.05, 0.05]
+  domain: {min: [-20.0, -20.0], max: [20.0, 20.0]}
 task:
   initial: {center: [0.0, -0.3], radius: 0.8}
   target:  {center: [3.0, 3.0], radius: 0.8}

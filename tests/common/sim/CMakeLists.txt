@@ -1,5 +1,6 @@
 stt_add_test(closed_loop_tests certificate_monitor_test.cpp closed_loop_test.cpp run_outputs_test.cpp
-             run_test.cpp sampled_data_test.cpp body_torque_test.cpp)
+             run_test.cpp sampled_data_test.cpp body_torque_test.cpp
+             domain_monitor_test.cpp)
 target_link_libraries(closed_loop_tests PRIVATE stt_sim)
 
 # The paper's case studies run to the end: minutes of simulated time each, so a label of their own.

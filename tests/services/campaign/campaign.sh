@@ -84,8 +84,12 @@ PY
   for index in 0 $((runs - 1)); do
     yaml=$out/scenarios/$index.yaml
     [[ -s $yaml ]] || { fail "no $yaml"; continue; }
-    "$sim" "$yaml" --out "$work/sim$index" --quiet >/dev/null 2>"$work/sim.err" ||
-      fail "stt-sim $yaml exited $?: $(tail -c 300 "$work/sim.err")"
+    # 3 (task not met) is a run the duration cap stopped: the campaign's row says so too, and
+    # same_as_row compares the outcome.
+    sim_rc=0
+    "$sim" "$yaml" --out "$work/sim$index" --quiet >/dev/null 2>"$work/sim.err" || sim_rc=$?
+    (( sim_rc == 0 || sim_rc == 3 )) ||
+      fail "stt-sim $yaml exited $sim_rc: $(tail -c 300 "$work/sim.err")"
     same_as_row "$out/runs.csv" "$index" "$work/sim$index/summary.json" || fail "stt-sim differs"
   done
   finish

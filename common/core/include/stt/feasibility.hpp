@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,17 @@ struct PlantBounds {
   double m_i = 0;      // \underline m_i: |M^{-1} d| <= m_i \bar d
   Vec d_max;           // \bar d
   Vec vm_max;          // V_M^max
+  // The configurations where the bounds above hold (bounds.domain_lower / domain_upper, units per
+  // axis): the certificate then requires every tube ball to stay inside this box (domain[i]).
+  // Empty: the bounds hold everywhere.
+  Vec domain_lower;
+  Vec domain_upper;
+};
+
+// The spacecraft's Euler-angle model (common/plant), which the certificate can bound V_M of: with
+// it, vm_max[i] rows compare bounds.vm_max with SpacecraftVmBound over the domain's attitudes.
+struct SpacecraftModel {
+  double damping_max = 0.0;  // N m s: body damping torque <= damping_max ||omega|| (plant.damping)
 };
 
 struct DesignInputs {
@@ -30,7 +42,8 @@ struct DesignInputs {
   Ball initial_set;          // S
   Ball target_set;           // T
   PlantState initial_state;  // x(0), v(0) at t = 0
-  // The unsafe sets at t = 0, when known (the scenario's); empty skips the start-clearance check.
+  // The unsafe sets at t = 0 with their velocities (the scenario's). Empty means no unsafe sets:
+  // it skips the start-clearance check, and the tube enclosure is the goal branch's alone.
   std::vector<Obstacle> initial_obstacles;
   // s: the controller computes tau at t_k = k sample_period and the plant holds it until t_k+1
   // (sim.dt in every run). Used by TimeModel::kSampled; must be > 0 there.
@@ -38,7 +51,37 @@ struct DesignInputs {
   // N m, spacecraft only: the actuators' body-torque limit per axis (plant.body_torque_max); empty
   // = no body_torque[i] rows. The allocator applies J T(q) J^-1 tau (common/plant).
   Vec body_torque_max;
+  // s: the run's length (sim.duration). The tube enclosure sweeps moving unsafe sets over it.
+  double horizon = 0.0;
+  // Spacecraft only (plant.model spacecraft); empty otherwise.
+  std::optional<SpacecraftModel> spacecraft;
 };
+
+// Where the tube can be over [0, horizon] (docs/CERTIFICATE.md, "Where the tube can go"): an axis-
+// aligned box holding every tube ball B(c(t), r(t)). The goal branch of eqn:cen_dyn moves each
+// c_i monotonically towards eta_i (eqn:gamma is a per-axis cube root); the avoid branch acts only
+// inside an acting region ||c - o_j(t)|| <= r_o,j + r_min + r_a. So c stays in the union of the
+// boxes spanned by eta and s or a point of an acting region the centre can enter (swept over the
+// horizon); r <= r_max.
+// Unsafe sets are the true ones, as in the rest of the certificate (estimation is outside it).
+struct TubeEnclosure {
+  Vec lower;                                 // units; -inf when not bounded
+  Vec upper;                                 // units; +inf when not bounded
+  std::vector<std::int32_t> reachable_sets;  // ids of the sets whose acting region is included
+  bool bounded = false;                      // false: a moving set with no finite horizon
+};
+// step_margin (units): how far one step of the centre may go, c_bar dt (discrete time).
+TubeEnclosure ComputeTubeEnclosure(const TubeParameters& tube,
+                                   const std::vector<Obstacle>& unsafe_at_start, double horizon_s,
+                                   double step_margin);
+
+// A bound on |V_M,i| of the spacecraft (q_ddot = J^-1 tau + V_M, Euler angles R = Rx(phi)
+// Rz(psi) Ry(theta), common/plant) for principal inertias in [j_low, j_high] (kg m^2), body
+// damping <= damping_max ||omega||, ||q_dot|| <= speed (rad/s) and |psi| <= psi_limit (rad) < pi/2
+// (docs/CERTIFICATE.md, "Spacecraft V_M"). +inf per axis when psi_limit >= pi/2 (V_M is unbounded
+// at the singularity).
+Vec SpacecraftVmBound(double j_low, double j_high, double damping_max, double speed,
+                      double psi_limit);
 
 // The largest body torque |(J T(q) J^-1 tau)_i| of the spacecraft's allocation over every attitude
 // q (psi unrestricted: the certificate does not keep psi away from +-pi/2) and every principal
@@ -160,6 +203,11 @@ struct FeasibilityReport {
   // SpacecraftBodyTorqueBound(tau_bar, m_i / m_lower) when DesignInputs::body_torque_max is given
   // (N m, per body axis; the body_torque[i] rows compare it with the limit); empty otherwise.
   Vec body_torque_bound;
+  // The box the tube stays in (always computed; domain[i] rows when bounds.domain is given).
+  TubeEnclosure enclosure;
+  // SpacecraftVmBound over the domain's attitudes when DesignInputs::spacecraft is given (the
+  // vm_max[i] rows compare bounds.vm_max with it); empty otherwise.
+  Vec spacecraft_vm_bound;
   std::vector<FeasibilityCondition> conditions;
   bool feasible() const;
   // The first failing condition, or nullptr.

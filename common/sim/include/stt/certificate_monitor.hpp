@@ -83,6 +83,23 @@ struct BodyTorqueCheck {
   bool holds() const { return exceedances == 0; }
 };
 
+// Where the run went against where the certificate says it can go (docs/CERTIFICATE.md, "Where
+// the tube can go"): every tube ball inside the enclosure (FeasibilityReport::enclosure) and the
+// state inside bounds.domain, where the designer's bounds hold. Present only when the scenario
+// states bounds.domain. Samples outside Assumption 4 (merged, crowded, clamped) are measured but
+// not counted as exceedances: a merged ball can reach beyond the enclosure.
+struct DomainCheck {
+  bool present = false;
+  Vec tube_lower, tube_upper;            // units, min / max over the run of c_i(t) -+ r(t)
+  Vec state_lower, state_upper;          // units, min / max over the run of x_i(t)
+  Vec enclosure_lower, enclosure_upper;  // units, the certificate's bound on the tube balls
+  Vec domain_lower, domain_upper;        // units, bounds.domain
+  std::int64_t samples = 0;
+  std::int64_t exceedances = 0;  // steps (inside the premises) beyond the enclosure or the domain
+  double t = -1;                 // s, the first exceedance; -1 when none
+  bool holds() const { return exceedances == 0; }
+};
+
 struct CertificateReport {
   // The design passed stt-check and the run uses the method stt-check certifies (the paper's
   // input-constrained one): an exceedance inside the certificate's premises fails the run.
@@ -96,12 +113,13 @@ struct CertificateReport {
   std::int64_t held_samples = 0;     // repeated (held) tube samples, and commands in realtime
   std::array<CertificateEntry, kCertifiedQuantityCount> entries;
   BodyTorqueCheck body_torque;
+  DomainCheck domain;
 
   const CertificateEntry& entry(CertifiedQuantity q) const {
     return entries[static_cast<std::size_t>(q)];
   }
   // "certificate exceeded: <name>" for every judged entry that does not hold (and
-  // "certificate exceeded: body_torque"); empty unless certified.
+  // "certificate exceeded: body_torque" / "... domain"); empty unless certified.
   std::vector<std::string> exceeded() const;
 };
 
