@@ -99,6 +99,18 @@ stt_add_stack_test(stt_dds_security_stack_2d 151 security/secure_stack.sh 600)
 # Loopback capture (tcpdump + tshark) of a plain and a secured run: clear samples in the plain
 # one (the control), none in the secured one.
 stt_add_stack_test(stt_dds_security_capture 152 security/capture.sh 600)
+# Secured across two network namespaces ("hosts" joined by a veth) with the initial-peers
+# profile (Fast DDS 2.9.1 has no secured Discovery Server): lockstep trace equal to stt-sim's,
+# no clear sample on the veth. Then keys of another CA on host B: nothing matches across.
+stt_add_stack_test(stt_dds_security_multihost 153 multihost_namespaces.sh 300)
+stt_add_stack_test(stt_dds_security_multihost_foreign_ca_is_refused 154 multihost_namespaces.sh
+                   300)
+set_property(TEST stt_dds_security_multihost stt_dds_security_multihost_foreign_ca_is_refused
+             APPEND PROPERTY ENVIRONMENT STT_MH_SECURE=1 STT_MH_DISCOVERY=peers STT_MH_BUDGET=240)
+set_property(TEST stt_dds_security_multihost_foreign_ca_is_refused APPEND PROPERTY ENVIRONMENT
+             STT_MH_FOREIGN_CA=1)
+set_tests_properties(stt_dds_security_multihost stt_dds_security_multihost_foreign_ca_is_refused
+                     PROPERTIES SKIP_RETURN_CODE 77)
 # Faults (docs/FAULTS.md). The kill matrix: SIGKILL of each process at a random step (seed
 # printed; STT_KILL_SEED=... reruns it), lockstep (a named fault, exit 4) and realtime (launch.sh
 # restarts the stage, the run brakes and meets the task; the plant's death is a fault), with no

@@ -18,12 +18,25 @@
 # shared-memory files created during the run that no live process holds.
 # Optional: STT_MH_SERVER_IP / STT_MH_PEER_IP (default 192.168.50.1 / .2, a /24): another
 # server address is substituted into a copy of the profile in the work folder.
+# STT_MH_DISCOVERY=peers: deploy/profiles/multihost_initial_peers.xml instead (SIMPLE discovery,
+# both hosts as unicast initial peers, no multicast, no server); the addresses are substituted
+# the same way.
 # STT_MH_SECURE=1: the same run secured (docs/SECURITY.md): keys from make-keys.sh in the work
-# folder, --secure for the four services, the discovery server with its own identity.
+# folder, --secure for the four services (and, with the discovery server, an identity for it:
+# Fast DDS 2.9.1 has no secured Discovery Server, that run fails; use STT_MH_DISCOVERY=peers).
+# STT_MH_FOREIGN_CA=1 (with STT_MH_SECURE=1): host B's two services get keys of another CA (a
+# second make-keys.sh folder). Expected: nothing matches across the hosts although discovery
+# packets cross the veth; every service gives up after --match-timeout (STT_MH_MATCH_TIMEOUT,
+# default 8 s) naming the endpoints it did not match, and the test passes only then.
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 src=${STT_SOURCE_DIR:-$(cd "$here/../.." && pwd)}
-shipped_profile=$src/deploy/profiles/multihost_discovery_server.xml
+discovery=${STT_MH_DISCOVERY:-server}
+case $discovery in
+  server) shipped_profile=$src/deploy/profiles/multihost_discovery_server.xml ;;
+  peers) shipped_profile=$src/deploy/profiles/multihost_initial_peers.xml ;;
+  *) echo "STT_MH_DISCOVERY must be server or peers, not '$discovery'" >&2; exit 2 ;;
+esac
 export PROFILE=$shipped_profile
 source "$here/lib.sh"   # WORK, spawn, reap_all, shm_cleanup, wait_pid, fail; traps EXIT/INT/TERM
 
@@ -90,12 +103,18 @@ done
 [[ -f $scenario ]] || fail "scenario $scenario not found"
 [[ -f $shipped_profile ]] || fail "profile $shipped_profile not found"
 
-# The shipped profile names 192.168.50.1:11811 for the server; another address -> a copy here.
+# The shipped profiles name 192.168.50.1 (the server, host A) and, peers profile, 192.168.50.2
+# (host B); other addresses -> a copy here.
 profile=$shipped_profile
-if [[ $server_ip != 192.168.50.1 ]]; then
-  profile=$WORK/multihost_discovery_server.xml
-  sed "s#<address>192.168.50.1</address>#<address>$server_ip</address>#" "$shipped_profile" >"$profile"
+if [[ $server_ip != 192.168.50.1 || $peer_ip != 192.168.50.2 ]]; then
+  profile=$WORK/$(basename "$shipped_profile")
+  sed -e "s#<address>192.168.50.1</address>#<address>@HOST_A@</address>#" \
+      -e "s#<address>192.168.50.2</address>#<address>@HOST_B@</address>#" \
+      -e "s#@HOST_A@#$server_ip#; s#@HOST_B@#$peer_ip#" "$shipped_profile" >"$profile"
   grep -q "<address>$server_ip</address>" "$profile" || fail "could not substitute $server_ip into the profile"
+  if [[ $discovery == peers ]]; then
+    grep -q "<address>$peer_ip</address>" "$profile" || fail "could not substitute $peer_ip into the profile"
+  fi
 fi
 export FASTRTPS_DEFAULT_PROFILES_FILE=$profile
 # Nothing from the caller's environment may add discovery servers or change the profile.
@@ -135,31 +154,47 @@ rc=0; wait_pid "$SPAWNED_PID" 120 || rc=$?
   { cat "$WORK/sim.log" >&2; fail "stt-sim exited with $rc ($(exit_name "$rc"))"; }
 
 # --- DDS-Security (STT_MH_SECURE=1) ----------------------------------------------------------
-secure_args=()
+secure_a=() secure_b=()
 server_security=""
+foreign_ca=${STT_MH_FOREIGN_CA:-}
+[[ -z $foreign_ca || ${STT_MH_SECURE:-} == 1 ]] || fail "STT_MH_FOREIGN_CA=1 needs STT_MH_SECURE=1"
 if [[ ${STT_MH_SECURE:-} == 1 ]]; then
-  "$src/deploy/security/make-keys.sh" "$WORK/keys" --identity stt-discovery-server "" "" \
+  server_identity=()
+  [[ $discovery == server ]] && server_identity=(--identity stt-discovery-server "" "")
+  "$src/deploy/security/make-keys.sh" "$WORK/keys" "${server_identity[@]}" \
     >"$WORK/make-keys.log" 2>&1 || { cat "$WORK/make-keys.log" >&2; fail "make-keys.sh failed"; }
-  secure_args=(--secure "$WORK/keys")
-  ds=$WORK/keys/stt-discovery-server a=dds.sec.auth.builtin.PKI-DH p=dds.sec.access.builtin.Access-Permissions
-  server_security="<propertiesPolicy><properties>"
-  for kv in "dds.sec.auth.plugin=builtin.PKI-DH" "$a.identity_ca=file://$WORK/keys/ca.pem" \
-            "$a.identity_certificate=file://$ds/cert.pem" "$a.private_key=file://$ds/key.pem" \
-            "dds.sec.access.plugin=builtin.Access-Permissions" "$p.permissions_ca=file://$WORK/keys/ca.pem" \
-            "$p.governance=file://$WORK/keys/governance.p7s" "$p.permissions=file://$ds/permissions.p7s" \
-            "dds.sec.crypto.plugin=builtin.AES-GCM-GMAC"; do
-    server_security+="<property><name>${kv%%=*}</name><value>${kv#*=}</value></property>"
-  done
-  server_security+="</properties></propertiesPolicy>"
-  echo "secured run: keys in $WORK/keys"
+  secure_a=(--secure "$WORK/keys") secure_b=(--secure "$WORK/keys")
+  if [[ $foreign_ca == 1 ]]; then
+    # Same process names, same governance and grants, but another CA: host B's identities and
+    # permissions are valid in themselves (they pass the services' own checks) and foreign to
+    # host A's.
+    "$src/deploy/security/make-keys.sh" "$WORK/keys-foreign" >>"$WORK/make-keys.log" 2>&1 ||
+      { cat "$WORK/make-keys.log" >&2; fail "make-keys.sh (foreign CA) failed"; }
+    cmp -s "$WORK/keys/ca.pem" "$WORK/keys-foreign/ca.pem" && fail "the two CAs are the same"
+    secure_b=(--secure "$WORK/keys-foreign")
+  fi
+  if [[ $discovery == server ]]; then
+    ds=$WORK/keys/stt-discovery-server a=dds.sec.auth.builtin.PKI-DH p=dds.sec.access.builtin.Access-Permissions
+    server_security="<propertiesPolicy><properties>"
+    for kv in "dds.sec.auth.plugin=builtin.PKI-DH" "$a.identity_ca=file://$WORK/keys/ca.pem" \
+              "$a.identity_certificate=file://$ds/cert.pem" "$a.private_key=file://$ds/key.pem" \
+              "dds.sec.access.plugin=builtin.Access-Permissions" "$p.permissions_ca=file://$WORK/keys/ca.pem" \
+              "$p.governance=file://$WORK/keys/governance.p7s" "$p.permissions=file://$ds/permissions.p7s" \
+              "dds.sec.crypto.plugin=builtin.AES-GCM-GMAC"; do
+      server_security+="<property><name>${kv%%=*}</name><value>${kv#*=}</value></property>"
+    done
+    server_security+="</properties></propertiesPolicy>"
+  fi
+  echo "secured run: keys in $WORK/keys${foreign_ca:+ (host A), $WORK/keys-foreign (host B, another CA)}"
 fi
 
 # --- discovery server on host A -------------------------------------------------------------
-# Not the stack profile (a CLIENT profile). Its own profile (-x) keeps it on UDPv4 only: with the
-# built-in transports it would also open shared memory, which is host-wide (/dev/shm), not inside
-# the namespaces. With -x, fastdds 2.9 takes the role from the XML (SIMPLE if absent), so the
-# file says SERVER and the same prefix/locator as -i 0 -l ... -p ... .
-cat >"$WORK/discovery_server.xml" <<XML
+if [[ $discovery == server ]]; then
+  # Not the stack profile (a CLIENT profile). Its own profile (-x) keeps it on UDPv4 only: with the
+  # built-in transports it would also open shared memory, which is host-wide (/dev/shm), not inside
+  # the namespaces. With -x, fastdds 2.9 takes the role from the XML (SIMPLE if absent), so the
+  # file says SERVER and the same prefix/locator as -i 0 -l ... -p ... .
+  cat >"$WORK/discovery_server.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -183,29 +218,47 @@ cat >"$WORK/discovery_server.xml" <<XML
   </profiles>
 </dds>
 XML
-spawn "$WORK/discovery_server.log" setsid ip netns exec "$ns_a" \
-  env -u FASTRTPS_DEFAULT_PROFILES_FILE \
-  fastdds discovery -i 0 -l "$server_ip" -p "$port" -x "$WORK/discovery_server.xml"
-ds_pid=$SPAWNED_PID
-deadline=$((SECONDS + 15))
-# (Fast DDS binds its UDP receivers to any address: look for the port.)
-until in_a ss -Hlun 2>/dev/null | grep -Eq "(\\*|0\\.0\\.0\\.0|$server_ip):$port\\b" &&
-      grep -q 'Participant Type: *SERVER' "$WORK/discovery_server.log"; do
-  kill -0 "$ds_pid" 2>/dev/null || { cat "$WORK/discovery_server.log" >&2; fail "discovery server exited"; }
-  (( SECONDS > deadline )) && { cat "$WORK/discovery_server.log" >&2; fail "no SERVER listening on $server_ip:$port"; }
-  sleep 0.1
-done
-echo "discovery server listening on $server_ip:$port in $ns_a (pid $ds_pid)"
+  spawn "$WORK/discovery_server.log" setsid ip netns exec "$ns_a" \
+    env -u FASTRTPS_DEFAULT_PROFILES_FILE \
+    fastdds discovery -i 0 -l "$server_ip" -p "$port" -x "$WORK/discovery_server.xml"
+  ds_pid=$SPAWNED_PID
+  deadline=$((SECONDS + 15))
+  # (Fast DDS binds its UDP receivers to any address: look for the port.)
+  until in_a ss -Hlun 2>/dev/null | grep -Eq "(\\*|0\\.0\\.0\\.0|$server_ip):$port\\b" &&
+        grep -q 'Participant Type: *SERVER' "$WORK/discovery_server.log"; do
+    kill -0 "$ds_pid" 2>/dev/null || { cat "$WORK/discovery_server.log" >&2; fail "discovery server exited"; }
+    (( SECONDS > deadline )) && { cat "$WORK/discovery_server.log" >&2; fail "no SERVER listening on $server_ip:$port"; }
+    sleep 0.1
+  done
+  echo "discovery server listening on $server_ip:$port in $ns_a (pid $ds_pid)"
+fi
 
 # --- the stack: plant + tracker on host A, tube generator + controller on host B ---------------
 out_a=$WORK/hostA; out_b=$WORK/hostB
 mkdir -p "$out_a" "$out_b"
+# Secured run: capture what crosses the veth (host B's end) to judge it with tshark below.
+tcpdump_pid=""
+if [[ ${STT_MH_SECURE:-} == 1 && $foreign_ca != 1 ]]; then
+  command -v tcpdump >/dev/null || fail "tcpdump is not installed (deploy/install-deps.sh)"
+  command -v tshark >/dev/null || fail "tshark is not installed (deploy/install-deps.sh)"
+  spawn "$WORK/tcpdump.log" ip netns exec "$ns_b" tcpdump -i "$veth_b" -U -n -w "$WORK/veth.pcap" udp
+  tcpdump_pid=$SPAWNED_PID
+  deadline=$((SECONDS + 20))
+  until grep -q "listening on $veth_b" "$WORK/tcpdump.log"; do
+    kill -0 "$tcpdump_pid" 2>/dev/null || { cat "$WORK/tcpdump.log" >&2; fail "tcpdump exited"; }
+    (( SECONDS > deadline )) && fail "tcpdump did not start"
+    sleep 0.05
+  done
+fi
 tx0=$(counter "$ns_b" "$veth_b" tx_packets); rx0=$(counter "$ns_b" "$veth_b" rx_packets)
 declare -A pid_of=() out_of=()
+match_args=()
+[[ $foreign_ca == 1 ]] && match_args=(--match-timeout "${STT_MH_MATCH_TIMEOUT:-8}")
 start() {  # start NAMESPACE OUT NAME   (ip netns exec execs the binary: the PID is the process's)
-  local ns=$1 out=$2 name=$3
+  local ns=$1 out=$2 name=$3 sec
+  if [[ $ns == "$ns_a" ]]; then sec=("${secure_a[@]}"); else sec=("${secure_b[@]}"); fi
   spawn "$out/$name.console.log" ip netns exec "$ns" "$STT_BIN_DIR/$name" --scenario "$scenario" \
-    --profile "$profile" --domain "$domain" --out "$out" --timeout 10 "${secure_args[@]}"
+    --profile "$profile" --domain "$domain" --out "$out" --timeout 10 "${match_args[@]}" "${sec[@]}"
   pid_of[$name]=$SPAWNED_PID; out_of[$name]=$out
 }
 start "$ns_a" "$out_a" stt-obstacle-tracker
@@ -213,6 +266,36 @@ start "$ns_b" "$out_b" stt-tube-generator
 start "$ns_b" "$out_b" stt-controller
 start "$ns_a" "$out_a" stt-plant-sim
 names=(stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
+via=$([[ $discovery == server ]] && echo "through the discovery server" || echo "over the initial peers")
+
+if [[ $foreign_ca == 1 ]]; then
+  # Host B's CA is not host A's: authentication between the hosts must fail, so every service
+  # gives up after --match-timeout with "matching timed out", naming at least one endpoint of
+  # the other host, and none may have announced itself ready.
+  declare -A other_host_topic=([stt-plant-sim]=rt/stt/command [stt-obstacle-tracker]=rt/stt/obstacle_estimates
+                               [stt-tube-generator]=rt/stt/plant_state [stt-controller]=rt/stt/plant_state)
+  for n in "${names[@]}"; do
+    rc=0; wait_pid "${pid_of[$n]}" 60 || rc=$?
+    (( rc == 124 )) && fail "$n still runs 60 s after start: it did not give up matching"
+    log=${out_of[$n]}/$n.console.log
+    [[ ! -f ${out_of[$n]}/$n.ready ]] ||
+      { tail -n 5 "$log" >&2; fail "$n matched the stack although host B has keys of another CA"; }
+    (( rc == EXIT_FAULT )) || { tail -n 5 "$log" >&2; fail "$n exited with $rc, expected $EXIT_FAULT (fault: no match)"; }
+    line=$(grep -m1 'matching timed out' "$log") ||
+      { tail -n 5 "$log" >&2; fail "$n exited without 'matching timed out'"; }
+    [[ $line == *"${other_host_topic[$n]} "* ]] ||
+      { echo "$line" >&2; fail "$n did not report the other host's ${other_host_topic[$n]} as unmatched"; }
+    echo "$n refused the other host as expected: ${line##*matching timed out: }" | cut -c1-200
+  done
+  tx=$(( $(counter "$ns_b" "$veth_b" tx_packets) - tx0 ))
+  rx=$(( $(counter "$ns_b" "$veth_b" rx_packets) - rx0 ))
+  echo "veth $veth_b (host B) while refused: $tx packets sent, $rx received"
+  # Discovery did cross the veth (so the hosts could reach each other): the refusal is the
+  # authentication's, not a network that carried nothing.
+  (( tx > 0 && rx > 0 )) || fail "no packet crossed the veth ($tx/$rx): the hosts never reached each other"
+  echo "PASS keys of another CA on host B: no match across the hosts (${tx}/${rx} packets over the veth)"
+  exit 0
+fi
 
 deadline=$((SECONDS + 60))
 while :; do
@@ -232,7 +315,7 @@ while :; do
   fi
   sleep 0.1
 done
-echo "all four processes matched through the discovery server"
+echo "all four processes matched $via"
 
 rc=0; wait_pid "${pid_of[stt-plant-sim]}" "$(left_s)" || rc=$?
 (( rc == 124 )) && fail "stt-plant-sim did not finish within the test budget ($budget s)"
@@ -257,4 +340,32 @@ steps=$(( $(wc -l <"$out_a/trace.csv") - 1 ))
   fail "only $tx/$rx packets crossed the veth for $steps steps: the stages did not talk over UDP"
 [[ -f $out_a/obstacles.csv ]] || fail "no obstacles.csv from the stack"
 cmp -s "$WORK/sim/obstacles.csv" "$out_a/obstacles.csv" || fail "obstacles.csv differ"
-echo "PASS multi-host discovery server ($steps steps between $ns_a and $ns_b)"
+if [[ -n $tcpdump_pid ]]; then
+  # Secured: every service says it runs secured, and tshark's RTPS dissector finds no user
+  # sample in clear on the veth, only secure RTPS messages (the judgement of
+  # security/capture.sh, whose plain control run shows that these checks can fail).
+  for n in "${names[@]}"; do
+    grep -q "DDS-Security from '$WORK/keys'" "${out_of[$n]}/$n.console.log" || fail "$n did not run secured"
+  done
+  sleep 1   # tcpdump writes each packet at once (-U); let the last ones of the run land
+  kill -INT "$tcpdump_pid" 2>/dev/null
+  wait_pid "$tcpdump_pid" 20 >/dev/null
+  count() { tshark -2 -n -r "$WORK/veth.pcap" -Y "$1" 2>/dev/null | wc -l; }
+  user_data='(rtps.sm.id == 0x15 || rtps.sm.id == 0x16) && (rtps.sm.wrEntityId.entityKind == 0x02 || rtps.sm.wrEntityId.entityKind == 0x03)'
+  handshake='rtps.sm.wrEntityId == 0x000201c3'   # carries the signed permissions in clear
+  clear_samples=$(count "$user_data")
+  secure_msgs=$(count 'rtps.sm.id == 0x33')
+  # The veth's MTU (1500) fragments the handshake (the loopback's does not): a fragment naming a
+  # topic is fine when the datagram it is reassembled into is a handshake message (two passes).
+  handshake_frames=" $(tshark -2 -n -r "$WORK/veth.pcap" -Y "$handshake" -T fields -e frame.number 2>/dev/null | tr '\n' ' ') "
+  clear_names=0
+  while read -r frame reassembled_in; do
+    [[ $handshake_frames == *" ${reassembled_in:-$frame} "* ]] || clear_names=$((clear_names + 1))
+  done < <(tshark -2 -n -r "$WORK/veth.pcap" -T fields -e frame.number -e ip.reassembled_in \
+             -Y 'frame contains "rt/stt/plant_state" || frame contains "rt/stt/command"' 2>/dev/null)
+  echo "veth capture: $(count rtps) RTPS packets, $secure_msgs with SRTPS_PREFIX, $clear_samples user DATA in clear, $clear_names naming a topic outside the handshake"
+  (( clear_samples == 0 )) || fail "$clear_samples user DATA submessages crossed the veth in clear"
+  (( clear_names == 0 )) || fail "$clear_names packets named rt/stt/plant_state or rt/stt/command in clear"
+  (( secure_msgs >= steps )) || fail "only $secure_msgs secure RTPS messages crossed the veth for $steps steps"
+fi
+echo "PASS multi-host $discovery$([[ ${STT_MH_SECURE:-} == 1 ]] && echo " secured") ($steps steps between $ns_a and $ns_b)"

@@ -70,6 +70,9 @@ TEST_F(Profiles, ShmOnlyDefinesEverything) {
 TEST_F(Profiles, DiscoveryServerDefinesEverything) {
   EXPECT_EXIT(LoadAll(Profile("multihost_discovery_server.xml")), ::testing::ExitedWithCode(0), "");
 }
+TEST_F(Profiles, InitialPeersDefinesEverything) {
+  EXPECT_EXIT(LoadAll(Profile("multihost_initial_peers.xml")), ::testing::ExitedWithCode(0), "");
+}
 TEST_F(Profiles, MissingFileIsAClearError) {
   EXPECT_EXIT(LoadAll("/nonexistent/profile.xml"), ::testing::ExitedWithCode(1), "does not exist");
 }

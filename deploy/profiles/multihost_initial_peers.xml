@@ -1,0 +1,173 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <!-- Multi-host operation without a server: SIMPLE discovery (the DDS standard one) over UDPv4
+       unicast only, with the stack's hosts listed as initial peers. This is the multi-host
+       profile for secured runs (docs/SECURITY.md): Fast DDS 2.9.1 has no secured Discovery
+       Server (that came with 2.10), and SIMPLE discovery works with DDS-Security unchanged.
+       Plain runs may use it too.
+         - Edit the two <initialPeersList> addresses below to your hosts' addresses (one
+           locator per host of the stack; listing the own host is harmless). Without a port a
+           peer locator stands for the metatraffic unicast ports of participant ids
+           0..maxInitialPeersRange-1 of the domain on that host: 8 leaves room for the stages
+           and a few tools per host.
+         - No multicast at all: the metatraffic unicast locator is given (address 0.0.0.0:
+           every interface of the host, the domain's port for the participant id) and no
+           multicast locator, so nothing announces itself on 239.255.0.1; the builtin
+           transports (which add shared memory, host-wide) are off.
+         - Every host must reach every other host's UDP ports of the domain (7400 + 250*domain
+           + ...); a participant only learns of hosts that are in this list or that announce
+           themselves to it. Test this only between network namespaces that the test creates
+           (tests/services/multihost_namespaces.sh, deploy/profiles/README.md). -->
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>udp_unicast</transport_id>
+        <type>UDPv4</type>
+        <maxInitialPeersRange>8</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="stt_participant" is_default_profile="true">
+      <rtps>
+        <userTransports>
+          <transport_id>udp_unicast</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>SIMPLE</discoveryProtocol>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>0.0.0.0</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>192.168.50.1</address></udpv4></locator>
+            <locator><udpv4><address>192.168.50.2</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- ================= Endpoint QoS (identical in every profile file) =================
+         Names: stt.<topic>.<lockstep|realtime>.<writer|reader>; health and sim_events do not
+         depend on the clock mode. The services pick the name from the clock mode; a missing
+         name is a configuration error reported before any DDS entity exists.
+
+         Lockstep (plant_state, obstacle_measurements, obstacle_estimates, tube, command):
+           RELIABLE + KEEP_ALL + VOLATILE. Every step k must arrive exactly once and in order;
+           at most one sample per topic is outstanding, so KEEP_ALL never grows. VOLATILE is
+           enough because every process waits until all its endpoints have matched before it
+           processes anything. Deadline 5 s (writer) / 10 s (reader): only informative (the
+           stage timeout is the services' own timeout option); misses are counted in health.
+         Realtime: BEST_EFFORT + KEEP_LAST 1 + VOLATILE: only the newest sample matters
+           (zero-order hold, latest-sample mailbox); a lost sample is replaced 1 ms later and a
+           retransmission would be stale anyway. Deadline on tube (writer offers 20 ms, reader
+           requests 50 ms), command (writer 5 ms, reader 20 ms) and plant state (5 ms both:
+           five plant periods); the controller's and the plant's stale limits are checked on
+           wall time in the services, the DDS deadline misses are counted and published in
+           health.
+         Liveliness on every endpoint: AUTOMATIC (asserted by the participant). Realtime: lease
+           25 ms (25 periods of the 1 kHz loop), announced every 5 ms; lockstep, health and
+           sim_events: lease 1 s, announced every 0.2 s. A killed or hung process is noticed by
+           its readers within the lease (Reader::writer_lost), not by an idle timer.
+         sim_events: RELIABLE + KEEP_LAST 100 + TRANSIENT_LOCAL: rare, must not be lost, and a
+           late joiner (a restarted stage) still learns that the run has finished or aborted.
+         health: RELIABLE + KEEP_LAST 10 + VOLATILE: periodic (1 Hz), keep-last never blocks.
+    -->
+    <data_writer profile_name="stt.plant_state.lockstep.writer">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.plant_state.lockstep.reader">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.obstacle_measurements.lockstep.writer">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.obstacle_measurements.lockstep.reader">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.obstacle_estimates.lockstep.writer">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.obstacle_estimates.lockstep.reader">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.tube.lockstep.writer">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.tube.lockstep.reader">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.command.lockstep.writer">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>5</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.command.lockstep.reader">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>10</sec><nanosec>0</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.plant_state.realtime.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness><deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline></qos>
+    </data_writer>
+    <data_reader profile_name="stt.plant_state.realtime.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness><deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline></qos>
+    </data_reader>
+    <data_writer profile_name="stt.obstacle_measurements.realtime.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.obstacle_measurements.realtime.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.obstacle_estimates.realtime.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.obstacle_estimates.realtime.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.tube.realtime.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.tube.realtime.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>50000000</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.command.realtime.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>5000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.command.realtime.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>BEST_EFFORT</kind></reliability><durability><kind>VOLATILE</kind></durability><deadline><period><sec>0</sec><nanosec>20000000</nanosec></period></deadline><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>25000000</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.sim_events.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.sim_events.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+    <data_writer profile_name="stt.health.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>200000000</nanosec></announcement_period></liveliness></qos>
+    </data_writer>
+    <data_reader profile_name="stt.health.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
+    </data_reader>
+  </profiles>
+</dds>
