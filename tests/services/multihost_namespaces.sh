@@ -24,10 +24,14 @@
 # STT_MH_SECURE=1: the same run secured (docs/SECURITY.md): keys from make-keys.sh in the work
 # folder, --secure for the four services (and, with the discovery server, an identity for it:
 # Fast DDS 2.9.1 has no secured Discovery Server, that run fails; use STT_MH_DISCOVERY=peers).
+# tcpdump captures host B's end of the veth; besides the checks above, every service must say
+# it runs secured and tshark must find no user DATA in clear, no topic name outside the
+# authentication handshake and at least one SRTPS_PREFIX (secure RTPS message) per step.
 # STT_MH_FOREIGN_CA=1 (with STT_MH_SECURE=1): host B's two services get keys of another CA (a
-# second make-keys.sh folder). Expected: nothing matches across the hosts although discovery
-# packets cross the veth; every service gives up after --match-timeout (STT_MH_MATCH_TIMEOUT,
-# default 8 s) naming the endpoints it did not match, and the test passes only then.
+# second make-keys.sh folder). Expected, and the only way this variant passes: every service
+# gives up after --match-timeout (STT_MH_MATCH_TIMEOUT, default 6 s) with "matching timed out"
+# naming an endpoint of the other host, none gets ready, and authentication handshake messages
+# crossed the veth both ways (the hosts found each other; the authentication refused them).
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 src=${STT_SOURCE_DIR:-$(cd "$here/../.." && pwd)}
@@ -146,12 +150,14 @@ ip -n "$ns_a" -br addr; ip -n "$ns_b" -br addr
 in_a() { ip netns exec "$ns_a" "$@"; }   # short commands only; processes: spawn ... ip netns exec
 counter() { ip netns exec "$1" cat "/sys/class/net/$2/statistics/$3" 2>/dev/null || echo 0; }
 
-# --- reference: the in-process runner ---------------------------------------------------------
-spawn "$WORK/sim.log" "$STT_BIN_DIR/stt-sim" "$scenario" --out "$WORK/sim" --quiet
-rc=0; wait_pid "$SPAWNED_PID" 120 || rc=$?
-(( rc == 124 )) && fail "stt-sim timed out"
-(( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) ||
-  { cat "$WORK/sim.log" >&2; fail "stt-sim exited with $rc ($(exit_name "$rc"))"; }
+# --- reference: the in-process runner (not needed when nothing may run) -----------------------
+if [[ ${STT_MH_FOREIGN_CA:-} != 1 ]]; then
+  spawn "$WORK/sim.log" "$STT_BIN_DIR/stt-sim" "$scenario" --out "$WORK/sim" --quiet
+  rc=0; wait_pid "$SPAWNED_PID" 120 || rc=$?
+  (( rc == 124 )) && fail "stt-sim timed out"
+  (( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) ||
+    { cat "$WORK/sim.log" >&2; fail "stt-sim exited with $rc ($(exit_name "$rc"))"; }
+fi
 
 # --- DDS-Security (STT_MH_SECURE=1) ----------------------------------------------------------
 secure_a=() secure_b=()
@@ -161,15 +167,19 @@ foreign_ca=${STT_MH_FOREIGN_CA:-}
 if [[ ${STT_MH_SECURE:-} == 1 ]]; then
   server_identity=()
   [[ $discovery == server ]] && server_identity=(--identity stt-discovery-server "" "")
+  if [[ $foreign_ca == 1 ]]; then
+    # Same process names, same governance and grants, but another CA: host B's identities and
+    # permissions are valid in themselves (they pass the services' own checks) and foreign to
+    # host A's. (Both folders at once: make-keys.sh mostly waits.)
+    spawn "$WORK/make-keys-foreign.log" "$src/deploy/security/make-keys.sh" "$WORK/keys-foreign"
+    foreign_keys_pid=$SPAWNED_PID
+  fi
   "$src/deploy/security/make-keys.sh" "$WORK/keys" "${server_identity[@]}" \
     >"$WORK/make-keys.log" 2>&1 || { cat "$WORK/make-keys.log" >&2; fail "make-keys.sh failed"; }
   secure_a=(--secure "$WORK/keys") secure_b=(--secure "$WORK/keys")
   if [[ $foreign_ca == 1 ]]; then
-    # Same process names, same governance and grants, but another CA: host B's identities and
-    # permissions are valid in themselves (they pass the services' own checks) and foreign to
-    # host A's.
-    "$src/deploy/security/make-keys.sh" "$WORK/keys-foreign" >>"$WORK/make-keys.log" 2>&1 ||
-      { cat "$WORK/make-keys.log" >&2; fail "make-keys.sh (foreign CA) failed"; }
+    wait_pid "$foreign_keys_pid" 60 ||
+      { cat "$WORK/make-keys-foreign.log" >&2; fail "make-keys.sh (foreign CA) failed"; }
     cmp -s "$WORK/keys/ca.pem" "$WORK/keys-foreign/ca.pem" && fail "the two CAs are the same"
     secure_b=(--secure "$WORK/keys-foreign")
   fi
@@ -238,7 +248,14 @@ out_a=$WORK/hostA; out_b=$WORK/hostB
 mkdir -p "$out_a" "$out_b"
 # Secured run: capture what crosses the veth (host B's end) to judge it with tshark below.
 tcpdump_pid=""
-if [[ ${STT_MH_SECURE:-} == 1 && $foreign_ca != 1 ]]; then
+stop_capture() {  # tcpdump writes each packet at once (-U); let the last ones land
+  sleep 1
+  kill -INT "$tcpdump_pid" 2>/dev/null
+  wait_pid "$tcpdump_pid" 20 >/dev/null
+}
+count() { tshark -2 -n -r "$WORK/veth.pcap" -Y "$1" 2>/dev/null | wc -l; }
+handshake='rtps.sm.wrEntityId == 0x000201c3'   # ParticipantStatelessMessage: the authentication
+if [[ ${STT_MH_SECURE:-} == 1 ]]; then
   command -v tcpdump >/dev/null || fail "tcpdump is not installed (deploy/install-deps.sh)"
   command -v tshark >/dev/null || fail "tshark is not installed (deploy/install-deps.sh)"
   spawn "$WORK/tcpdump.log" ip netns exec "$ns_b" tcpdump -i "$veth_b" -U -n -w "$WORK/veth.pcap" udp
@@ -253,7 +270,7 @@ fi
 tx0=$(counter "$ns_b" "$veth_b" tx_packets); rx0=$(counter "$ns_b" "$veth_b" rx_packets)
 declare -A pid_of=() out_of=()
 match_args=()
-[[ $foreign_ca == 1 ]] && match_args=(--match-timeout "${STT_MH_MATCH_TIMEOUT:-8}")
+[[ $foreign_ca == 1 ]] && match_args=(--match-timeout "${STT_MH_MATCH_TIMEOUT:-6}")
 start() {  # start NAMESPACE OUT NAME   (ip netns exec execs the binary: the PID is the process's)
   local ns=$1 out=$2 name=$3 sec
   if [[ $ns == "$ns_a" ]]; then sec=("${secure_a[@]}"); else sec=("${secure_b[@]}"); fi
@@ -290,10 +307,14 @@ if [[ $foreign_ca == 1 ]]; then
   tx=$(( $(counter "$ns_b" "$veth_b" tx_packets) - tx0 ))
   rx=$(( $(counter "$ns_b" "$veth_b" rx_packets) - rx0 ))
   echo "veth $veth_b (host B) while refused: $tx packets sent, $rx received"
-  # Discovery did cross the veth (so the hosts could reach each other): the refusal is the
-  # authentication's, not a network that carried nothing.
-  (( tx > 0 && rx > 0 )) || fail "no packet crossed the veth ($tx/$rx): the hosts never reached each other"
-  echo "PASS keys of another CA on host B: no match across the hosts (${tx}/${rx} packets over the veth)"
+  # The hosts did reach each other and began to authenticate (handshake messages both ways):
+  # the refusal is the authentication's, not a network that carried nothing.
+  stop_capture
+  hs_a=$(count "$handshake && ip.src == $server_ip") hs_b=$(count "$handshake && ip.src == $peer_ip")
+  echo "handshake messages over the veth: $hs_a from host A, $hs_b from host B"
+  (( hs_a > 0 && hs_b > 0 )) ||
+    fail "no authentication handshake between the hosts ($hs_a/$hs_b): not an authentication that refused (unreachable, or not secured?)"
+  echo "PASS keys of another CA on host B: no match across the hosts ($hs_a/$hs_b handshake messages, refused)"
   exit 0
 fi
 
@@ -347,12 +368,9 @@ if [[ -n $tcpdump_pid ]]; then
   for n in "${names[@]}"; do
     grep -q "DDS-Security from '$WORK/keys'" "${out_of[$n]}/$n.console.log" || fail "$n did not run secured"
   done
-  sleep 1   # tcpdump writes each packet at once (-U); let the last ones of the run land
-  kill -INT "$tcpdump_pid" 2>/dev/null
-  wait_pid "$tcpdump_pid" 20 >/dev/null
-  count() { tshark -2 -n -r "$WORK/veth.pcap" -Y "$1" 2>/dev/null | wc -l; }
+  stop_capture
   user_data='(rtps.sm.id == 0x15 || rtps.sm.id == 0x16) && (rtps.sm.wrEntityId.entityKind == 0x02 || rtps.sm.wrEntityId.entityKind == 0x03)'
-  handshake='rtps.sm.wrEntityId == 0x000201c3'   # carries the signed permissions in clear
+  # (the handshake carries each signed permissions document, and so topic names, in clear)
   clear_samples=$(count "$user_data")
   secure_msgs=$(count 'rtps.sm.id == 0x33')
   # The veth's MTU (1500) fragments the handshake (the loopback's does not): a fragment naming a
