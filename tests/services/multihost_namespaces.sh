@@ -287,11 +287,12 @@ via=$([[ $discovery == server ]] && echo "through the discovery server" || echo 
 
 if [[ $foreign_ca == 1 ]]; then
   # Host B's CA is not host A's: authentication between the hosts must fail, so every service
-  # gives up after --match-timeout with "matching timed out", naming at least one endpoint of
-  # the other host, and none may have announced itself ready.
+  # with an endpoint on the other host gives up after --match-timeout with "matching timed out",
+  # naming such an endpoint, and none may have announced itself ready. (A process added to the
+  # stack later is checked only once it is listed here with one of its other-host topics.)
   declare -A other_host_topic=([stt-plant-sim]=rt/stt/command [stt-obstacle-tracker]=rt/stt/obstacle_estimates
                                [stt-tube-generator]=rt/stt/plant_state [stt-controller]=rt/stt/plant_state)
-  for n in "${names[@]}"; do
+  for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
     rc=0; wait_pid "${pid_of[$n]}" 60 || rc=$?
     (( rc == 124 )) && fail "$n still runs 60 s after start: it did not give up matching"
     log=${out_of[$n]}/$n.console.log
@@ -310,7 +311,8 @@ if [[ $foreign_ca == 1 ]]; then
   # The hosts did reach each other and began to authenticate (handshake messages both ways):
   # the refusal is the authentication's, not a network that carried nothing.
   stop_capture
-  hs_a=$(count "$handshake && ip.src == $server_ip") hs_b=$(count "$handshake && ip.src == $peer_ip")
+  sources=$(tshark -2 -n -r "$WORK/veth.pcap" -Y "$handshake" -T fields -e ip.src 2>/dev/null)
+  hs_a=$(grep -cx "$server_ip" <<<"$sources") hs_b=$(grep -cx "$peer_ip" <<<"$sources")
   echo "handshake messages over the veth: $hs_a from host A, $hs_b from host B"
   (( hs_a > 0 && hs_b > 0 )) ||
     fail "no authentication handshake between the hosts ($hs_a/$hs_b): not an authentication that refused (unreachable, or not secured?)"
@@ -375,13 +377,18 @@ if [[ -n $tcpdump_pid ]]; then
   secure_msgs=$(count 'rtps.sm.id == 0x33')
   # The veth's MTU (1500) fragments the handshake (the loopback's does not): a fragment naming a
   # topic is fine when the datagram it is reassembled into is a handshake message (two passes).
-  handshake_frames=" $(tshark -2 -n -r "$WORK/veth.pcap" -Y "$handshake" -T fields -e frame.number 2>/dev/null | tr '\n' ' ') "
+  # One tshark run lists the handshake frames and the frames naming a topic.
+  declare -A is_handshake=()
+  frames=()
+  while IFS=';' read -r frame reassembled_in writers; do
+    [[ $writers == *0x000201c3* ]] && is_handshake[$frame]=1
+    frames+=("$frame:${reassembled_in:-$frame}")
+  done < <(tshark -2 -n -r "$WORK/veth.pcap" -T fields -E separator=';' -e frame.number \
+             -e ip.reassembled_in -e rtps.sm.wrEntityId 2>/dev/null \
+             -Y "$handshake || frame contains \"rt/stt/plant_state\" || frame contains \"rt/stt/command\"")
   clear_names=0
-  while read -r frame reassembled_in; do
-    [[ $handshake_frames == *" ${reassembled_in:-$frame} "* ]] || clear_names=$((clear_names + 1))
-  done < <(tshark -2 -n -r "$WORK/veth.pcap" -T fields -e frame.number -e ip.reassembled_in \
-             -Y 'frame contains "rt/stt/plant_state" || frame contains "rt/stt/command"' 2>/dev/null)
-  echo "veth capture: $(count rtps) RTPS packets, $secure_msgs with SRTPS_PREFIX, $clear_samples user DATA in clear, $clear_names naming a topic outside the handshake"
+  for f in "${frames[@]}"; do [[ -n ${is_handshake[${f#*:}]:-} ]] || clear_names=$((clear_names + 1)); done
+  echo "veth capture: $secure_msgs packets with SRTPS_PREFIX, $clear_samples user DATA in clear, $clear_names naming a topic outside the handshake"
   (( clear_samples == 0 )) || fail "$clear_samples user DATA submessages crossed the veth in clear"
   (( clear_names == 0 )) || fail "$clear_names packets named rt/stt/plant_state or rt/stt/command in clear"
   (( secure_msgs >= steps )) || fail "only $secure_msgs secure RTPS messages crossed the veth for $steps steps"
