@@ -10,10 +10,12 @@
            peer locator stands for the metatraffic unicast ports of participant ids
            0..maxInitialPeersRange-1 of the domain on that host: 8 leaves room for the stages
            and a few tools per host.
-         - No multicast at all: the metatraffic unicast locator is given (address 0.0.0.0:
-           every interface of the host, the domain's port for the participant id) and no
-           multicast locator, so nothing announces itself on 239.255.0.1; the builtin
-           transports (which add shared memory, host-wide) are off.
+         - No multicast at all: the initial peers replace the default multicast destination
+           of the participant announcements, and because a metatraffic unicast locator is
+           given (address 0.0.0.0: every interface of the host, the domain's port for the
+           participant id) and no multicast one, no participant listens on or announces
+           239.255.0.1 either. The builtin transports (which add shared memory, host-wide)
+           are off.
          - Every host must reach every other host's UDP ports of the domain (7400 + 250*domain
            + ...); a participant only learns of hosts that are in this list or that announce
            themselves to it. Test this only between network namespaces that the test creates

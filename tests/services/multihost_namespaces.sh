@@ -26,7 +26,8 @@
 # Fast DDS 2.9.1 has no secured Discovery Server, that run fails; use STT_MH_DISCOVERY=peers).
 # tcpdump captures host B's end of the veth; besides the checks above, every service must say
 # it runs secured and tshark must find no user DATA in clear, no topic name outside the
-# authentication handshake and at least one SRTPS_PREFIX (secure RTPS message) per step.
+# authentication handshake and at least one SRTPS_PREFIX (secure RTPS message) per step; with
+# the peers profile no multicast packet may cross the veth.
 # STT_MH_FOREIGN_CA=1 (with STT_MH_SECURE=1): host B's two services get keys of another CA (a
 # second make-keys.sh folder). Expected, and the only way this variant passes: every service
 # gives up after --match-timeout (STT_MH_MATCH_TIMEOUT, default 6 s) with "matching timed out"
@@ -389,6 +390,9 @@ if [[ -n $tcpdump_pid ]]; then
   clear_names=0
   for f in "${frames[@]}"; do [[ -n ${is_handshake[${f#*:}]:-} ]] || clear_names=$((clear_names + 1)); done
   echo "veth capture: $secure_msgs packets with SRTPS_PREFIX, $clear_samples user DATA in clear, $clear_names naming a topic outside the handshake"
+  multicast=$(count 'ip.dst == 224.0.0.0/4')
+  echo "veth capture: $multicast multicast packets (the peers profile has no multicast locator)"
+  [[ $discovery != peers ]] || (( multicast == 0 )) || fail "$multicast multicast packets crossed the veth"
   (( clear_samples == 0 )) || fail "$clear_samples user DATA submessages crossed the veth in clear"
   (( clear_names == 0 )) || fail "$clear_names packets named rt/stt/plant_state or rt/stt/command in clear"
   (( secure_msgs >= steps )) || fail "only $secure_msgs secure RTPS messages crossed the veth for $steps steps"
