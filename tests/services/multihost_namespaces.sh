@@ -377,7 +377,8 @@ if [[ -n $tcpdump_pid ]]; then
   clear_samples=$(count "$user_data")
   secure_msgs=$(count 'rtps.sm.id == 0x33')
   # The veth's MTU (1500) fragments the handshake (the loopback's does not): a fragment naming a
-  # topic is fine when the datagram it is reassembled into is a handshake message (two passes).
+  # topic is fine when the datagram it is reassembled into is a handshake message (tshark -2:
+  # two-pass analysis, so that each fragment knows its reassembled frame).
   # One tshark run lists the handshake frames and the frames naming a topic.
   declare -A is_handshake=()
   frames=()
