@@ -254,7 +254,6 @@ stop_capture() {  # tcpdump writes each packet at once (-U); let the last ones l
   kill -INT "$tcpdump_pid" 2>/dev/null
   wait_pid "$tcpdump_pid" 20 >/dev/null
 }
-count() { tshark -2 -n -r "$WORK/veth.pcap" -Y "$1" 2>/dev/null | wc -l; }
 handshake='rtps.sm.wrEntityId == 0x000201c3'   # ParticipantStatelessMessage: the authentication
 if [[ ${STT_MH_SECURE:-} == 1 ]]; then
   command -v tcpdump >/dev/null || fail "tcpdump is not installed (deploy/install-deps.sh)"
@@ -374,8 +373,13 @@ if [[ -n $tcpdump_pid ]]; then
   stop_capture
   user_data='(rtps.sm.id == 0x15 || rtps.sm.id == 0x16) && (rtps.sm.wrEntityId.entityKind == 0x02 || rtps.sm.wrEntityId.entityKind == 0x03)'
   # (the handshake carries each signed permissions document, and so topic names, in clear)
-  clear_samples=$(count "$user_data")
-  secure_msgs=$(count 'rtps.sm.id == 0x33')
+  # One tshark pass counts the frames of three filters (io,stat over the whole capture; the row
+  # "| 0.000 <> END | frames | bytes | frames | bytes | ..." holds them).
+  read -r clear_samples secure_msgs multicast < <(
+    tshark -2 -n -q -r "$WORK/veth.pcap" -z "io,stat,0,$user_data,rtps.sm.id == 0x33,ip.dst == 224.0.0.0/4" 2>/dev/null |
+      awk -F'|' '/<>/ { gsub(/ /, ""); print $3, $5, $7 }')
+  [[ $clear_samples =~ ^[0-9]+$ && $secure_msgs =~ ^[0-9]+$ && $multicast =~ ^[0-9]+$ ]] ||
+    fail "could not read tshark's io,stat counts of $WORK/veth.pcap"
   # The veth's MTU (1500) fragments the handshake (the loopback's does not): a fragment naming a
   # topic is fine when the datagram it is reassembled into is a handshake message (tshark -2:
   # two-pass analysis, so that each fragment knows its reassembled frame).
@@ -391,7 +395,6 @@ if [[ -n $tcpdump_pid ]]; then
   clear_names=0
   for f in "${frames[@]}"; do [[ -n ${is_handshake[${f#*:}]:-} ]] || clear_names=$((clear_names + 1)); done
   echo "veth capture: $secure_msgs packets with SRTPS_PREFIX, $clear_samples user DATA in clear, $clear_names naming a topic outside the handshake"
-  multicast=$(count 'ip.dst == 224.0.0.0/4')
   echo "veth capture: $multicast multicast packets (the peers profile has no multicast locator)"
   [[ $discovery != peers ]] || (( multicast == 0 )) || fail "$multicast multicast packets crossed the veth"
   (( clear_samples == 0 )) || fail "$clear_samples user DATA submessages crossed the veth in clear"
