@@ -24,16 +24,14 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "stt/bag/bag.hpp"
 #include "stt/bag/dds_qos.hpp"
 #include "stt/bag/raw_type.hpp"
+#include "stt/bag/seq_gaps.hpp"
 #include "stt/dds/participant.hpp"
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
@@ -45,7 +43,12 @@ namespace rtps = eprosima::fastrtps::rtps;
 using stt::bag::Qos;
 using Clock = std::chrono::steady_clock;
 
-constexpr int kExitOk = 0, kExitConfig = 2, kExitFault = 4;
+// The process's DDS-Security identity (DIR/stt-record with --secure) and participant name.
+constexpr const char* kNode = "stt-record";
+
+using stt::dds::kExitConfig;
+using stt::dds::kExitFault;
+using stt::dds::kExitOk;
 
 std::int64_t WallNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -53,11 +56,8 @@ std::int64_t WallNs() {
       .count();
 }
 
-struct Options {
+struct Options : stt::dds::ParticipantOptions {
   std::string out;
-  std::string partition = "*";  // DDS partition of the readers/writers (see --partition)
-  std::string profile;
-  int domain = 0;
   std::vector<std::string> topics;   // exact names (ROS or DDS style); empty: all rt/ topics
   std::vector<std::string> exclude;  // regexes on the ROS name
   std::string regex;                 // include regex on the ROS name
@@ -148,7 +148,8 @@ struct TopicState {
 
 class Recorder;
 
-// Per-topic data listener: copies each valid sample into the queue.
+// Per-topic data listener: copies each valid sample into the queue and counts the gaps in each
+// writer's sequence numbers (the losses the recorder can see, of any type).
 class SampleListener final : public fdds::DataReaderListener {
  public:
   SampleListener(std::size_t index, Queue& queue, bool source_timestamp)
@@ -161,15 +162,26 @@ class SampleListener final : public fdds::DataReaderListener {
       if (!info.valid_data) continue;
       const std::int64_t stamp =
           source_timestamp_ ? static_cast<std::int64_t>(info.source_timestamp.to_ns()) : WallNs();
+      {
+        std::lock_guard<std::mutex> lock(gaps_mutex_);
+        gaps_.add(info.sample_identity.writer_guid(),
+                  info.sample_identity.sequence_number().to64long());
+      }
       queue_.push(Item{index_, stamp, std::move(sample.bytes)});
       sample.bytes = {};
     }
+  }
+  stt::bag::SeqGapCounts gaps() const {
+    std::lock_guard<std::mutex> lock(gaps_mutex_);
+    return gaps_.counts();
   }
 
  private:
   std::size_t index_;
   Queue& queue_;
   bool source_timestamp_;
+  mutable std::mutex gaps_mutex_;  // the DDS threads that deliver this reader's samples
+  stt::bag::SeqGapCounter<rtps::GUID_t> gaps_;
 };
 
 class Recorder final : public fdds::DomainParticipantListener {
@@ -199,26 +211,12 @@ class Recorder final : public fdds::DomainParticipantListener {
   }
 
   int run() {
-    fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
-    fdds::DomainParticipantQos pqos;
-    factory->get_participant_qos_from_profile(stt::dds::kParticipantProfile, pqos);
-    pqos.name("stt-record");
-    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(o_.domain), pqos, this,
-                                               fdds::StatusMask::none());
-    if (participant_ == nullptr) {
-      std::cerr << "stt-record: could not create the participant in domain " << o_.domain << "\n";
+    try {
+      participant_ = std::make_unique<stt::dds::Participant>(kNode, o_.domain, this);
+    } catch (const stt::dds::DdsError& e) {
+      std::cerr << "stt-record: " << e.what() << "\n";
       return kExitFault;
     }
-    fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-    if (o_.partition == "*") {
-      // Every partition: "*" matches every named one, "" the default partition (no partition).
-      subscriber_qos.partition().push_back("");
-      subscriber_qos.partition().push_back("*");
-    } else if (!o_.partition.empty()) {
-      subscriber_qos.partition().push_back(o_.partition.c_str());
-    }
-    subscriber_ = participant_->create_subscriber(subscriber_qos);
-    if (subscriber_ == nullptr) return shutdown("could not create the subscriber", kExitFault);
     std::thread writer([this] { write_loop(); });
     std::cout << "READY stt-record " << bag_.db_path() << std::endl;
     if (!o_.ready_file.empty())
@@ -237,16 +235,14 @@ class Recorder final : public fdds::DomainParticipantListener {
     }
     if (tty) std::fprintf(stderr, "\n");
     // Readers first (no callback runs after this), then the writer thread drains the queue.
-    participant_->set_listener(nullptr);
+    participant_->get()->set_listener(nullptr);
     for (auto& t : topics_) {
       if (t->reader != nullptr) t->reader->set_listener(nullptr);
     }
-    participant_->delete_contained_entities();
+    participant_.reset();
     stop_writer_ = true;
     writer.join();
     const int code = writer_failed_ ? kExitFault : kExitOk;
-    factory->delete_participant(participant_);
-    participant_ = nullptr;
     try {
       bag_.close();
     } catch (const stt::bag::BagError& e) {
@@ -254,9 +250,18 @@ class Recorder final : public fdds::DomainParticipantListener {
       return kExitFault;
     }
     if (!writer_error_.empty()) std::cerr << "stt-record: " << writer_error_ << "\n";
+    std::uint64_t lost = 0;
+    for (const stt::bag::TopicInfo& t : bag_.topics()) {
+      lost += t.lost.value_or(0);
+      if (t.lost.value_or(0) > 0 || t.before_first.value_or(0) > 0) {
+        std::cout << "stt-record: " << t.name << ": " << t.message_count << " recorded, "
+                  << t.lost.value_or(0) << " lost (gaps in the writers' sequence numbers), "
+                  << t.before_first.value_or(0) << " sent before the first one received\n";
+      }
+    }
     std::cout << "stt-record: " << bag_.message_count() << " messages on " << bag_.topics().size()
-              << " topics, " << bag_.bytes_written() << " bytes of payload, max queue "
-              << queue_.max_depth() << " -> " << bag_.db_path() << std::endl;
+              << " topics, " << bag_.bytes_written() << " bytes of payload, " << lost
+              << " lost, max queue " << queue_.max_depth() << " -> " << bag_.db_path() << std::endl;
     return code;
   }
 
@@ -272,14 +277,6 @@ class Recorder final : public fdds::DomainParticipantListener {
     std::ostringstream s;
     s << g;
     return s.str();
-  }
-
-  int shutdown(const std::string& why, int code) {
-    std::cerr << "stt-record: " << why << "\n";
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-    participant_ = nullptr;
-    return code;
   }
 
   void create_pending() {
@@ -308,16 +305,11 @@ class Recorder final : public fdds::DomainParticipantListener {
   }
 
   bool subscribe(const Seen& s) {
-    if (participant_->find_type(s.type).empty()) {
-      fdds::TypeSupport type(new stt::bag::RawPayloadType(s.type));
-      if (type.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-        std::cerr << "stt-record: could not register type " << s.type << "\n";
-        return false;
-      }
-    }
-    fdds::Topic* topic = participant_->create_topic(s.topic, s.type, fdds::TOPIC_QOS_DEFAULT);
-    if (topic == nullptr) {
-      std::cerr << "stt-record: could not create topic " << s.topic << " (" << s.type << ")\n";
+    fdds::Topic* topic = nullptr;
+    try {
+      topic = participant_->topic(s.topic, [&s] { return new stt::bag::RawPayloadType(s.type); });
+    } catch (const stt::dds::DdsError& e) {
+      std::cerr << "stt-record: " << e.what() << "\n";
       return false;
     }
     auto state = std::make_unique<TopicState>();
@@ -328,18 +320,19 @@ class Recorder final : public fdds::DomainParticipantListener {
     if (!s.writer)
       state->reader_qos.durability = 2;  // a reader's durability says nothing of the writer's
     const std::size_t index = topics_.size();
-    listeners_.push_back(std::make_unique<SampleListener>(index, queue_, o_.source_timestamp));
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      listeners_.push_back(std::make_unique<SampleListener>(index, queue_, o_.source_timestamp));
       topics_.push_back(std::move(state));
       index_[s.topic] = index;
     }
     TopicState& t = *topics_[index];
-    t.reader =
-        subscriber_->create_datareader(topic, stt::bag::RecordingReaderQos(t.reader_qos),
-                                       listeners_.back().get(), fdds::StatusMask::data_available());
-    if (t.reader == nullptr) {
-      std::cerr << "stt-record: could not create a reader of " << s.topic << "\n";
+    try {
+      t.reader =
+          participant_->create_reader(topic, stt::bag::RecordingReaderQos(t.reader_qos),
+                                      listeners_.back().get(), fdds::StatusMask::data_available());
+    } catch (const stt::dds::DdsError& e) {
+      std::cerr << "stt-record: " << e.what() << "\n";
       return false;
     }
     if (!o_.quiet) {
@@ -363,6 +356,7 @@ class Recorder final : public fdds::DomainParticipantListener {
           if (it == bag_ids.end()) it = bag_ids.emplace(item.topic, add_topic(item.topic)).first;
           bag_.write(it->second, item.stamp_ns, item.bytes.data(), item.bytes.size());
         }
+        update_losses(bag_ids);
         bag_.maybe_commit();
         messages_ = bag_.message_count();
         bytes_ = bag_.bytes_written();
@@ -371,6 +365,19 @@ class Recorder final : public fdds::DomainParticipantListener {
     } catch (const stt::bag::BagError& e) {
       writer_error_ = e.what();
       writer_failed_ = true;
+    }
+  }
+
+  // The listeners' gap counts into the bag's metadata (of the topics in the bag).
+  void update_losses(const std::map<std::size_t, std::int64_t>& bag_ids) {
+    for (const auto& [index, id] : bag_ids) {
+      const SampleListener* listener = nullptr;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        listener = listeners_[index].get();
+      }
+      const stt::bag::SeqGapCounts gaps = listener->gaps();
+      bag_.set_losses(id, gaps.lost, gaps.before_first);
     }
   }
 
@@ -405,9 +412,8 @@ class Recorder final : public fdds::DomainParticipantListener {
   std::vector<Seen> pending_;
   std::vector<std::unique_ptr<TopicState>> topics_;
   std::map<std::string, std::size_t> index_;
-  std::vector<std::unique_ptr<SampleListener>> listeners_;
-  fdds::DomainParticipant* participant_ = nullptr;
-  fdds::Subscriber* subscriber_ = nullptr;
+  std::vector<std::unique_ptr<SampleListener>> listeners_;  // by topic index (vector: mutex_)
+  std::unique_ptr<stt::dds::Participant> participant_;
   std::atomic<bool> stop_writer_{false}, writer_failed_{false};
   std::atomic<std::uint64_t> messages_{0}, bytes_{0};
   std::string writer_error_;
@@ -424,19 +430,10 @@ std::string DefaultOut() {
 
 int main(int argc, char** argv) {
   Options o;
-  o.profile = stt::dds::DefaultProfilePath();
   o.definitions = {STT_IDL_DIR};
   CLI::App app("stt-record: record topics of a running stack into a ROS 2 bag (rosbag2 sqlite3)");
   app.add_option("-o,--out", o.out, "bag folder to create (default rosbag2_<date>-<time>)");
-  app.add_option("--profile", o.profile,
-                 "Fast DDS XML profile file (participant 'stt_participant')")
-      ->capture_default_str();
-  app.add_option("--domain", o.domain, "DDS domain id")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
-  app.add_option("--partition", o.partition,
-                 "DDS partition to join (deploy/launch.sh gives each run its own; \"*\": every "
-                 "partition and the default one)");
+  stt::dds::AddParticipantOptions(app, o, stt::dds::PartitionChoice::kOneOrEvery);
   app.add_option("--topics", o.topics, "record only these topics (/stt/plant_state or rt/stt/...)");
   app.add_option("-e,--regex", o.regex, "record only topics whose ROS name matches this regex");
   app.add_option("-x,--exclude", o.exclude,
@@ -468,9 +465,9 @@ int main(int argc, char** argv) {
   }
   if (o.out.empty()) o.out = DefaultOut();
   try {
-    stt::dds::LoadProfiles(o.profile, {}, {});
-  } catch (const stt::dds::ConfigError& e) {
-    std::cerr << "stt-record: " << e.what() << "\n";
+    stt::dds::PrepareParticipant(o, kNode, {}, {});
+  } catch (const std::exception& e) {
+    std::cerr << "stt-record: " << stt::dds::RejectionMessage(e) << "\n";
     return kExitConfig;
   }
   std::unique_ptr<stt::bag::BagWriter> bag;

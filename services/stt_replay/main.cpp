@@ -24,7 +24,6 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -48,16 +47,18 @@ namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
-constexpr int kExitOk = 0, kExitConfig = 2, kExitDiffer = 3, kExitFault = 4, kExitBadBag = 5;
+using stt::dds::kExitConfig;
+using stt::dds::kExitFault;
+using stt::dds::kExitOk;
+constexpr int kExitDiffer = 3, kExitBadBag = 5;
+// The process's DDS-Security identity (DIR/stt-replay with --secure) and participant name.
+constexpr const char* kNode = "stt-replay";
 
 std::atomic<bool> g_resume{false};
 extern "C" void OnResumeSignal(int /*signal*/) { g_resume.store(true); }
 
-struct Options {
+struct Options : stt::dds::ParticipantOptions {
   std::string bag;
-  std::string partition = "";  // DDS partition of the readers/writers (see --partition)
-  std::string profile;
-  int domain = 0;
   double rate = 1.0;
   bool loop = false;
   std::vector<std::string> topics;
@@ -162,11 +163,6 @@ std::map<std::string, std::string> ParseRemaps(const std::vector<std::string>& r
 class Replayer {
  public:
   Replayer(const Options& o, const stt::bag::BagReader& bag) : o_(o), bag_(bag) {}
-  ~Replayer() {
-    if (participant_ == nullptr) return;
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
 
   int run() {
     std::set<std::string> wanted;
@@ -205,41 +201,25 @@ class Replayer {
   };
 
   bool create_participant() {
-    fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
-    fdds::DomainParticipantQos pqos;
-    factory->get_participant_qos_from_profile(stt::dds::kParticipantProfile, pqos);
-    pqos.name("stt-replay");
-    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(o_.domain), pqos);
-    if (participant_ == nullptr) {
-      std::cerr << "stt-replay: could not create the participant in domain " << o_.domain << "\n";
-      return false;
-    }
-    fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
-    fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-    if (!o_.partition.empty()) {
-      publisher_qos.partition().push_back(o_.partition.c_str());
-      subscriber_qos.partition().push_back(o_.partition.c_str());
-    }
-    publisher_ = participant_->create_publisher(publisher_qos);
-    subscriber_ = participant_->create_subscriber(subscriber_qos);
-    if (publisher_ == nullptr || subscriber_ == nullptr) {
-      std::cerr << "stt-replay: could not create the publisher/subscriber\n";
+    try {
+      participant_ = std::make_unique<stt::dds::Participant>(kNode, o_.domain);
+    } catch (const stt::dds::DdsError& e) {
+      std::cerr << "stt-replay: " << e.what() << "\n";
       return false;
     }
     return true;
   }
 
+  // The topic under its bag type, carried as raw payload (nullptr, said, when DDS refuses it).
   fdds::Topic* topic(const std::string& ros_name, const std::string& ros_type) {
     const std::string type = stt::bag::DdsTypeName(ros_type);
-    if (participant_->find_type(type).empty()) {
-      fdds::TypeSupport support(new stt::bag::RawPayloadType(type));
-      if (support.register_type(participant_) != ReturnCode::RETCODE_OK) return nullptr;
+    try {
+      return participant_->topic(stt::bag::DdsTopicName(ros_name),
+                                 [&type] { return new stt::bag::RawPayloadType(type); });
+    } catch (const stt::dds::DdsError& e) {
+      std::cerr << "stt-replay: " << e.what() << "\n";
+      return nullptr;
     }
-    const std::string name = stt::bag::DdsTopicName(ros_name);
-    if (fdds::TopicDescription* d = participant_->lookup_topicdescription(name)) {
-      return dynamic_cast<fdds::Topic*>(d);
-    }
-    return participant_->create_topic(name, type, fdds::TOPIC_QOS_DEFAULT);
   }
 
   static stt::bag::Qos FirstQos(const stt::bag::TopicInfo& t) {
@@ -249,9 +229,13 @@ class Replayer {
 
   bool add_writer(const stt::bag::TopicInfo& t, const std::string& name) {
     fdds::Topic* tp = topic(name, t.type);
-    fdds::DataWriter* w =
-        tp ? publisher_->create_datawriter(tp, stt::bag::ReplayWriterQos(FirstQos(t), 100))
-           : nullptr;
+    fdds::DataWriter* w = nullptr;
+    try {
+      if (tp != nullptr)
+        w = participant_->create_writer(tp, stt::bag::ReplayWriterQos(FirstQos(t), 100));
+    } catch (const stt::dds::DdsError& e) {
+      std::cerr << "stt-replay: " << e.what() << "\n";
+    }
     if (w == nullptr) {
       std::cerr << "stt-replay: could not create a writer of " << name << " (" << t.type << ")\n";
       return false;
@@ -368,8 +352,13 @@ class Replayer {
 
   fdds::DataReader* reader(const stt::bag::TopicInfo& t) {
     fdds::Topic* tp = topic(t.name, t.type);
-    return tp ? subscriber_->create_datareader(tp, stt::bag::RecordingReaderQos(FirstQos(t)))
-              : nullptr;
+    if (tp == nullptr) return nullptr;
+    try {
+      return participant_->create_reader(tp, stt::bag::RecordingReaderQos(FirstQos(t)), nullptr);
+    } catch (const stt::dds::DdsError& e) {
+      std::cerr << "stt-replay: " << e.what() << "\n";
+      return nullptr;
+    }
   }
 
   static int Matched(fdds::DataWriter* w) {
@@ -568,9 +557,7 @@ class Replayer {
 
   const Options& o_;
   const stt::bag::BagReader& bag_;
-  fdds::DomainParticipant* participant_ = nullptr;
-  fdds::Publisher* publisher_ = nullptr;
-  fdds::Subscriber* subscriber_ = nullptr;
+  std::unique_ptr<stt::dds::Participant> participant_;
   std::map<std::int64_t, Out> writers_;  // by bag topic id
 };
 
@@ -578,17 +565,10 @@ class Replayer {
 
 int main(int argc, char** argv) {
   Options o;
-  o.profile = stt::dds::DefaultProfilePath();
   CLI::App app(
       "stt-replay: publish a ROS 2 bag (rosbag2 sqlite3) with its recorded QoS and timing");
   app.add_option("bag", o.bag, "bag folder or .db3 file")->required();
-  app.add_option("--profile", o.profile, "Fast DDS XML profile file")->capture_default_str();
-  app.add_option("--domain", o.domain, "DDS domain id")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
-  app.add_option(
-      "--partition", o.partition,
-      "DDS partition to publish and read in (the stages' --partition; \"\": the default one)");
+  stt::dds::AddParticipantOptions(app, o, stt::dds::PartitionChoice::kOne);
   app.add_option("-r,--rate", o.rate, "playback speed factor")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -636,9 +616,9 @@ int main(int argc, char** argv) {
     return kExitBadBag;
   }
   try {
-    stt::dds::LoadProfiles(o.profile, {}, {});
-  } catch (const stt::dds::ConfigError& e) {
-    std::cerr << "stt-replay: " << e.what() << "\n";
+    stt::dds::PrepareParticipant(o, kNode, {}, {});
+  } catch (const std::exception& e) {
+    std::cerr << "stt-replay: " << stt::dds::RejectionMessage(e) << "\n";
     return kExitConfig;
   }
   stt::dds::InstallStopHandlers();

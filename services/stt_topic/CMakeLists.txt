@@ -5,4 +5,4 @@ target_link_libraries(stt_topic_format PUBLIC stt_msgs PRIVATE stt_warnings)
 
 add_executable(stt_topic main.cpp)
 set_target_properties(stt_topic PROPERTIES OUTPUT_NAME stt-topic RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(stt_topic PRIVATE stt_topic_format stt_dds stt_warnings)
+target_link_libraries(stt_topic PRIVATE stt_topic_format stt_bag stt_dds stt_warnings)

@@ -28,19 +28,15 @@
 
 #include <CLI/CLI.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TopicDataType.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "echo_format.hpp"
+#include "stt/bag/raw_type.hpp"
 #include "stt/dds/participant.hpp"
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
@@ -53,6 +49,8 @@ using eprosima::fastrtps::types::ReturnCode_t;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kExitUnknownTopic = 1;
+// The process's DDS-Security identity (DIR/stt-topic with --secure) and participant name.
+constexpr const char* kNode = "stt-topic";
 
 std::string GuidText(const rtps::GUID_t& guid) {
   std::ostringstream out;
@@ -111,50 +109,10 @@ class Discovery final : public fdds::DomainParticipantListener {
   std::map<std::string, Topic> topics_;
 };
 
-// The serialized payload as it came (encapsulation header included).
-struct RawSample {
-  std::vector<std::uint8_t> bytes;
-};
-
-// A type-agnostic TopicDataType registered under a discovered type name: without TypeObjects
-// Fast DDS matches endpoints by topic and type name only.
-class RawType final : public fdds::TopicDataType {
- public:
-  explicit RawType(const std::string& name) {
-    setName(name.c_str());
-    m_typeSize = 1u << 16;  // payload pool hint; larger samples are reallocated
-    m_isGetKeyDefined = false;
-  }
-  bool serialize(void* data, rtps::SerializedPayload_t* payload) override {
-    const auto& sample = *static_cast<RawSample*>(data);
-    if (payload->max_size < sample.bytes.size()) {
-      payload->reserve(static_cast<std::uint32_t>(sample.bytes.size()));
-    }
-    std::copy(sample.bytes.begin(), sample.bytes.end(), payload->data);
-    payload->length = static_cast<std::uint32_t>(sample.bytes.size());
-    return true;
-  }
-  bool deserialize(rtps::SerializedPayload_t* payload, void* data) override {
-    auto& sample = *static_cast<RawSample*>(data);
-    sample.bytes.assign(payload->data, payload->data + payload->length);
-    return true;
-  }
-  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
-    return
-        [data] { return static_cast<std::uint32_t>(static_cast<RawSample*>(data)->bytes.size()); };
-  }
-  void* createData() override { return new RawSample(); }
-  void deleteData(void* data) override { delete static_cast<RawSample*>(data); }
-  bool getKey(void* /*data*/, rtps::InstanceHandle_t* /*handle*/,
-              bool /*force_md5*/ = false) override {
-    return false;
-  }
-};
-
 // Hands every sample (bytes and arrival time) to `on_sample` on the DDS listener thread.
 class RawListener final : public fdds::DataReaderListener {
  public:
-  using OnSample = std::function<void(const RawSample&, Clock::time_point)>;
+  using OnSample = std::function<void(const stt::bag::RawSample&, Clock::time_point)>;
   explicit RawListener(OnSample on_sample) : on_sample_(std::move(on_sample)) {}
   void on_data_available(fdds::DataReader* reader) override {
     fdds::SampleInfo info;
@@ -165,15 +123,12 @@ class RawListener final : public fdds::DataReaderListener {
 
  private:
   OnSample on_sample_;
-  RawSample sample_;
+  stt::bag::RawSample sample_;
 };
 
-struct Options {
-  std::string profile = stt::dds::DefaultProfilePath();
-  int domain = 0;
-  std::string partition = "*";  // DDS partition to read in ("*": every partition)
-  double timeout = 5.0;         // s to wait for the topic to be discovered
-  double spin_time = 2.0;       // s of discovery before list prints
+struct Options : stt::dds::ParticipantOptions {
+  double timeout = 5.0;    // s to wait for the topic to be discovered
+  double spin_time = 2.0;  // s of discovery before list prints
   bool show_types = false;
   std::string topic;
   bool once = false;
@@ -183,28 +138,11 @@ struct Options {
   double duration = 0.0;  // hz: s to run (0 = until Ctrl-C)
 };
 
-// The tool's participant: the profile's participant QoS, the discovery listener, one subscriber.
+// The tool's participant (the shared one of the services: profile, partition, security) with the
+// discovery listener.
 class Session {
  public:
-  explicit Session(const Options& o) : partition_(o.partition) {
-    stt::dds::LoadProfiles(o.profile, {}, {});
-    fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
-    fdds::DomainParticipantQos qos;
-    factory->get_participant_qos_from_profile(stt::dds::kParticipantProfile, qos);
-    qos.name("stt-topic");
-    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(o.domain), qos,
-                                               &discovery_, fdds::StatusMask::none());
-    if (participant_ == nullptr) {
-      throw stt::dds::DdsError("participant: could not create stt-topic in domain " +
-                               std::to_string(o.domain));
-    }
-  }
-  ~Session() {
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
-  Session(const Session&) = delete;
-  Session& operator=(const Session&) = delete;
+  explicit Session(const Options& o) : participant_(kNode, o.domain, &discovery_) {}
 
   const Discovery& discovery() const { return discovery_; }
 
@@ -224,36 +162,19 @@ class Session {
   // A best-effort, volatile reader: it matches every writer (reliable or not) and never slows a
   // reliable writer down with acknowledgements.
   void subscribe(const std::string& dds_name, const std::string& type_name, RawListener* listener) {
-    fdds::TypeSupport type(new RawType(type_name));
-    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
-      throw stt::dds::DdsError("type: could not register '" + type_name + "'");
-    }
-    fdds::Topic* topic = participant_->create_topic(dds_name, type_name, fdds::TOPIC_QOS_DEFAULT);
-    if (topic == nullptr) throw stt::dds::DdsError("topic: could not create '" + dds_name + "'");
-    fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-    if (partition_ == "*") {
-      // Every partition: "*" matches every named one, "" the default partition (no partition).
-      subscriber_qos.partition().push_back("");
-      subscriber_qos.partition().push_back("*");
-    } else if (!partition_.empty()) {
-      subscriber_qos.partition().push_back(partition_.c_str());
-    }
-    fdds::Subscriber* subscriber = participant_->create_subscriber(subscriber_qos);
-    if (subscriber == nullptr) throw stt::dds::DdsError("subscriber: could not be created");
+    fdds::Topic* topic = participant_.topic(
+        dds_name, [&type_name] { return new stt::bag::RawPayloadType(type_name); });
     fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
     qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
     qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     qos.history().depth = 1000;
-    if (subscriber->create_datareader(topic, qos, listener) == nullptr) {
-      throw stt::dds::DdsError("data reader: could not create the reader of '" + dds_name + "'");
-    }
+    participant_.create_reader(topic, qos, listener);
   }
 
  private:
-  Discovery discovery_;
-  std::string partition_;  // subscriber partition (Options::partition)
-  fdds::DomainParticipant* participant_ = nullptr;
+  Discovery discovery_;  // outlives the participant (declared first)
+  stt::dds::Participant participant_;
 };
 
 void SleepUntilStop(double seconds) {
@@ -319,7 +240,7 @@ int Echo(const Options& o) {
     std::cout << "# type " << stt::topic::RosTypeName(type)
               << " is not one stt-topic was built with: printing payload sizes\n";
   }
-  RawListener listener([&](const RawSample& s, Clock::time_point) {
+  RawListener listener([&](const stt::bag::RawSample& s, Clock::time_point) {
     std::lock_guard<std::mutex> lock(mutex);
     if (limit > 0 && printed >= limit) return;
     if (o.raw) {
@@ -365,7 +286,7 @@ int Hz(const Options& o) {
   std::mutex mutex;
   std::vector<double> arrivals;
   const Clock::time_point start = Clock::now();
-  RawListener listener([&](const RawSample&, Clock::time_point at) {
+  RawListener listener([&](const stt::bag::RawSample&, Clock::time_point at) {
     std::lock_guard<std::mutex> lock(mutex);
     arrivals.push_back(std::chrono::duration<double>(at - start).count());
     if (arrivals.size() > 2 * o.window + 2) {
@@ -398,15 +319,7 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --profile, --domain, --timeout also after the subcommand, as ros2 takes
                       // them
   Options o;
-  app.add_option("--profile", o.profile,
-                 "Fast DDS XML profile file (participant profile 'stt_participant')")
-      ->capture_default_str();
-  app.add_option("--domain", o.domain, "DDS domain id")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
-  app.add_option("--partition", o.partition,
-                 "DDS partition to read in (deploy/launch.sh gives each run its own; \"*\": every "
-                 "partition and the default one)");
+  stt::dds::AddParticipantOptions(app, o, stt::dds::PartitionChoice::kOneOrEvery);
   app.add_option("--timeout", o.timeout, "s to wait for the topic to be discovered")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -442,15 +355,18 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : stt::dds::kExitConfig;
   }
+  try {
+    stt::dds::PrepareParticipant(o, kNode, {}, {});
+  } catch (const std::exception& e) {
+    std::cerr << "stt-topic: " << stt::dds::RejectionMessage(e) << "\n";
+    return stt::dds::kExitConfig;
+  }
   stt::dds::InstallStopHandlers();
   try {
     if (*list) return List(o);
     if (*info) return Info(o);
     if (*echo) return Echo(o);
     if (*hz) return Hz(o);
-  } catch (const stt::dds::ConfigError& e) {
-    std::cerr << "stt-topic: " << e.what() << "\n";
-    return stt::dds::kExitConfig;
   } catch (const std::exception& e) {
     std::cerr << "stt-topic: " << e.what() << "\n";
     return stt::dds::kExitFault;

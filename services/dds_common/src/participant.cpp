@@ -87,7 +87,10 @@ void LoadProfiles(const std::string& path, const std::vector<std::string>& write
   }
 }
 
-void SetParticipantSetup(const ParticipantSetup& setup) {
+void CheckParticipantSetup(const ParticipantSetup& setup) {
+  if (setup.every_partition && !setup.partition.empty()) {
+    throw ConfigError("--partition: every partition and '" + setup.partition + "' at once");
+  }
   if (setup.partition.find_first_of("*?[]\\") != std::string::npos) {
     throw ConfigError("--partition: '" + setup.partition +
                       "' holds a DDS wildcard character (* ? [ ] \\), it would match other "
@@ -97,6 +100,10 @@ void SetParticipantSetup(const ParticipantSetup& setup) {
     throw ConfigError("lossy UDP drop percentage " + std::to_string(setup.lossy_udp_drop_percent) +
                       " is outside 0..100");
   }
+}
+
+void SetParticipantSetup(const ParticipantSetup& setup) {
+  CheckParticipantSetup(setup);
   g_setup = setup;
 }
 
@@ -114,7 +121,9 @@ int LossyDropPercentFromEnvironment() {
   return static_cast<int>(percent);
 }
 
-Participant::Participant(const std::string& name, int domain) : name_(name) {
+Participant::Participant(const std::string& name, int domain,
+                         fdds::DomainParticipantListener* discovery)
+    : name_(name) {
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
@@ -141,14 +150,22 @@ Participant::Participant(const std::string& name, int domain) : name_(name) {
     qos.transport().user_transports.push_back(udp);
     qos.transport().use_builtin_transports = false;
   }
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos);
+  // Discovery callbacks are not governed by the status mask: none keeps the listener to them.
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos, discovery,
+                                             fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("participant: could not create '" + name + "' in domain " +
                    std::to_string(domain) + " from profile '" + kParticipantProfile + "'");
   }
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-  if (!g_setup.partition.empty()) {
+  if (g_setup.every_partition) {
+    // "*" matches every named partition, "" the default one (an endpoint without partition).
+    for (const char* p : {"", "*"}) {
+      publisher_qos.partition().push_back(p);
+      subscriber_qos.partition().push_back(p);
+    }
+  } else if (!g_setup.partition.empty()) {
     publisher_qos.partition().push_back(g_setup.partition.c_str());
     subscriber_qos.partition().push_back(g_setup.partition.c_str());
   }
@@ -204,6 +221,26 @@ fdds::DataReader* Participant::create_reader(fdds::Topic* topic, const std::stri
   if (reader == nullptr) {
     throw DdsError("data reader: could not create the reader of '" + topic->get_name() +
                    "' from profile '" + profile + "'");
+  }
+  return reader;
+}
+
+fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const fdds::DataWriterQos& qos) {
+  fdds::DataWriter* writer = publisher_->create_datawriter(topic, qos);
+  if (writer == nullptr) {
+    throw DdsError("data writer: could not create the writer of '" + topic->get_name() +
+                   "' (type " + topic->get_type_name() + ")");
+  }
+  return writer;
+}
+
+fdds::DataReader* Participant::create_reader(fdds::Topic* topic, const fdds::DataReaderQos& qos,
+                                             fdds::DataReaderListener* listener,
+                                             const fdds::StatusMask& mask) {
+  fdds::DataReader* reader = subscriber_->create_datareader(topic, qos, listener, mask);
+  if (reader == nullptr) {
+    throw DdsError("data reader: could not create the reader of '" + topic->get_name() +
+                   "' (type " + topic->get_type_name() + ")");
   }
   return reader;
 }

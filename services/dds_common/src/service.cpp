@@ -37,9 +37,9 @@ std::string DefaultProfilePath() {
 #endif
 }
 
-void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
+void AddParticipantOptions(CLI::App& app, ParticipantOptions& o, PartitionChoice partitions) {
   o.profile = DefaultProfilePath();
-  app.add_option("--scenario", o.scenario, "scenario YAML file")->required();
+  o.partitions = partitions;
   app.add_option("--profile", o.profile,
                  "Fast DDS XML profile file (participant profile 'stt_participant' and the "
                  "endpoint QoS profiles)")
@@ -51,6 +51,55 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
                  "DDS-Security folder of deploy/security/make-keys.sh (ca.pem, governance.p7s, "
                  "<node>/cert.pem, key.pem, permissions.p7s): authenticated, encrypted, "
                  "access-controlled participant (default: plain DDS)");
+  if (partitions == PartitionChoice::kOneOrEvery) {
+    o.partition = kEveryPartition;
+    app.add_option("--partition", o.partition,
+                   "DDS partition to read in (deploy/launch.sh gives each run its own; \"\": the "
+                   "default partition; \"*\": every partition and the default one)")
+        ->capture_default_str();
+  } else {
+    app.add_option("--partition", o.partition,
+                   "DDS partition of the run (every publisher and subscriber; deploy/launch.sh "
+                   "picks one per run so that two stacks on one domain never match)");
+  }
+}
+
+ParticipantSetup MakeParticipantSetup(const ParticipantOptions& o) {
+  ParticipantSetup setup;
+  setup.every_partition =
+      o.partitions == PartitionChoice::kOneOrEvery && o.partition == kEveryPartition;
+  if (!setup.every_partition) setup.partition = o.partition;
+  setup.lossy_udp_drop_percent = LossyDropPercentFromEnvironment();
+  CheckParticipantSetup(setup);
+  return setup;
+}
+
+void PrepareParticipant(const ParticipantOptions& o, const std::string& node,
+                        const std::vector<std::string>& writer_profiles,
+                        const std::vector<std::string>& reader_profiles) {
+  const ParticipantSetup setup = MakeParticipantSetup(o);
+  LoadProfiles(o.profile, writer_profiles, reader_profiles);
+  SetParticipantSetup(setup);
+  if (!o.secure.empty()) {
+    const SecurityFiles files = SecurityFilesFor(o.secure, node);
+    CheckSecurityFiles(files, std::time(nullptr));
+    EnableSecurity(files);
+  }
+}
+
+std::string RejectionMessage(const std::exception& error) {
+  if (dynamic_cast<const SecurityError*>(&error) != nullptr) {
+    return std::string("security files rejected: ") + error.what();
+  }
+  if (dynamic_cast<const ConfigError*>(&error) != nullptr) {
+    return std::string("DDS configuration rejected: ") + error.what();
+  }
+  return std::string("configuration error: ") + error.what();
+}
+
+void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
+  app.add_option("--scenario", o.scenario, "scenario YAML file")->required();
+  AddParticipantOptions(app, o, PartitionChoice::kOne);
   app.add_option("--out", o.out, "output folder (log file, readiness file, run outputs)");
   app.add_flag("--realtime", o.realtime,
                "run on wall time with the latest inputs (default: the scenario's sim.clock)");
@@ -73,9 +122,6 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
                  "not permitted: a warning, normal scheduling)")
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
-  app.add_option("--partition", o.partition,
-                 "DDS partition of the run (every publisher and subscriber; deploy/launch.sh "
-                 "picks one per run so that two stacks on one domain never match)");
   app.add_option("--extra-readers", o.extra_readers,
                  "readers outside the stack (e.g. stt-record) each writer must also match before "
                  "its first sample")
@@ -120,7 +166,8 @@ void InstallStopHandlers() {
 const std::atomic<bool>& StopFlag() { return g_stop; }
 bool StopRequested() { return g_stop.load(); }
 
-Scenario PrepareService(ServiceOptions& options, const ServiceEndpoints& endpoints) {
+Scenario PrepareService(ServiceOptions& options, const std::string& node,
+                        const ServiceEndpoints& endpoints) {
   Scenario scenario = LoadScenario(options.scenario);
   if (scenario.sim.clock == ClockMode::kRealtime) options.realtime = true;
   std::vector<std::string> writers, readers;
@@ -130,8 +177,7 @@ Scenario PrepareService(ServiceOptions& options, const ServiceEndpoints& endpoin
   for (const std::string& t : endpoints.reads) {
     readers.push_back(QosProfileName(t, options.realtime, Endpoint::kReader));
   }
-  LoadProfiles(options.profile, writers, readers);
-  SetParticipantSetup({options.partition, LossyDropPercentFromEnvironment()});
+  PrepareParticipant(options, node, writers, readers);
   return scenario;
 }
 
@@ -157,23 +203,12 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
   }
   Scenario scenario;
   try {
-    scenario = PrepareService(options, endpoints);
-    if (!options.secure.empty()) {
-      const SecurityFiles files = SecurityFilesFor(options.secure, node);
-      CheckSecurityFiles(files, std::time(nullptr));
-      EnableSecurity(files);
-    }
+    scenario = PrepareService(options, node, endpoints);
   } catch (const ScenarioError& e) {
     log->error("scenario '{}' rejected: {}", options.scenario, e.what());
     return kExitConfig;
-  } catch (const SecurityError& e) {
-    log->error("security files rejected: {}", e.what());
-    return kExitConfig;
-  } catch (const ConfigError& e) {
-    log->error("profile rejected: {}", e.what());
-    return kExitConfig;
   } catch (const std::exception& e) {
-    log->error("configuration error: {}", e.what());
+    log->error("{}", RejectionMessage(e));
     return kExitConfig;
   }
   log->info("scenario '{}' ({}), profile '{}', domain {}, partition '{}', clock {}, {}{}",

@@ -81,8 +81,24 @@ expect 2 "exists and is not an empty folder" "${record[@]}" --out "$WORK/good"
 expect 2 "invalid regular expression" "${record[@]}" --out "$WORK/r1" --exclude "(["
 expect 2 "profile file '$WORK/none.xml' does not exist" "$STT_BIN_DIR/stt-record" --out "$WORK/r2" --profile "$WORK/none.xml"
 expect 2 "--batch" "${record[@]}" --out "$WORK/r3" --batch 0
-expect 0 "0 messages on 0 topics" "${record[@]}" --out "$WORK/r4"
+expect 0 "0 messages on 0 topics, 0 bytes of payload, 0 lost" "${record[@]}" --out "$WORK/r4"
 expect 0 "Messages:          0" "$STT_BIN_DIR/stt-bag" info "$WORK/r4"
+
+# The participant options are the services' own (stt::dds::AddParticipantOptions and
+# PrepareParticipant): the same names, ranges and checks in all three tools.
+topic=("$STT_BIN_DIR/stt-topic" --profile "$PROFILE")
+expect 2 "security files rejected: .*$WORK/nokeys" "${record[@]}" --out "$WORK/r5" --secure "$WORK/nokeys"
+[[ ! -e $WORK/r5 ]] || { echo "FAIL: stt-record made its bag before the security check" >&2; failures=$((failures + 1)); }
+expect 2 "security files rejected: .*$WORK/nokeys" "${replay[@]}" "$WORK/good" --secure "$WORK/nokeys"
+expect 2 "security files rejected: .*$WORK/nokeys" "${topic[@]}" --domain "$domain" --secure "$WORK/nokeys" list
+expect 2 "wildcard character" "${record[@]}" --out "$WORK/r6" --partition "run*"
+expect 2 "wildcard character" "${replay[@]}" "$WORK/good" --partition "*"
+expect 2 "wildcard character" "${topic[@]}" --domain "$domain" --partition "r?n" list
+for tool in stt-record stt-replay stt-topic; do
+  expect 2 "--domain" "$STT_BIN_DIR/$tool" --domain 233 $([[ $tool == stt-replay ]] && echo "$WORK/good") $([[ $tool == stt-topic ]] && echo list)
+done
+# "*" (every partition) is a reading tool's default: stt-topic and stt-record take it.
+expect 0 "0 messages on 0 topics" "${record[@]}" --out "$WORK/r7" --partition "*"
 
 (( failures == 0 )) || fail "$failures bad-input checks failed"
 echo "PASS bad inputs"

@@ -18,12 +18,15 @@
 #include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -64,13 +67,22 @@ struct ParticipantSetup {
   // The run's DDS partition: every publisher and subscriber joins it, so two stacks on one domain
   // never match ("" = the default partition). Chosen by deploy/launch.sh (--partition).
   std::string partition;
+  // The tools that only read (stt-record, stt-topic) may listen in every partition at once
+  // (--partition "*", kEveryPartition): their subscriber joins "*" (every named partition) and ""
+  // (the default one). `partition` is then "".
+  bool every_partition = false;
   // Tests only: >= 0 replaces the profile's transports by Fast DDS's test UDPv4 transport (UDP
   // only, 127.0.0.1 whitelisted) dropping this percentage of the DATA submessages it sends
   // (environment STT_DDS_LOSSY_UDP_DROP_PERCENT, 0..100). -1: the profile's transports.
   int lossy_udp_drop_percent = -1;
 };
+// The --partition value of a reading tool that means "every partition and the default one".
+inline constexpr const char* kEveryPartition = "*";
+
 // Throws ConfigError for a partition with DDS wildcard characters (* ? [ ] \) or a drop
 // percentage outside 0..100.
+void CheckParticipantSetup(const ParticipantSetup& setup);
+// CheckParticipantSetup, then the setup of every participant created after this call.
 void SetParticipantSetup(const ParticipantSetup& setup);
 const ParticipantSetup& GetParticipantSetup();
 // STT_DDS_LOSSY_UDP_DROP_PERCENT as a percentage (-1 when unset); throws ConfigError naming the
@@ -86,8 +98,11 @@ inline constexpr std::chrono::milliseconds kWriterSilence{1000};
 class Participant {
  public:
   // Creates the participant from kParticipantProfile (named `name`) in `domain`, one publisher
-  // and one subscriber. Throws DdsError.
-  Participant(const std::string& name, int domain);
+  // and one subscriber, with the process's ParticipantSetup and security. `discovery` (the
+  // tools': stt-record, stt-topic) hears every remote writer and reader discovered (no status
+  // callbacks); it must outlive the participant. Throws DdsError.
+  Participant(const std::string& name, int domain,
+              eprosima::fastdds::dds::DomainParticipantListener* discovery = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -101,6 +116,14 @@ class Participant {
   eprosima::fastdds::dds::DataReader* create_reader(
       eprosima::fastdds::dds::Topic* topic, const std::string& profile,
       eprosima::fastdds::dds::DataReaderListener* listener);
+  // The tools' endpoints, whose QoS follows a discovered or recorded endpoint instead of a
+  // profile. Throw DdsError.
+  eprosima::fastdds::dds::DataWriter* create_writer(
+      eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataWriterQos& qos);
+  eprosima::fastdds::dds::DataReader* create_reader(
+      eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataReaderQos& qos,
+      eprosima::fastdds::dds::DataReaderListener* listener,
+      const eprosima::fastdds::dds::StatusMask& mask = eprosima::fastdds::dds::StatusMask::all());
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   const std::string& name() const { return name_; }
 

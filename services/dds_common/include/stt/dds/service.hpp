@@ -28,19 +28,51 @@
 
 namespace stt::dds {
 
-struct ServiceOptions {
-  std::string scenario;  // --scenario FILE (required)
+// Which --partition values a process takes: one partition (the services, stt-replay: they
+// publish), or also kEveryPartition, the default of the tools that only read (stt-record,
+// stt-topic).
+enum class PartitionChoice { kOne, kOneOrEvery };
+
+// The options of every DDS process, services and tools (stt-record, stt-replay, stt-topic) alike:
+// where its participant lives and how it is secured.
+struct ParticipantOptions {
   std::string profile;  // --profile XML (default: $STT_DDS_PROFILE or deploy/profiles/loopback.xml)
-  int domain = 0;       // --domain ID
-  std::string out;      // --out DIR: log file and readiness file ("" = stderr only)
+  int domain = 0;       // --domain ID (0..232)
   std::string secure;   // --secure DIR: DDS-Security files (stt/dds/security.hpp); "" = plain
+  std::string partition;  // --partition NAME: the run's DDS partition ("" = default)
+  PartitionChoice partitions = PartitionChoice::kOne;  // what --partition takes (set by Add...)
+};
+
+
+// Adds --profile, --domain, --secure and --partition to `app` (the same names, checks and help
+// for every process). With kOneOrEvery the partition defaults to kEveryPartition.
+void AddParticipantOptions(CLI::App& app, ParticipantOptions& options, PartitionChoice partitions);
+
+// The ParticipantSetup the options ask for (kEveryPartition: every_partition, no partition; the
+// lossy test transport from the environment), checked (CheckParticipantSetup: throws ConfigError).
+ParticipantSetup MakeParticipantSetup(const ParticipantOptions& options);
+
+// Everything that runs before the first participant of process `node` exists: loads the profile
+// file (and checks the endpoint profiles), sets the partition (and the lossy test transport of
+// STT_DDS_LOSSY_UDP_DROP_PERCENT), and with --secure checks DIR/<node>'s files and enables
+// DDS-Security. Throws ConfigError (SecurityError for the security files) naming the option.
+void PrepareParticipant(const ParticipantOptions& options, const std::string& node,
+                        const std::vector<std::string>& writer_profiles,
+                        const std::vector<std::string>& reader_profiles);
+
+// The one-line message of a configuration PrepareParticipant rejected: "security files rejected:
+// ...", "DDS configuration rejected: ..." (profile, partition) or "configuration error: ...".
+std::string RejectionMessage(const std::exception& error);
+
+struct ServiceOptions : ParticipantOptions {
+  std::string scenario;         // --scenario FILE (required)
+  std::string out;              // --out DIR: log file and readiness file ("" = stderr only)
   bool realtime = false;        // --realtime (also when the scenario says sim.clock: realtime)
   double timeout = 5.0;         // --timeout s: lockstep stage timeout (a missing answer is a fault)
   double match_timeout = 30.0;  // --match-timeout s: waiting for the other processes
   double stale = 0.05;          // --stale s: realtime input age beyond which the stale brake acts
   double health_period = 1.0;   // --health-period s
   int rt_priority = 0;  // --rt-priority: realtime only, SCHED_FIFO priority of the process (0: off)
-  std::string partition;  // --partition NAME: the run's DDS partition ("" = default)
   int extra_readers = 0;  // --extra-readers N: readers outside the stack (stt-record) per writer
 };
 
@@ -71,9 +103,11 @@ struct ServiceEndpoints {
   std::vector<std::string> reads;
 };
 
-// Loads and validates the scenario, then the profile (with every endpoint profile the service
-// needs); throws ScenarioError / ConfigError. Sets `realtime` when the scenario's clock says so.
-Scenario PrepareService(ServiceOptions& options, const ServiceEndpoints& endpoints);
+// Loads and validates the scenario, then PrepareParticipant (with every endpoint profile the
+// service needs); throws ScenarioError / ConfigError / SecurityError. Sets `realtime` when the
+// scenario's clock says so.
+Scenario PrepareService(ServiceOptions& options, const std::string& node,
+                        const ServiceEndpoints& endpoints);
 
 // The whole main of a service: parses the options (shared ones plus `add_options`, which binds
 // the service's own options struct), makes the logger, prepares (exit kExitConfig with the error
