@@ -53,12 +53,27 @@ int Info(const std::string& path) {
   std::printf("End:               %s\n", count ? Stamp(last).c_str() : "-");
   std::printf("Messages:          %llu\n", static_cast<unsigned long long>(count));
   const std::vector<stt::bag::TopicInfo>& topics = bag.topics();
+  // stt-record's loss counts (metadata.yaml); a bag of another recorder has none.
+  bool losses_known = false;
+  std::uint64_t lost = 0, before_first = 0;
+  for (const stt::bag::TopicInfo& t : topics) {
+    losses_known = losses_known || t.lost.has_value();
+    lost += t.lost.value_or(0);
+    before_first += t.before_first.value_or(0);
+  }
+  if (losses_known) {
+    std::printf(
+        "Lost:              %llu (gaps in the writers' sequence numbers; %llu sent before the "
+        "recorder's first)\n",
+        static_cast<unsigned long long>(lost), static_cast<unsigned long long>(before_first));
+  }
   for (std::size_t i = 0; i < topics.size(); ++i) {
     const stt::bag::TopicInfo& t = topics[i];
-    std::printf("%s Topic: %s | Type: %s | Count: %llu | Serialization Format: %s\n",
+    std::printf("%s Topic: %s | Type: %s | Count: %llu | Serialization Format: %s%s\n",
                 i == 0 ? "Topic information: " : "                   ", t.name.c_str(),
                 t.type.c_str(), static_cast<unsigned long long>(t.message_count),
-                t.serialization_format.c_str());
+                t.serialization_format.c_str(),
+                t.lost ? (" | Lost: " + std::to_string(*t.lost)).c_str() : "");
   }
   if (topics.empty()) std::printf("Topic information: \n");
   std::printf("\n");

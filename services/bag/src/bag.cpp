@@ -381,6 +381,15 @@ void BagWriter::write(std::int64_t topic_id, std::int64_t timestamp_ns, const st
   maybe_commit();
 }
 
+void BagWriter::set_losses(std::int64_t topic_id, std::uint64_t lost, std::uint64_t before_first) {
+  if (topic_id < 1 || topic_id > static_cast<std::int64_t>(topics_.size())) {
+    throw BagError("internal: losses of unknown topic id " + std::to_string(topic_id));
+  }
+  TopicInfo& t = topics_[static_cast<std::size_t>(topic_id - 1)];
+  t.lost = lost;
+  t.before_first = before_first;
+}
+
 void BagWriter::maybe_commit() {
   if (!in_transaction_) return;
   if (pending_ >= batch_messages_ ||
@@ -420,6 +429,22 @@ void BagWriter::write_metadata() {
 }
 
 namespace {
+// custom_data keys (+ the topic's ROS name).
+const std::string kFirstMessageKey = "stt.first_message_ns:";
+const std::string kLostKey = "stt.lost_messages:";
+const std::string kBeforeFirstKey = "stt.messages_before_first:";
+
+// A count kept in custom_data; nullopt when absent or not a non-negative integer.
+std::optional<std::uint64_t> CustomCount(const std::map<std::string, std::string>& custom,
+                                         const std::string& key) {
+  const auto it = custom.find(key);
+  if (it == custom.end() || it->second.empty() || it->second.size() > 19 ||
+      it->second.find_first_not_of("0123456789") != std::string::npos) {
+    return std::nullopt;
+  }
+  return std::stoull(it->second);
+}
+
 std::string Quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -465,15 +490,25 @@ std::string MetadataYaml(const std::string& db_file_name, const std::vector<Topi
     << "      starting_time:\n        nanoseconds_since_epoch: " << first_ns << "\n"
     << "      duration:\n        nanoseconds: " << duration << "\n"
     << "      message_count: " << count << "\n";
-  // Not in rosbag2's fields: the first message of each topic (ns since the epoch), kept in the
-  // free-form custom_data map.
+  // Not in rosbag2's fields: the first message of each topic (ns since the epoch) and the
+  // recorder's loss counts, kept in the free-form custom_data map (string values).
   y << "  custom_data:\n";
   bool any = false;
   for (const TopicInfo& t : topics) {
-    if (t.message_count == 0) continue;
-    y << "    " << Quoted("stt.first_message_ns:" + t.name) << ": "
-      << Quoted(std::to_string(t.first_ns)) << "\n";
-    any = true;
+    if (t.message_count != 0) {
+      y << "    " << Quoted(kFirstMessageKey + t.name) << ": " << Quoted(std::to_string(t.first_ns))
+        << "\n";
+      any = true;
+    }
+    if (t.lost) {
+      y << "    " << Quoted(kLostKey + t.name) << ": " << Quoted(std::to_string(*t.lost)) << "\n";
+      any = true;
+    }
+    if (t.before_first) {
+      y << "    " << Quoted(kBeforeFirstKey + t.name) << ": "
+        << Quoted(std::to_string(*t.before_first)) << "\n";
+      any = true;
+    }
   }
   if (!any) y << "    {}\n";
   y << "  ros_distro: stt\n";
@@ -498,6 +533,11 @@ BagReader::BagReader(const std::string& path) {
         }
         for (const YAML::Node& f : info["relative_file_paths"]) {
           files_.push_back((fs::path(path) / f.as<std::string>()).string());
+        }
+        if (const YAML::Node custom = info["custom_data"]; custom && custom.IsMap()) {
+          for (const auto& kv : custom) {
+            custom_data_[kv.first.as<std::string>()] = kv.second.as<std::string>("");
+          }
         }
       } catch (const YAML::Exception& e) {
         throw BagError("bag '" + path + "': metadata.yaml: " + e.what());
@@ -577,6 +617,10 @@ BagReader::BagReader(const std::string& path) {
     topics_.push_back(t);
   }
   if (rc != SQLITE_DONE) throw BagError(where + ": reading topics: " + sqlite3_errmsg(db_));
+  for (TopicInfo& t : topics_) {
+    t.lost = CustomCount(custom_data_, kLostKey + t.name);
+    t.before_first = CustomCount(custom_data_, kBeforeFirstKey + t.name);
+  }
   for (const TopicInfo& t : topics_) {
     try {
       ParseQosProfilesYaml(t.offered_qos_profiles);

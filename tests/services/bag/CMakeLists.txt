@@ -1,5 +1,9 @@
 # Bags: stt-record, stt-bag, stt-replay (docs/RECORDING.md). DDS tests run in the loopback guard
 # with their own domain ids (110-119).
+# The recorder's loss count: gaps in each writer's sequence numbers.
+stt_add_test(stt_bag_seq_gaps_test seq_gaps_test.cpp)
+target_link_libraries(stt_bag_seq_gaps_test PRIVATE stt_bag)
+
 add_executable(stt_bag_plant_states plant_states.cpp)
 target_link_libraries(stt_bag_plant_states PRIVATE stt_bag stt_msgs stt_warnings)
 

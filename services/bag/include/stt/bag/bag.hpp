@@ -9,7 +9,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -74,6 +76,10 @@ struct TopicInfo {
   std::string type_description_hash;
   std::uint64_t message_count = 0;
   std::int64_t first_ns = 0, last_ns = 0;  // of its messages (0 when none)
+  // What stt-record saw missing (stt/bag/seq_gaps.hpp, kept in metadata.yaml's custom_data):
+  // samples lost between two received ones of a writer, and samples its writers sent before the
+  // first one the recorder received. nullopt: not known (another recorder's bag, no metadata).
+  std::optional<std::uint64_t> lost, before_first;
 };
 
 // Writes one bag. Messages are buffered into a transaction committed every `batch_messages`
@@ -94,6 +100,9 @@ class BagWriter {
                          const std::string& offered_qos_profiles, const Definition& definition);
   void write(std::int64_t topic_id, std::int64_t timestamp_ns, const std::uint8_t* data,
              std::size_t size);
+  // The recorder's loss counts of a topic (TopicInfo::lost, before_first), written with the next
+  // metadata.yaml.
+  void set_losses(std::int64_t topic_id, std::uint64_t lost, std::uint64_t before_first);
   // Commits when the batch is full or old enough (call it when idle too).
   void maybe_commit();
   void commit();
@@ -169,6 +178,7 @@ class BagReader {
   sqlite3* db_ = nullptr;
   std::vector<TopicInfo> topics_;
   std::vector<std::string> files_;
+  std::map<std::string, std::string> custom_data_;  // metadata.yaml's (empty without it)
   std::uint64_t bytes_on_disk_ = 0;
   int schema_version_ = 0;
 };

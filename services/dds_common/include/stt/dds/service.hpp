@@ -43,7 +43,6 @@ struct ParticipantOptions {
   PartitionChoice partitions = PartitionChoice::kOne;  // what --partition takes (set by Add...)
 };
 
-
 // Adds --profile, --domain, --secure and --partition to `app` (the same names, checks and help
 // for every process). With kOneOrEvery the partition defaults to kEveryPartition.
 void AddParticipantOptions(CLI::App& app, ParticipantOptions& options, PartitionChoice partitions);
