@@ -17,6 +17,8 @@
 # (created; docs/RECORDING.md), started before the stack and stopped (SIGINT) after it;
 # $STT_RECORD_ARGS adds options of stt-record (e.g. "--batch-ms 50 --exclude /stt/health"; the
 # plant waits until the recorder matched each of its writers, so keep its topics recorded).
+# With --secure the recorder is secured too: DIR needs an stt-record identity (make-keys.sh
+# --identity stt-record "" TOPICS; docs/RECORDING.md).
 #
 # Binaries come from $STT_BIN_DIR (default: build/bin under the repository). Each process logs
 # into the output folder (<name>.log from the process, <name>.console.log for its stdout/stderr);
@@ -119,7 +121,7 @@ stop_interrupted() {
 if [[ -n $record ]]; then
   [[ -x $bin_dir/stt-record ]] || { echo "launch.sh: $bin_dir/stt-record missing" >&2; stop_all; exit "$EXIT_CONFIG"; }
   spawn "$out/stt-record.console.log" "$bin_dir/stt-record" --out "$record" --profile "$profile" \
-    --domain "$domain" --partition "$partition" --ready-file "$out/stt-record.ready" ${STT_RECORD_ARGS:-}
+    --domain "$domain" --partition "$partition" --ready-file "$out/stt-record.ready" "${secure[@]}" ${STT_RECORD_ARGS:-}
   recorder=$SPAWNED_PID
   while [[ ! -f $out/stt-record.ready ]]; do
     kill -0 "$recorder" 2>/dev/null || { cat "$out/stt-record.console.log" >&2; stop_all; exit "$EXIT_CONFIG"; }
