@@ -5,6 +5,9 @@
 #          BUILD_DIR   default <repo>/build (bin/stt-record and the four stack services)
 #          DURATION_S  simulated = wall seconds of the realtime run, default 10
 #   env STT_BENCH_DOMAIN  DDS domain (default 96); STT_BENCH_KEEP=DIR keeps the run and the bag
+#       STT_BENCH_PAUSE_MS=P  stops the recorder (SIGSTOP) for P ms, 3 s after the stack is ready:
+#                             a recorder not scheduled for P ms, as on a loaded host (default 0)
+#       STT_RECORD_ARGS       passed to stt-record by launch.sh (e.g. a recorder option to compare)
 #
 # Method: deploy/scenarios/mobile_robot_2d.yaml copied with sim.duration = DURATION_S and run in
 # realtime mode (plant at 1 kHz, controller at 1 kHz, every topic of the stack) by
@@ -29,7 +32,18 @@ work=$(mktemp -d /tmp/stt-bench-record.XXXXXX)
 trap '[[ -n ${STT_BENCH_KEEP:-} ]] && cp -r "$work" "$STT_BENCH_KEEP"; rm -rf "$work"' EXIT
 sed -E "s/^(  duration:).*/\1 ${duration}/" "${repo}/deploy/scenarios/mobile_robot_2d.yaml" > "${work}/scenario.yaml"
 STT_BIN_DIR="${build}/bin" "${repo}/deploy/launch.sh" "${work}/scenario.yaml" --realtime \
-  --domain "${domain}" --out "${work}/run" --record "${work}/bag" > "${work}/launch.log" 2>&1
+  --domain "${domain}" --out "${work}/run" --record "${work}/bag" > "${work}/launch.log" 2>&1 &
+launch=$!
+pause_ms=${STT_BENCH_PAUSE_MS:-0}
+if (( pause_ms > 0 )); then
+  until [[ -f ${work}/run/stt-plant-sim.ready ]] || ! kill -0 "$launch" 2>/dev/null; do sleep 0.05; done
+  sleep 3
+  recorder=$(sed -nE 's/^stt-record pid ([0-9]+)$/\1/p' "${work}/run/stt-record.ready")
+  kill -STOP "$recorder" && sleep "$(awk -v p="$pause_ms" 'BEGIN { print p / 1000 }')"
+  kill -CONT "$recorder"
+  echo "recorder (pid ${recorder}) stopped for ${pause_ms} ms"
+fi
+wait "$launch"
 rc=$?
 (( rc == 0 || rc == 3 )) || { cat "${work}/launch.log" >&2; echo "bench_record.sh: launch.sh exited with ${rc}" >&2; exit 1; }
 tool="${build}/tests/services/bag/stt_bag_plant_states"
@@ -49,7 +63,9 @@ span = (last - first) / 1e9
 per_topic = src.execute("SELECT t.name, COUNT(m.id) FROM topics t JOIN messages m ON m.topic_id = t.id GROUP BY t.id ORDER BY t.name").fetchall()
 states = dict(per_topic).get("/stt/plant_state", 0)
 steps = sum(1 for _ in csv.reader(open(f"{run}/trace.csv"))) - 1
-queue = re.search(r"max queue (\d+)", open(f"{run}/stt-record.console.log").read())
+console = open(f"{run}/stt-record.console.log").read()
+queue = re.search(r"max queue (\d+)", console)
+seen_lost = re.search(r"(\d+) lost, max queue", console)
 schema = ";".join(r[0] for r in src.execute("SELECT sql FROM sqlite_master WHERE sql IS NOT NULL"))
 db = sqlite3.connect(bulk, isolation_level=None)
 db.execute("PRAGMA journal_mode=WAL"); db.execute("PRAGMA synchronous=NORMAL")
@@ -72,6 +88,7 @@ if seqs is not None:
     print(f"loss: {steps - len(missing)} of {steps} plant steps recorded ({len(missing)} missing); {states} plant state messages (the realtime plant repeats step 0 until the stack answers)")
 else:
     print(f"loss: {states} plant state messages for {steps} plant steps (build stt_bag_plant_states for the per-step check)")
+print(f"loss the recorder saw (gaps in the writers' sequence numbers, all topics): {seen_lost.group(1) if seen_lost else '?'}")
 print(f"SQLite bulk insert (one transaction, WAL): {bulk_s * 1e3:.1f} ms = {bulk_rate:.0f} msg/s, {size / 1e6 / bulk_s:.1f} MB/s")
 print(f"headroom (bulk rate / recorder's sustained rate): {bulk_rate / rec_rate:.0f}x")
 PY

@@ -68,6 +68,7 @@ struct Options : stt::dds::ParticipantOptions {
   double duration = 0.0;  // s, 0 = until a signal
   std::string ready_file;
   bool quiet = false;
+  int receive_queue = 8192;  // messages (ParticipantSetup::receive_queue_messages; 0: profile's)
 };
 
 // Decides which topics are recorded (ROS names).
@@ -451,6 +452,11 @@ int main(int argc, char** argv) {
   app.add_option("--duration", o.duration, "stop after this many s (0: at SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--ready-file", o.ready_file, "file written once the recorder is listening");
+  app.add_option("--receive-queue", o.receive_queue,
+                 "messages the receive side holds while the recorder is not scheduled (shared "
+                 "memory port queue, UDP receive buffer; 0: the profile's, Fast DDS's 512)")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
   app.add_flag("-q,--quiet", o.quiet, "no progress line, no subscription messages");
   try {
     app.parse(argc, argv);
@@ -466,6 +472,9 @@ int main(int argc, char** argv) {
   if (o.out.empty()) o.out = DefaultOut();
   try {
     stt::dds::PrepareParticipant(o, kNode, {}, {});
+    stt::dds::ParticipantSetup setup = stt::dds::GetParticipantSetup();
+    setup.receive_queue_messages = static_cast<std::uint32_t>(o.receive_queue);
+    stt::dds::SetParticipantSetup(setup);
   } catch (const std::exception& e) {
     std::cerr << "stt-record: " << stt::dds::RejectionMessage(e) << "\n";
     return kExitConfig;

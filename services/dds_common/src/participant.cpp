@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <thread>
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/attributes/PublisherAttributes.h>
 #include <fastrtps/attributes/SubscriberAttributes.h>
@@ -137,6 +139,24 @@ Participant::Participant(const std::string& name, int domain,
   if (const std::optional<SecurityFiles> security = detail::EnabledSecurity()) {
     for (const auto& [key, value] : SecurityProperties(*security)) {
       qos.properties().properties().emplace_back(key, value);
+    }
+  }
+  if (g_setup.receive_queue_messages > 0) {
+    // Copies of the profile's descriptors (the profile's own objects stay as loaded).
+    for (auto& transport : qos.transport().user_transports) {
+      if (auto shm =
+              std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(
+                  transport)) {
+        auto bigger = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(*shm);
+        bigger->port_queue_capacity(g_setup.receive_queue_messages);
+        transport = bigger;
+      } else if (auto udp =
+                     std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+                         transport)) {
+        auto bigger = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(*udp);
+        bigger->receiveBufferSize = g_setup.receive_queue_messages * kReceiveBytesPerMessage;
+        transport = bigger;
+      }
     }
   }
   if (g_setup.lossy_udp_drop_percent >= 0) {

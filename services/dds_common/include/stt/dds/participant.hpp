@@ -71,11 +71,21 @@ struct ParticipantSetup {
   // (--partition "*", kEveryPartition): their subscriber joins "*" (every named partition) and ""
   // (the default one). `partition` is then "".
   bool every_partition = false;
+  // > 0: the participant's receive side holds this many messages that arrived while its receive
+  // threads were not scheduled: the shared-memory port queue (Fast DDS's default: 512 messages)
+  // and the UDP socket's receive buffer (kReceiveBytesPerMessage each; the kernel caps it at
+  // net.core.rmem_max). stt-record sets it (--receive-queue): a best-effort sample that finds the
+  // queue full is dropped. 0: the profile's.
+  std::uint32_t receive_queue_messages = 0;
   // Tests only: >= 0 replaces the profile's transports by Fast DDS's test UDPv4 transport (UDP
   // only, 127.0.0.1 whitelisted) dropping this percentage of the DATA submessages it sends
   // (environment STT_DDS_LOSSY_UDP_DROP_PERCENT, 0..100). -1: the profile's transports.
   int lossy_udp_drop_percent = -1;
 };
+// UDP receive buffer per message of ParticipantSetup::receive_queue_messages (the stack's samples
+// are below 1 KiB; a larger one takes several).
+inline constexpr std::uint32_t kReceiveBytesPerMessage = 1024;
+
 // The --partition value of a reading tool that means "every partition and the default one".
 inline constexpr const char* kEveryPartition = "*";
 
