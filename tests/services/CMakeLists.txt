@@ -19,6 +19,9 @@ stt_add_test(stt_dds_skeleton_test seq_join_test.cpp realtime_buffer_test.cpp in
 target_include_directories(stt_dds_skeleton_test PRIVATE ${PROJECT_SOURCE_DIR}/services/dds_common/include)
 target_link_libraries(stt_dds_skeleton_test PRIVATE Threads::Threads)
 target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)
+# The participant options the services and the tools share (AddParticipantOptions).
+stt_add_test(stt_dds_participant_options_test participant_options_test.cpp)
+target_link_libraries(stt_dds_participant_options_test PRIVATE stt_dds)
 stt_add_test(stt_topic_format_test topic_format_test.cpp)
 target_link_libraries(stt_topic_format_test PRIVATE stt_topic_format stt_dds)
 
