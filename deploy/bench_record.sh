@@ -14,7 +14,9 @@
 #   deploy/launch.sh COPY --realtime --record BAG
 # Recorder figures: messages and payload bytes in the bag over the span from its first to its
 # last message (receive time), the recorder's largest queue depth, and loss: plant states in the
-# bag: every plant step k (trace.csv rows) must have a recorded plant state with seq k. Baseline, same run, same machine: the bag's rows
+# bag: every plant step k (trace.csv rows) must have a recorded plant state with seq k, beside the
+# recorder's own count (gaps in the writers' sequence numbers, all topics; docs/RECORDING.md,
+# "Loss"). Baseline, same run, same machine: the bag's rows
 # (topic_id, timestamp, data) inserted by Python's sqlite3 into a fresh database with the same
 # schema and journal settings (WAL, synchronous=NORMAL) in one transaction, timed: SQLite's own
 # bulk-insert ceiling. "headroom" = bulk rate / recorder's sustained rate. The machine is shared:
