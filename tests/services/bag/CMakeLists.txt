@@ -44,8 +44,7 @@ stt_add_bag_test(stt_bag_bad_input 113 bad_input.sh 300)
 # A secured stack (launch.sh --secure --record): the secured recorder stores every step, a
 # secured stt-topic echoes; a recorder and an stt-topic without keys get nothing.
 stt_add_bag_test(stt_bag_secure_record 115 secure_record.sh 600)
-# The recorder stopped for 0.5 s during a realtime run at 1 kHz: with Fast DDS's receive queue
-# it loses samples and reports them; with its own receive queue less than half as many.
+# The recorder stopped for 0.5 s during a realtime run at 1 kHz: what it loses, it reports.
 stt_add_bag_test(stt_bag_stall_loss 116 stall_loss.sh 600)
 # Foxglove's reader (npm, installed by deploy/run-tests.sh) decodes every message from the bag's
 # stored definitions. Exit 77 = node is not installed.

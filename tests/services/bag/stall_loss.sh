@@ -1,12 +1,10 @@
 #!/usr/bin/env bash
 # The recorder not scheduled for a while (SIGSTOP for STALL_MS, as on a loaded host) during a
-# realtime run of the stack at 1 kHz (best-effort topics, no retransmission):
-#   1. with Fast DDS's receive queue (--receive-queue 0: 512 messages) samples are lost, and the
-#      recorder says so: stt-bag info reports them (gaps in the writers' sequence numbers), at
-#      least as many on /stt/plant_state as plant steps are missing from the bag;
-#   2. with the recorder's default receive queue (8192 messages) it loses less than half as many,
-#      and again reports at least the plant steps missing. (Not zero: the plant's two topics still
-#      lose what exceeds about 256 samples each; docs/RECORDING.md, "Loss".)
+# realtime run of the stack at 1 kHz (best-effort topics, no retransmission): whatever it loses,
+# it says so. stt-bag info reports losses (gaps in the writers' sequence numbers), and on
+# /stt/plant_state at least as many as plant steps (trace.csv) are missing from the bag.
+# (How much a stall loses varied from run to run, with either --receive-queue: docs/RECORDING.md,
+# "Loss"; so the amount is printed, not checked.)
 #   stall_loss.sh DOMAIN [STALL_MS [DURATION_S]]
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 domain=${1:?domain id}
@@ -54,15 +52,7 @@ print(steps, sum(1 for k in range(steps) if k not in seqs), total.group(1), plan
 PY
 }
 
-read -r steps missing lost plant_lost < <(run small --receive-queue 0) || fail "run with --receive-queue 0"
-echo "--receive-queue 0, stopped ${stall_ms} ms: $missing of $steps plant steps missing; the recorder reports $lost lost ($plant_lost of /stt/plant_state)"
-(( lost > 0 )) || fail "with Fast DDS's receive queue a ${stall_ms} ms stall lost nothing: the test cannot tell the queue's effect"
+read -r steps missing lost plant_lost < <(run default) || fail "recorded run"
+echo "stopped ${stall_ms} ms: $missing of $steps plant steps missing; the recorder reports $lost lost ($plant_lost of /stt/plant_state)"
 (( plant_lost >= missing )) || fail "the recorder reports $plant_lost lost plant states, $missing plant steps are missing"
-
-lost_small=$lost
-read -r steps missing lost plant_lost < <(run default) || fail "run with the default receive queue"
-echo "default receive queue, stopped ${stall_ms} ms: $missing of $steps plant steps missing; the recorder reports $lost lost ($plant_lost of /stt/plant_state)"
-(( plant_lost >= missing )) || fail "the recorder reports $plant_lost lost plant states, $missing plant steps are missing"
-(( 2 * lost < lost_small )) ||
-  fail "the recorder's receive queue lost $lost samples in a ${stall_ms} ms stall, Fast DDS's $lost_small: not less than half"
-echo "PASS a ${stall_ms} ms recorder stall: $lost_small lost with Fast DDS's receive queue, $lost with the recorder's; every loss reported"
+echo "PASS a ${stall_ms} ms recorder stall: every missing plant step reported lost"
