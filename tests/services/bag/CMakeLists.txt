@@ -1,5 +1,9 @@
 # Bags: stt-record, stt-bag, stt-replay (docs/RECORDING.md). DDS tests run in the loopback guard
 # with their own domain ids (110-119).
+# The recorder's loss count: gaps in each writer's sequence numbers.
+stt_add_test(stt_bag_seq_gaps_test seq_gaps_test.cpp)
+target_link_libraries(stt_bag_seq_gaps_test PRIVATE stt_bag)
+
 add_executable(stt_bag_plant_states plant_states.cpp)
 target_link_libraries(stt_bag_plant_states PRIVATE stt_bag stt_msgs stt_warnings)
 
@@ -37,6 +41,11 @@ stt_add_bag_test(stt_bag_sigkill 111 sigkill.sh 600)
 stt_add_bag_test(stt_bag_unknown_type 112 unknown_type.sh 300)
 # Every bad input of stt-record, stt-bag and stt-replay: its message and exit code.
 stt_add_bag_test(stt_bag_bad_input 113 bad_input.sh 300)
+# A secured stack (launch.sh --secure --record): the secured recorder stores every step, a
+# secured stt-topic echoes; a recorder and an stt-topic without keys get nothing.
+stt_add_bag_test(stt_bag_secure_record 115 secure_record.sh 600)
+# The recorder stopped for 0.5 s during a realtime run at 1 kHz: what it loses, it reports.
+stt_add_bag_test(stt_bag_stall_loss 116 stall_loss.sh 600)
 # Foxglove's reader (npm, installed by deploy/run-tests.sh) decodes every message from the bag's
 # stored definitions. Exit 77 = node is not installed.
 stt_add_bag_test(stt_bag_foxglove_reader 114 foxglove_reader.sh 600
