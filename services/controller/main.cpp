@@ -61,7 +61,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   bool was_stale = false;
   const char* stale_reason = "";  // string literals only: the loop never allocates
   // Realtime supervision: the fault limit counts from here until the first fresh inputs.
-  StaleGuard guard({opt.stale_fault_s}, Seconds(Clock::now().time_since_epoch()));
+  const auto started = Clock::now();  // realtime: inputs missing since then have no age yet
+  StaleGuard guard({opt.stale_fault_s}, Seconds(started.time_since_epoch()));
   std::uint64_t seen_wake = 0, last_state_count = 0;
   const auto supervise_period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.stale / 2.0));
@@ -114,17 +115,17 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
       const Latest<msg::Tube>* tube = tubes.latest();
       const bool new_state = state != nullptr && state->count != last_state_count;
       if (new_state) last_state_count = state->count;
-      const double state_age = state ? Seconds(now - state->arrival) : 1e300;
-      const double tube_arrival_age = tube ? Seconds(now - tube->arrival) : 1e300;
+      const InputAge state_age = AgeOf(state, now, started);
+      const InputAge tube_arrival_age = AgeOf(tube, now, started);
       const bool plant_lost = states.writer_lost(), tube_lost = tubes.writer_lost();
       const char* why = "";
-      if (!state || state_age > o.stale || plant_lost) {
+      if (!state_age.fresh(o.stale) || plant_lost) {
         why = plant_lost ? "plant state: writer liveliness lost" : "plant state stale or missing";
-      } else if (!tube || tube_arrival_age > o.stale || tube_lost) {
+      } else if (!tube_arrival_age.fresh(o.stale) || tube_lost) {
         why = tube_lost ? "tube: writer liveliness lost" : "tube stale or missing";
       }
       bool fresh = *why == '\0';
-      common.report.input_age = std::max(state_age, tube_arrival_age);
+      common.report.input_age = OldestHealthAge(state_age, tube_arrival_age);
       if (new_state) {
         const auto s = FromMsg(state->msg, n, common.drops);
         const auto t = tube ? FromMsg(tube->msg, n, common.drops) : std::nullopt;
@@ -160,9 +161,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
           (g.changed || std::strcmp(why, stale_reason) != 0)) {
         stale_reason = why;
         log.warn(
-            "stale input ({}; state age {:.3f} s, tube age {:.3f} s, limit {:.3f} s): "
+            "stale input ({}; state age {}, tube age {}, limit {:.3f} s): "
             "commanding the bounded brake",
-            why, state_age, tube_arrival_age, o.stale);
+            why, state_age.text(), tube_arrival_age.text(), o.stale);
         const auto ls = states.liveliness();
         const auto lt = tubes.liveliness();
         log.info("liveliness: plant state writers {} alive / {} not (lease {:.3f} s), tube {} / {}",

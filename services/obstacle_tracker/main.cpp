@@ -39,8 +39,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
   std::uint64_t last_count = 0;
   std::int64_t stamp = 0, seq = 0;
   std::uint64_t seen_wake = 0;
-  StaleGuard guard({opt.stale_fault_s},
-                   Seconds(std::chrono::steady_clock::now().time_since_epoch()));
+  const auto started = std::chrono::steady_clock::now();  // no input has an age before its first
+  StaleGuard guard({opt.stale_fault_s}, Seconds(started.time_since_epoch()));
   const auto supervise_period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(o.stale / 2.0));
 
@@ -72,12 +72,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
       // Fresh: a batch that arrived within --stale from a live writer; without one no estimates
       // are published (the tube generator, then the controller, hold their safe behaviour);
       // continuously for --stale-fault is a fault.
-      const double age = latest ? Seconds(now - latest->arrival) : 1e300;
-      const bool fresh = age <= o.stale && !measurements.writer_lost();
+      const InputAge age = AgeOf(latest, now, started);
+      const bool fresh = age.fresh(o.stale) && !measurements.writer_lost();
       const double now_s = Seconds(now.time_since_epoch());
       const StaleGuard::Update g = guard.update(now_s, fresh);
       if (g.changed && g.state == StaleGuard::State::kStale) {
-        log.warn("stale input (measurements age {:.3f} s, limit {:.3f} s): no estimates", age,
+        log.warn("stale input (measurements age {}, limit {:.3f} s): no estimates", age.text(),
                  o.stale);
       }
       if (g.state == StaleGuard::State::kFault) {

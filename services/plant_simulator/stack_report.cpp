@@ -32,10 +32,19 @@ void HealthMonitor::take(HealthReader& reader, DropCounter& drops, spdlog::logge
     const HealthState was = before == state_.end() ? HealthState::kStarting : before->second;
     state_[h->value.node] = h->value.state;
     deadline_missed_[h->value.node] = h->value.deadline_missed;
-    if (h->value.state != was &&
+    const auto detail_before = detail_.find(h->value.node);
+    const bool new_detail =
+        detail_before == detail_.end() || detail_before->second != h->value.detail;
+    detail_[h->value.node] = h->value.detail;
+    // A turn to degraded or fault, or a new reason while in it (e.g. the tube generator's plant
+    // state gap, then its tracker gone).
+    if ((h->value.state != was || new_detail) &&
         (h->value.state == HealthState::kDegraded || h->value.state == HealthState::kFault)) {
       log.warn("health of {}: {} ({}; stale cycles {}, dropped {})", h->value.node,
                ToString(h->value.state), h->value.detail, h->value.stale, h->value.dropped);
+      transitions_.push_back(
+          fmt::format("{} {} at t = {:.3f} s: {}", h->value.node, ToString(h->value.state),
+                      1e-9 * static_cast<double>(h->meta.stamp_ns), h->value.detail));
     }
   }
 }
@@ -51,6 +60,7 @@ void WriteStackReport(const std::string& path, const StackReport& r, const RunSu
   j["fault_log"] = r.fault_log;
   j["dropped_messages"] = r.dropped_messages;
   j["stale_commands"] = r.stale_commands;
+  j["health_log"] = health.transitions();
   // Requested-deadline misses: this process's readers now, the other processes as of their last
   // health message (published once per --health-period, so up to that period old).
   nlohmann::ordered_json missed;

@@ -48,12 +48,19 @@ class LatencyProbe {
 class HealthMonitor {
  public:
   using HealthReader = Reader<stt_msgs::msg::Health, stt_msgs::msg::HealthPubSubType>;
-  // Takes every pending health message; logs a process that turned degraded or faulty.
+  // Takes every pending health message; logs a process that turned degraded or faulty, and
+  // keeps it in transitions() (stack_report.json's health_log).
   void take(HealthReader& reader, DropCounter& drops, spdlog::logger& log);
   const std::map<std::string, std::uint64_t>& deadline_missed() const { return deadline_missed_; }
+  // "<node> DEGRADED at t = <its stamp> s: <detail>" for each turn to degraded or fault and each
+  // new detail while in it, in the order received (a stage's stamp is the sim time of the last
+  // sample it published).
+  const std::vector<std::string>& transitions() const { return transitions_; }
 
  private:
+  std::vector<std::string> transitions_;
   std::map<std::string, HealthState> state_;
+  std::map<std::string, std::string> detail_;
   std::map<std::string, std::uint64_t> deadline_missed_;
 };
 

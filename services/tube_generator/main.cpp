@@ -3,12 +3,19 @@
 // time, publish it with seq k, then advance the tube state by dt: exactly stt::RunClosedLoop's
 // order. Realtime: event-driven, on each new plant state (the state reader's listener wakes the
 // loop, no polling): evaluate at that state's time with the newest estimates, after advancing the
-// centre by the time elapsed since the last sample.
+// centre by the time elapsed since the last sample. The estimates are supervised like the
+// controller supervises the tube: arrival within --stale from a live tracker, and made within
+// --estimates-age of the state's time, their balls grown by obstacles.speed_bound times that age
+// (stt::AgeEstimates); otherwise no tube (the controller's bounded brake), health DEGRADED, and
+// a fault after --stale-fault (docs/FAULTS.md).
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <optional>
 
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
+#include "stt/obstacle_tracker.hpp"
 #include "stt/stages.hpp"
 #include "stt_msgs/msg/ObstacleEstimatesPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
@@ -22,6 +29,10 @@ using Clock = std::chrono::steady_clock;
 
 struct TubeGeneratorOptions : StageOptions {
   double resume_after_s = 0.1;  // realtime: a first state later than this (s) is a restart
+  // Realtime: largest |t_state - t_estimates| (s) a tube is made with. Not the wall-time stale
+  // limit (--stale catches a dead tracker): a plant catching up after a stall publishes states
+  // faster than wall time, and the newest estimates then lag by tens of ms of sim time.
+  double estimates_age_s = 0.25;
 };
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGeneratorOptions& opt,
@@ -54,7 +65,16 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   std::uint64_t last_state_count = 0;
   std::optional<stt::TubeSample> last_sample;
   std::uint64_t seen_wake = 0;
-  StaleGuard guard({opt.stale_fault_s}, Seconds(Clock::now().time_since_epoch()));
+  const auto started = Clock::now();  // realtime: inputs missing since then have no age yet
+  StaleGuard guard({opt.stale_fault_s}, Seconds(started.time_since_epoch()));
+  const double speed_bound = scenario.obstacles.speed_bound;
+  static constexpr const char* kEstimatesTooOld =
+      "obstacle estimates older than --estimates-age in the state's time";
+  const char* stale_reason = "";  // string literals only: the loop never allocates for it
+  bool estimates_too_old = false;
+  double estimates_age_used = 0.0;      // largest |t_state - t_estimates| a tube was made with (s)
+  double estimates_age_refused = 0.0;   // largest one refused (> --estimates-age), 0 if none
+  std::uint64_t estimates_refused = 0;  // states left without a tube for it
   const auto supervise_period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.stale / 2.0));
 
@@ -99,52 +119,84 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
       const auto now = Clock::now();
       const Latest<msg::PlantState>* state = states.latest();
       const Latest<msg::ObstacleEstimates>* est = estimates.latest();
-      // Fresh inputs: a state and estimates that arrived within --stale from live writers.
+      const InputAge state_age = AgeOf(state, now, started);
+      const InputAge est_age = AgeOf(est, now, started);
+      const bool plant_lost = states.writer_lost(), tracker_lost = estimates.writer_lost();
+      // Fresh inputs: a state and estimates that arrived within --stale from live writers, and
+      // (checked on each new state) estimates made within --estimates-age of the state's time.
       // Without them no tube is published (the controller's bounded brake is the safe
-      // behaviour); continuously for --stale-fault is a fault.
-      const double state_age = state ? Seconds(now - state->arrival) : 1e300;
-      const double est_age = est ? Seconds(now - est->arrival) : 1e300;
-      const bool fresh = state_age <= o.stale && est_age <= o.stale && !states.writer_lost() &&
-                         !estimates.writer_lost();
-      const double now_s = Seconds(now.time_since_epoch());
-      const StaleGuard::Update g = guard.update(now_s, fresh);
-      if (g.changed && g.state == StaleGuard::State::kStale) {
-        log.warn(
-            "stale input (state age {:.3f} s, estimates age {:.3f} s, limit {:.3f} s): no tube",
-            state_age, est_age, o.stale);
-      } else if (g.changed && g.state == StaleGuard::State::kFresh) {
-        log.info("inputs fresh: tube published");
+      // behaviour: no tube, hence no avoidance claim, rests on stale estimates); continuously
+      // for --stale-fault is a fault.
+      const char* why = "";
+      if (!state_age.fresh(o.stale) || plant_lost) {
+        why = plant_lost ? "plant state: writer liveliness lost" : "plant state stale or missing";
+      } else if (!est_age.fresh(o.stale) || tracker_lost) {
+        why = tracker_lost ? "obstacle estimates: writer liveliness lost (tracker gone)"
+                           : "obstacle estimates stale or missing (tracker silent)";
       }
-      if (g.state == StaleGuard::State::kFault) {
-        log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s)",
-                  guard.stale_for_s(now_s), opt.stale_fault_s);
-        code = kExitFault;
-        break;
-      }
-      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
-      common.report.state =
-          g.state == StaleGuard::State::kFresh ? HealthState::kRunning : HealthState::kDegraded;
-      if (fresh && state->count != last_state_count) {
+      if (*why == '\0' && state->count != last_state_count) {
         last_state_count = state->count;
         const auto s = FromMsg(state->msg, n, common.drops);
         const auto e = FromMsg(est->msg, n, common.drops);
         if (s && e) {
           const double t = s->value.t;
-          if (!last_sample && t > opt.resume_after_s) {
-            // A (re)start in the middle of a run has lost the tube's state: resume with the
-            // centre on the plant's configuration (e1 = 0) at the plant's time.
-            tube_state = stt::TubeState{t, s->value.x};
-            log.warn("resuming a run in progress at t = {:.3f} s: tube centre set to x", t);
-          } else if (last_sample && t > tube_state.t) {
-            tube_state = stage.Advance(tube_state, *last_sample, t - tube_state.t);
+          // Estimates are predicted to the time of the measurements they came from; at the
+          // state's time every obstacle may have moved speed_bound * |age| since.
+          const stt::EstimatesAtTime at =
+              stt::EstimatesAt(e->value.output, e->value.t, t, opt.estimates_age_s, speed_bound);
+          estimates_too_old = !at.fresh;
+          if (estimates_too_old) {
+            ++estimates_refused;
+            estimates_age_refused = std::max(estimates_age_refused, at.age_s);
+          } else {
+            if (!last_sample && t > opt.resume_after_s) {
+              // A (re)start in the middle of a run has lost the tube's state: resume with the
+              // centre on the plant's configuration (e1 = 0) at the plant's time.
+              tube_state = stt::TubeState{t, s->value.x};
+              log.warn("resuming a run in progress at t = {:.3f} s: tube centre set to x", t);
+            } else if (last_sample && t > tube_state.t) {
+              tube_state = stage.Advance(tube_state, *last_sample, t - tube_state.t);
+            }
+            tube_state.t = t;
+            const stt::TubeSample sample = stage.Evaluate(tube_state, t, at.estimates);
+            publish(sample, s->meta.seq, s->meta.stamp_ns);
+            last_sample = sample;
+            estimates_age_used = std::max(estimates_age_used, at.age_s);
           }
-          tube_state.t = t;
-          const stt::TubeSample sample = stage.Evaluate(tube_state, t, e->value.output);
-          publish(sample, s->meta.seq, s->meta.stamp_ns);
-          last_sample = sample;
         }
       }
-      common.report.input_age = std::max(state_age, est_age);
+      // The last state's verdict on the estimates' age holds until the next state.
+      if (*why == '\0' && estimates_too_old) why = kEstimatesTooOld;
+      const bool fresh = *why == '\0';
+      const double now_s = Seconds(now.time_since_epoch());
+      const StaleGuard::Update g = guard.update(now_s, fresh);
+      // Logged on entering the stale state and whenever its reason changes (the tracker dying
+      // during a plant-state gap is reported too), and announced in health at once.
+      if (g.state == StaleGuard::State::kStale &&
+          (g.changed || std::strcmp(why, stale_reason) != 0)) {
+        stale_reason = why;
+        log.warn("stale input ({}; state age {}, estimates age {}, limit {:.3f} s): no tube", why,
+                 state_age.text(), est_age.text(), o.stale);
+        common.report.detail = std::string("stale input: no tube (") + why + ")";
+        common.report.state = HealthState::kDegraded;
+        common.health.update(common.report, stamp, next_k, true);
+      } else if (g.changed && g.state == StaleGuard::State::kFresh) {
+        log.info("inputs fresh: tube published");
+      }
+      if (g.state == StaleGuard::State::kFault) {
+        log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {}",
+                  guard.stale_for_s(now_s), opt.stale_fault_s, why);
+        code = kExitFault;
+        break;
+      }
+      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
+      if (g.state == StaleGuard::State::kFresh) {
+        stale_reason = "";
+        common.report.detail.clear();
+      }
+      common.report.state =
+          g.state == StaleGuard::State::kFresh ? HealthState::kRunning : HealthState::kDegraded;
+      common.report.input_age = OldestHealthAge(state_age, est_age);
     }
     common.report.dropped = common.drops.total();
     common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
@@ -153,6 +205,13 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   common.health.finish(common.report, code, stamp, next_k);
   log.info("published {} tube samples, dropped {} messages", common.report.processed,
            common.drops.total());
+  if (rt) {
+    log.info(
+        "estimates age at use: max {:.4f} s (limit --estimates-age {:.3f} s; balls grown by "
+        "obstacles.speed_bound {} x the age); {} states refused, largest refused age {:.4f} s",
+        estimates_age_used, opt.estimates_age_s, speed_bound, estimates_refused,
+        estimates_age_refused);
+  }
   return code;
 }
 
@@ -169,6 +228,13 @@ int main(int argc, char** argv) {
                        "realtime: a first plant state later than this (s) means a restart in a "
                        "running run; the tube then resumes on the plant's configuration")
             ->check(CLI::NonNegativeNumber)
+            ->capture_default_str();
+        app.add_option("--estimates-age", o.estimates_age_s,
+                       "realtime: largest |t_state - t_estimates| in s of the obstacle estimates "
+                       "a tube is made with (their balls grown by obstacles.speed_bound x that "
+                       "age); beyond: no tube (the controller brakes), a fault after "
+                       "--stale-fault")
+            ->check(CLI::PositiveNumber)
             ->capture_default_str();
       },
       Run);

@@ -71,6 +71,9 @@ set_tests_properties(stt_dds_kill_restart PROPERTIES LABELS long)
 # Realtime: a killed tube generator, then plant, noticed by the controller within the liveliness
 # lease; the controller brakes, then exits with a fault after --stale-fault.
 stt_add_stack_test(stt_dds_realtime_liveliness 120 realtime_liveliness.sh 300)
+# Realtime: a killed obstacle tracker, noticed by the tube generator (no tube from stale
+# estimates, health DEGRADED, a fault after --stale-fault); the controller brakes.
+stt_add_stack_test(stt_dds_realtime_tracker_loss 121 realtime_tracker_loss.sh 300)
 # Multi-host profile (Discovery Server) between two network namespaces the test creates inside
 # the guard: server, plant and tracker on "host A" (192.168.50.1), tube generator and controller
 # on "host B" (192.168.50.2); lockstep trace must equal stt-sim's. Exit 77 = no netns support.

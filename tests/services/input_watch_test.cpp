@@ -81,5 +81,33 @@ TEST(InputSignal, WakesAWaiterFromAnotherThread) {
   listener.join();
 }
 
+struct FakeSample {
+  std::chrono::steady_clock::time_point arrival;
+};
+
+TEST(InputAge, BeforeTheFirstSampleIsHowLongTheStageHasWaitedNeverASentinel) {
+  const auto start = std::chrono::steady_clock::time_point{} + std::chrono::seconds(100);
+  const InputAge none = AgeOf<FakeSample>(nullptr, start + std::chrono::milliseconds(123), start);
+  EXPECT_FALSE(none.received);
+  EXPECT_NEAR(none.s, 0.123, 1e-9);
+  EXPECT_FALSE(none.fresh(1.0));  // no sample is never fresh, however short the wait
+  EXPECT_EQ(none.text(), "none yet (waited 0.123 s)");
+  EXPECT_EQ(none.health_s(), std::numeric_limits<double>::infinity());
+}
+
+TEST(InputAge, OfASampleIsTheTimeSinceItsArrival) {
+  const auto start = std::chrono::steady_clock::time_point{} + std::chrono::seconds(100);
+  const FakeSample sample{start + std::chrono::milliseconds(500)};
+  const InputAge age = AgeOf(&sample, start + std::chrono::milliseconds(556), start);
+  EXPECT_TRUE(age.received);
+  EXPECT_NEAR(age.s, 0.056, 1e-9);
+  EXPECT_EQ(age.text(), "0.056 s");
+  EXPECT_TRUE(age.fresh(0.06));
+  EXPECT_FALSE(age.fresh(0.05));
+  EXPECT_NEAR(age.health_s(), 0.056, 1e-9);
+  EXPECT_EQ(OldestHealthAge(age, InputAge{}), std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(OldestHealthAge(age, InputAge{true, 0.01}), 0.056, 1e-9);
+}
+
 }  // namespace
 }  // namespace stt::dds

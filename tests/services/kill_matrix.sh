@@ -4,8 +4,9 @@
 #   lockstep, a stage killed:   launch.sh exits 4 (fault); summary.json says outcome "fault" and
 #                               stack_report.json's fault_log names the missing answer;
 #   realtime, a stage killed:   launch.sh restarts it (--restart-stages 1), the run goes on with
-#                               the bounded brake during the outage (tube generator, controller)
-#                               and meets the task;
+#                               the bounded brake during the outage (the tracker's too: the tube
+#                               generator refuses stale estimates and publishes no tube) and
+#                               meets the task;
 #   the plant simulator killed: launch.sh exits 4, no summary.json, launch_fault.txt says why.
 # Always: no wait without a timeout, no process of the run's process group left, no Fast DDS
 # /dev/shm file of the run left unowned, trace.csv parses (complete rows only).
@@ -64,8 +65,10 @@ while (( $(rows) < kill_step )); do
   (( SECONDS < limit )) || fail "step $kill_step not reached within 60 s"
   sleep 0.01
 done
-kill -KILL "${pid_of[$name]}" || fail "could not kill $name"
+# The time is taken before the kill: on a loaded machine `date` may run tens of ms after it, later
+# than the first reaction logged.
 killed_at=$(date +%s.%N)
+kill -KILL "${pid_of[$name]}" || fail "could not kill $name"
 killed_step=$(rows)
 echo "killed $name (pid ${pid_of[$name]}) with $killed_step steps in trace.csv"
 
@@ -98,12 +101,20 @@ times = [float(r[0]) for r in body]
 assert all(b > a for a, b in zip(times, times[1:])), "trace.csv times not increasing"
 print(f"trace.csv: {len(body)} complete rows, t = {times[0]} .. {times[-1]} s")
 
+# No stage logs an input age it cannot have (a sentinel such as 1e300 s before the first
+# sample): every "age X s" of a stage's logs is a real age, within the run's wall time.
+import glob, re
+for path in glob.glob(f"{out}/stt-*.log"):
+    for line in open(path):
+        for m in re.finditer(r"age (-?[0-9][0-9.e+-]*) s", line):
+            assert float(m.group(1)) < 1e3, f"{os.path.basename(path)}: impossible age: {line.strip()[:200]}"
+
 def log_has(name, text):
     return any(text in line for line in open(f"{out}/{name}.log"))
 def log_after(name, text, after):
     for line in open(f"{out}/{name}.log"):
         ts = datetime.datetime.strptime(line[1:24], "%Y-%m-%d %H:%M:%S.%f").timestamp()
-        if ts >= after and text in line:
+        if ts >= after - 0.001 and text in line:  # log times are rounded to 1 ms
             return ts
     return None
 
@@ -145,8 +156,28 @@ elif victim == "controller":
     assert any("command stale" in f for f in r["fault_log"]), "plant did not report the stale command"
     assert r["stale_commands"] > 0, "the plant's bounded brake never acted"
     assert log_after("stt-plant-sim", "command fresh again", killed_at), "commands never resumed"
-else:  # tracker: the tube generator holds the last estimates (docs/FAULTS.md), no brake
+else:  # tracker: the tube generator refuses stale estimates: no tube, the controller brakes
     assert log_has("stt-obstacle-tracker", "matched"), "restarted tracker never matched"
+    assert log_after("stt-tube-generator", "obstacle estimates", killed_at), \
+        "the tube generator did not report the tracker's estimates stale"
+    assert log_after("stt-tube-generator", "inputs fresh: tube published", killed_at), \
+        "the tube generator never resumed"
+    assert log_after("stt-controller", "stale input (tube", killed_at), \
+        "the controller did not brake without a tube"
+    assert log_after("stt-controller", "inputs fresh again", killed_at), "controller never resumed"
+    assert any("tube stale" in f for f in r["fault_log"]), "plant did not report the stale tube"
+    degraded = [h for h in r["health_log"]
+                if h.startswith("stt-tube-generator degraded") and "obstacle estimates" in h]
+    assert degraded, f"stack_report.json health_log does not name the estimates: {r['health_log']}"
+    print("health_log:", degraded[0])
+    # No tube was made from estimates older than the limit (the avoidance claim of every tube
+    # rests on estimates within --estimates-age, grown by the speed bound).
+    ages = [re.search(r"estimates age at use: max ([0-9.]+) s \(limit --estimates-age ([0-9.]+) s", l)
+            for l in open(f"{out}/stt-tube-generator.log")]
+    ages = [(float(m.group(1)), float(m.group(2))) for m in ages if m]
+    assert ages, "the tube generator did not report the estimates' age at use"
+    assert all(used <= limit for used, limit in ages), f"estimates used beyond the limit: {ages}"
+    print(f"estimates age at use (max, limit) per tube generator run: {ages}")
 print(f"realtime: exit {rc}, flagged commands {s['flagged_commands']}, stale commands "
       f"{r['stale_commands']}, faults {r['fault_log']}")
 PY

@@ -113,4 +113,23 @@ TrackerOutput ObstacleTracker::estimates(const TrackerState& state, double t) co
   return out;
 }
 
+TrackerOutput AgeEstimates(const TrackerOutput& estimates, double age_s, double speed_bound) {
+  if (!std::isfinite(age_s) || age_s < 0.0) {
+    detail::Fail("estimates age (s)", detail::FormatValue(age_s), "must be finite and >= 0");
+  }
+  detail::Require("obstacles.speed_bound", speed_bound);
+  TrackerOutput out = estimates;
+  for (Obstacle& o : out.estimates) o.radius += speed_bound * age_s;
+  return out;
+}
+
+EstimatesAtTime EstimatesAt(const TrackerOutput& estimates, double t_estimates_s, double t_use_s,
+                            double max_age_s, double speed_bound) {
+  EstimatesAtTime out;
+  out.age_s = std::abs(t_use_s - t_estimates_s);
+  out.fresh = std::isfinite(out.age_s) && out.age_s <= max_age_s;
+  out.estimates = out.fresh ? AgeEstimates(estimates, out.age_s, speed_bound) : estimates;
+  return out;
+}
+
 }  // namespace stt

@@ -64,6 +64,64 @@ TEST(ObstacleTracker, GrowsTheRadiusByTheSpeedBoundTimesTheAgeOfTheData) {
   EXPECT_GE(stale - fresh, 0.05 * 2.0);
 }
 
+// The realtime tube generator uses estimates made for another time than the state's: an obstacle
+// moving at the speed bound for that age, in any direction, stays inside the grown ball.
+TEST(AgeEstimates, GrowsEveryBallByTheSpeedBoundTimesTheAgeSoItStillHoldsAMovingObstacle) {
+  TrackerOutput made;
+  made.estimates = {Obstacle{1, V2(0.0, 0.0), V2(0.01, 0.0), 0.2, 1},
+                    Obstacle{4, V2(3.0, 1.0), V2(0.0, 0.0), 0.5, 2}};
+  made.merges = 1;
+  const double speed_bound = 0.05, age = 0.4;
+  const TrackerOutput aged = AgeEstimates(made, age, speed_bound);
+  ASSERT_EQ(aged.estimates.size(), 2u);
+  EXPECT_EQ(aged.merges, 1);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(aged.estimates[i].id, made.estimates[i].id);
+    EXPECT_EQ(aged.estimates[i].members, made.estimates[i].members);
+    EXPECT_EQ(aged.estimates[i].center, made.estimates[i].center);
+    EXPECT_DOUBLE_EQ(aged.estimates[i].radius, made.estimates[i].radius + speed_bound * age);
+  }
+  // The true obstacle inside the estimate's ball, then moving at the bound for `age`.
+  const Vec moved = made.estimates[0].center + V2(0.2, 0.0) + speed_bound * age * V2(0.6, 0.8);
+  EXPECT_LE((moved - aged.estimates[0].center).norm(), aged.estimates[0].radius + 1e-12);
+  EXPECT_DOUBLE_EQ(AgeEstimates(made, 0.0, speed_bound).estimates[1].radius, 0.5);
+}
+
+TEST(AgeEstimates, RefusesANegativeOrNonFiniteAgeOrSpeedBound) {
+  const TrackerOutput none;
+  EXPECT_THROW(AgeEstimates(none, -1e-3, 0.05), std::invalid_argument);
+  EXPECT_THROW(AgeEstimates(none, std::numeric_limits<double>::infinity(), 0.05),
+               std::invalid_argument);
+  EXPECT_THROW(AgeEstimates(none, 0.1, -0.05), std::invalid_argument);
+  EXPECT_THROW(AgeEstimates(none, 0.1, std::numeric_limits<double>::quiet_NaN()),
+               std::invalid_argument);
+}
+
+TEST(EstimatesAt, UsesEstimatesWithinTheAgeLimitEitherSideGrownByTheirAge) {
+  TrackerOutput made;
+  made.estimates = {Obstacle{2, V2(1.0, 0.0), V2(0.0, 0.0), 0.3, 1}};
+  const EstimatesAtTime older = EstimatesAt(made, 4.0, 4.03, 0.05, 0.1);
+  EXPECT_TRUE(older.fresh);
+  EXPECT_NEAR(older.age_s, 0.03, 1e-12);
+  EXPECT_NEAR(older.estimates.estimates.at(0).radius, 0.3 + 0.1 * 0.03, 1e-12);
+  const EstimatesAtTime newer = EstimatesAt(made, 4.03, 4.0, 0.05, 0.1);  // made after the state
+  EXPECT_TRUE(newer.fresh);
+  EXPECT_NEAR(newer.estimates.estimates.at(0).radius, 0.3 + 0.1 * 0.03, 1e-12);
+  EXPECT_TRUE(EstimatesAt(made, 4.0, 4.05, 0.05, 0.1).fresh);  // the limit itself is in
+}
+
+TEST(EstimatesAt, RefusesEstimatesBeyondTheAgeLimitOrOfANonFiniteTime) {
+  TrackerOutput made;
+  made.estimates = {Obstacle{2, V2(1.0, 0.0), V2(0.0, 0.0), 0.3, 1}};
+  const EstimatesAtTime stale = EstimatesAt(made, 4.0, 4.0501, 0.05, 0.1);
+  EXPECT_FALSE(stale.fresh);
+  EXPECT_NEAR(stale.age_s, 0.0501, 1e-12);
+  EXPECT_EQ(stale.estimates.estimates.at(0).radius, 0.3);  // not passed off as usable
+  EXPECT_FALSE(EstimatesAt(made, 4.0, 2.0, 0.05, 0.1).fresh);
+  EXPECT_FALSE(EstimatesAt(made, std::numeric_limits<double>::quiet_NaN(), 4.0, 0.05, 0.1).fresh);
+  EXPECT_FALSE(EstimatesAt(made, 4.0, std::numeric_limits<double>::infinity(), 1e9, 0.1).fresh);
+}
+
 TEST(ObstacleTracker, DropsAndCountsNonFiniteOrMisshapenMeasurements) {
   const ObstacleTracker tracker(2, Params(0.0));
   Vec three(3);

@@ -65,4 +65,26 @@ class ObstacleTracker {
   TrackerParameters p_;
 };
 
+// Estimates predicted to one time, used at another `age_s` = |t_use - t_estimates| s away (a
+// realtime tube generator evaluates the tube at the plant state's time with the newest estimates
+// it has): every ball grows by speed_bound * age_s, centres and velocities are kept. An obstacle
+// moves at most speed_bound (obstacles.speed_bound, units/s), so the grown ball holds the
+// obstacle at t_use wherever the estimate's ball held it (in either direction of time); merged
+// balls grow the same way. Throws std::invalid_argument when age_s or speed_bound is negative or
+// not finite.
+TrackerOutput AgeEstimates(const TrackerOutput& estimates, double age_s, double speed_bound);
+
+struct EstimatesAtTime {
+  TrackerOutput estimates;  // aged to t_use (AgeEstimates) when fresh, else unchanged
+  double age_s = 0.0;       // |t_use - t_estimates| (s)
+  bool fresh = false;       // age_s <= max_age_s (and finite)
+};
+
+// The estimates predicted to `t_estimates_s`, to be used at `t_use_s`: fresh within `max_age_s`
+// (>= 0) of it, then grown by speed_bound times the age; beyond it (or a non-finite time) not
+// fresh and unchanged: a consumer must not build an avoidance claim on them (the realtime tube
+// generator publishes no tube then, and the controller brakes).
+EstimatesAtTime EstimatesAt(const TrackerOutput& estimates, double t_estimates_s, double t_use_s,
+                            double max_age_s, double speed_bound);
+
 }  // namespace stt

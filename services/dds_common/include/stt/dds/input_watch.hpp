@@ -5,11 +5,15 @@
 //  - StaleGuard: decides, on each pass of the loop, whether the stage acts on fresh inputs, holds
 //    its safe behaviour (stale: the controller's bounded brake), or gives up (fault) after the
 //    inputs have been stale continuously for longer than a stated limit; counts both.
+//  - InputAge: how old an input is at one pass of the loop, including before its first sample.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <cstdio>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -105,5 +109,39 @@ class StaleGuard {
   std::uint64_t stale_updates_ = 0;
   std::uint64_t stale_episodes_ = 0;
 };
+
+// The age of one realtime input at a pass of the loop. Before its first sample there is no age:
+// `received` is false and `s` counts how long the stage has waited for it, so a log line says
+// "none yet (waited 0.123 s)" and health says +inf (Health.input_age), never a sentinel number
+// (1e300 s was logged before the first sample).
+struct InputAge {
+  bool received = false;
+  double s = 0.0;  // s since the newest sample arrived (received), else since the wait began
+
+  // A sample arrived within `limit_s`.
+  bool fresh(double limit_s) const { return received && s <= limit_s; }
+  // Health.input_age: the age, or +inf before the first sample.
+  double health_s() const { return received ? s : std::numeric_limits<double>::infinity(); }
+  // For logs: "0.056 s" or "none yet (waited 0.123 s)".
+  std::string text() const {
+    char out[64];
+    std::snprintf(out, sizeof out, received ? "%.3f s" : "none yet (waited %.3f s)", s);
+    return out;
+  }
+};
+
+// The age of `latest` (anything with a steady_clock `arrival`, e.g. Latest<Msg>; nullptr before
+// the first sample) at `now`, for a stage that began waiting at `waiting_since`.
+template <class LatestSample>
+InputAge AgeOf(const LatestSample* latest, std::chrono::steady_clock::time_point now,
+               std::chrono::steady_clock::time_point waiting_since) {
+  if (latest == nullptr) return {false, std::chrono::duration<double>(now - waiting_since).count()};
+  return {true, std::chrono::duration<double>(now - latest->arrival).count()};
+}
+
+// The older of two inputs' ages for health (+inf when either never arrived).
+inline double OldestHealthAge(const InputAge& a, const InputAge& b) {
+  return std::max(a.health_s(), b.health_s());
+}
 
 }  // namespace stt::dds
