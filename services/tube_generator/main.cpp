@@ -5,9 +5,9 @@
 // loop, no polling): evaluate at that state's time with the newest estimates, after advancing the
 // centre by the time elapsed since the last sample. The estimates are supervised like the
 // controller supervises the tube: arrival within --stale from a live tracker, and made within
-// --estimates-age of the state's time, their balls grown by obstacles.speed_bound times that age
-// (stt::AgeEstimates); otherwise no tube (the controller's bounded brake), health DEGRADED, and
-// a fault after --stale-fault (docs/FAULTS.md).
+// --estimates-age of the state's time, their balls grown by obstacles.speed_bound times that
+// limit (stt::EstimatesAt); otherwise no tube (the controller's bounded brake), health DEGRADED,
+// and a fault after --stale-fault (docs/FAULTS.md).
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -141,7 +141,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
         if (s && e) {
           const double t = s->value.t;
           // Estimates are predicted to the time of the measurements they came from; at the
-          // state's time every obstacle may have moved speed_bound * |age| since.
+          // state's time every obstacle may have moved speed_bound * |age| since: each ball is
+          // grown by speed_bound * --estimates-age (constant per batch, stt::EstimatesAt).
           const stt::EstimatesAtTime at =
               stt::EstimatesAt(e->value.output, e->value.t, t, opt.estimates_age_s, speed_bound);
           estimates_too_old = !at.fresh;
@@ -208,7 +209,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   if (rt) {
     log.info(
         "estimates age at use: max {:.4f} s (limit --estimates-age {:.3f} s; balls grown by "
-        "obstacles.speed_bound {} x the age); {} states refused, largest refused age {:.4f} s",
+        "obstacles.speed_bound {} x the limit); {} states refused, largest refused age {:.4f} s",
         estimates_age_used, opt.estimates_age_s, speed_bound, estimates_refused,
         estimates_age_refused);
   }
@@ -231,8 +232,8 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         app.add_option("--estimates-age", o.estimates_age_s,
                        "realtime: largest |t_state - t_estimates| in s of the obstacle estimates "
-                       "a tube is made with (their balls grown by obstacles.speed_bound x that "
-                       "age); beyond: no tube (the controller brakes), a fault after "
+                       "a tube is made with (their balls grown by obstacles.speed_bound x this "
+                       "limit); beyond: no tube (the controller brakes), a fault after "
                        "--stale-fault")
             ->check(CLI::PositiveNumber)
             ->capture_default_str();

@@ -128,7 +128,7 @@ EstimatesAtTime EstimatesAt(const TrackerOutput& estimates, double t_estimates_s
   EstimatesAtTime out;
   out.age_s = std::abs(t_use_s - t_estimates_s);
   out.fresh = std::isfinite(out.age_s) && out.age_s <= max_age_s;
-  out.estimates = out.fresh ? AgeEstimates(estimates, out.age_s, speed_bound) : estimates;
+  out.estimates = out.fresh ? AgeEstimates(estimates, max_age_s, speed_bound) : estimates;
   return out;
 }
 

@@ -97,17 +97,25 @@ TEST(AgeEstimates, RefusesANegativeOrNonFiniteAgeOrSpeedBound) {
                std::invalid_argument);
 }
 
-TEST(EstimatesAt, UsesEstimatesWithinTheAgeLimitEitherSideGrownByTheirAge) {
+// Grown by the limit's worth of motion, not the age's: the balls stay constant per batch.
+TEST(EstimatesAt, UsesEstimatesWithinTheAgeLimitEitherSideGrownByTheLimitsMotion) {
   TrackerOutput made;
   made.estimates = {Obstacle{2, V2(1.0, 0.0), V2(0.0, 0.0), 0.3, 1}};
   const EstimatesAtTime older = EstimatesAt(made, 4.0, 4.03, 0.05, 0.1);
   EXPECT_TRUE(older.fresh);
   EXPECT_NEAR(older.age_s, 0.03, 1e-12);
-  EXPECT_NEAR(older.estimates.estimates.at(0).radius, 0.3 + 0.1 * 0.03, 1e-12);
+  EXPECT_NEAR(older.estimates.estimates.at(0).radius, 0.3 + 0.1 * 0.05, 1e-12);
   const EstimatesAtTime newer = EstimatesAt(made, 4.03, 4.0, 0.05, 0.1);  // made after the state
   EXPECT_TRUE(newer.fresh);
-  EXPECT_NEAR(newer.estimates.estimates.at(0).radius, 0.3 + 0.1 * 0.03, 1e-12);
+  EXPECT_NEAR(newer.age_s, 0.03, 1e-12);
+  EXPECT_NEAR(newer.estimates.estimates.at(0).radius, 0.3 + 0.1 * 0.05, 1e-12);
+  const EstimatesAtTime same = EstimatesAt(made, 4.0, 4.0, 0.05, 0.1);
+  EXPECT_EQ(same.estimates.estimates.at(0).radius, older.estimates.estimates.at(0).radius);
   EXPECT_TRUE(EstimatesAt(made, 4.0, 4.05, 0.05, 0.1).fresh);  // the limit itself is in
+  // The obstacle moving at the bound, in any direction, for any age within the limit.
+  const Vec moved = V2(1.0, 0.0) + V2(0.3, 0.0) + 0.1 * 0.05 * V2(0.6, 0.8);
+  EXPECT_LE((moved - same.estimates.estimates.at(0).center).norm(),
+            same.estimates.estimates.at(0).radius + 1e-12);
 }
 
 TEST(EstimatesAt, RefusesEstimatesBeyondTheAgeLimitOrOfANonFiniteTime) {

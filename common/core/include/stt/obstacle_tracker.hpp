@@ -75,15 +75,19 @@ class ObstacleTracker {
 TrackerOutput AgeEstimates(const TrackerOutput& estimates, double age_s, double speed_bound);
 
 struct EstimatesAtTime {
-  TrackerOutput estimates;  // aged to t_use (AgeEstimates) when fresh, else unchanged
+  TrackerOutput estimates;  // grown by speed_bound * max_age_s when fresh, else unchanged
   double age_s = 0.0;       // |t_use - t_estimates| (s)
   bool fresh = false;       // age_s <= max_age_s (and finite)
 };
 
 // The estimates predicted to `t_estimates_s`, to be used at `t_use_s`: fresh within `max_age_s`
-// (>= 0) of it, then grown by speed_bound times the age; beyond it (or a non-finite time) not
-// fresh and unchanged: a consumer must not build an avoidance claim on them (the realtime tube
-// generator publishes no tube then, and the controller brakes).
+// (>= 0) of it, and then every ball grown by speed_bound * max_age_s, the most the obstacle can
+// have moved within the limit. The growth is the limit's, not the age's, so each obstacle's ball
+// is constant per estimates batch, like the tracker's own inflation (docs/CERTIFICATE.md: it
+// does not enter r_bar); growing with the age would make the balls swell at speed_bound between
+// batches, a set rate the certificate does not cover. Beyond the limit (or a non-finite time)
+// not fresh and unchanged: a consumer must not build an avoidance claim on them (the realtime
+// tube generator publishes no tube then, and the controller brakes).
 EstimatesAtTime EstimatesAt(const TrackerOutput& estimates, double t_estimates_s, double t_use_s,
                             double max_age_s, double speed_bound);
 
