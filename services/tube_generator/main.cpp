@@ -70,7 +70,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   const double speed_bound = scenario.obstacles.speed_bound;
   static constexpr const char* kEstimatesTooOld =
       "obstacle estimates older than --estimates-age in the state's time";
-  const char* stale_reason = "";  // string literals only: the loop never allocates for it
+  const char* stale_reason = "";    // string literals only: the loop never allocates for it
+  const char* episode_reason = "";  // the reason that began the current stale episode
   bool estimates_too_old = false;
   double estimates_age_used = 0.0;      // largest |t_state - t_estimates| a tube was made with (s)
   double estimates_age_refused = 0.0;   // largest one refused (> --estimates-age), 0 if none
@@ -175,6 +176,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
       // during a plant-state gap is reported too), and announced in health at once.
       if (g.state == StaleGuard::State::kStale &&
           (g.changed || std::strcmp(why, stale_reason) != 0)) {
+        if (g.changed) episode_reason = why;
         stale_reason = why;
         log.warn("stale input ({}; state age {}, estimates age {}, limit {:.3f} s): no tube", why,
                  state_age.text(), est_age.text(), o.stale);
@@ -185,8 +187,11 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
         log.info("inputs fresh: tube published");
       }
       if (g.state == StaleGuard::State::kFault) {
-        log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {}",
-                  guard.stale_for_s(now_s), opt.stale_fault_s, why);
+        // Both the reason now and the one that began the episode (a plant-state gap at the end
+        // of a tracker outage must not hide the outage).
+        log.error(
+            "fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {} (stale since: {})",
+            guard.stale_for_s(now_s), opt.stale_fault_s, why, episode_reason);
         code = kExitFault;
         break;
       }

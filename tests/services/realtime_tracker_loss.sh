@@ -67,6 +67,8 @@ stale_at = first("stt-tube-generator", "stale input (", killed)
 print(f"tracker killed: tube generator stale after {(stale_at - killed) * 1e3:.1f} ms, "
       f"naming the estimates after {(est - killed) * 1e3:.1f} ms")
 fault = [(ts, line) for ts, line in lines("stt-tube-generator") if "fault: inputs stale" in line]
+# The fault names the reason now and the one that began the episode (the estimates; a plant-state
+# gap on a loaded machine may be the reason now).
 assert fault and "obstacle estimates" in fault[0][1], f"fault does not name the estimates: {fault}"
 print(f"tube generator fault {fault[0][0] - stale_at:.2f} s after it went stale "
       f"(--stale-fault {stale_fault} s): {fault[0][1].strip()[26:]}")
