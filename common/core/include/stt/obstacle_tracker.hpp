@@ -65,4 +65,30 @@ class ObstacleTracker {
   TrackerParameters p_;
 };
 
+// Estimates predicted to one time, used at another `age_s` = |t_use - t_estimates| s away (a
+// realtime tube generator evaluates the tube at the plant state's time with the newest estimates
+// it has): every ball grows by speed_bound * age_s, centres and velocities are kept. An obstacle
+// moves at most speed_bound (obstacles.speed_bound, units/s), so the grown ball holds the
+// obstacle at t_use wherever the estimate's ball held it (in either direction of time); merged
+// balls grow the same way. Throws std::invalid_argument when age_s or speed_bound is negative or
+// not finite.
+TrackerOutput AgeEstimates(const TrackerOutput& estimates, double age_s, double speed_bound);
+
+struct EstimatesAtTime {
+  TrackerOutput estimates;  // grown by speed_bound * max_age_s when fresh, else unchanged
+  double age_s = 0.0;       // |t_use - t_estimates| (s)
+  bool fresh = false;       // age_s <= max_age_s (and finite)
+};
+
+// The estimates predicted to `t_estimates_s`, to be used at `t_use_s`: fresh within `max_age_s`
+// (>= 0) of it, and then every ball grown by speed_bound * max_age_s, the most the obstacle can
+// have moved within the limit. The growth is the limit's, not the age's, so each obstacle's ball
+// is constant per estimates batch, like the tracker's own inflation (docs/CERTIFICATE.md: it
+// does not enter r_bar); growing with the age would make the balls swell at speed_bound between
+// batches, a set rate the certificate does not cover. Beyond the limit (or a non-finite time)
+// not fresh and unchanged: a consumer must not build an avoidance claim on them (the realtime
+// tube generator publishes no tube then, and the controller brakes).
+EstimatesAtTime EstimatesAt(const TrackerOutput& estimates, double t_estimates_s, double t_use_s,
+                            double max_age_s, double speed_bound);
+
 }  // namespace stt
