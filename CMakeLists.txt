@@ -12,6 +12,21 @@ option(STT_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(STT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STT_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(STT_BUILD_DDS "Build the IDL types and the Fast DDS services" ON)
+option(STT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STT_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang; implies STT_SANITIZE)" OFF)
+
+# Sanitizers for every target of the build (docs/FUZZING.md); a finding aborts (no recovery).
+if(STT_SANITIZE OR STT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(STT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STT_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage instrumentation for libFuzzer
+endif()
 
 # Warnings for our own targets only (generated IDL code is compiled without -Werror).
 add_library(stt_warnings INTERFACE)

@@ -3,7 +3,7 @@
 # Only Debian's archive is used; nothing is fetched from anywhere else.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config git clang-format
+  build-essential cmake ninja-build pkg-config git clang-format clang libfuzzer-14-dev
   libeigen3-dev libbullet-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libnlopt-cxx-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev

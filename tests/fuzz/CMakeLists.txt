@@ -1,0 +1,47 @@
+# Fuzz targets (docs/FUZZING.md). Every target is one LLVMFuzzerTestOneInput source; each is built
+#  - always as stt_fuzz_replay_<name> (replay_main.cpp: runs every committed seed and regression
+#    input once; ctest stt_fuzz_replay_<name>), with any compiler, sanitized when STT_SANITIZE is on;
+#  - with STT_FUZZ=ON (clang) also as fuzz_<name>, linked with libFuzzer, for deploy/run-tests.sh
+#    to fuzz for a bounded time.
+# Inputs: corpus/<name>/ (seeds), regressions/<name>/ (every crash found, kept as a test).
+set(stt_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
+
+# stt_add_fuzz_target(NAME SOURCES src... LIBS lib... SEEDS dir...)
+function(stt_add_fuzz_target name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS;SEEDS" ${ARGN})
+  set(inputs ${stt_fuzz_dir}/corpus/${name} ${stt_fuzz_dir}/regressions/${name} ${arg_SEEDS})
+  add_executable(stt_fuzz_replay_${name} ${arg_SOURCES} ${stt_fuzz_dir}/replay_main.cpp)
+  target_link_libraries(stt_fuzz_replay_${name} PRIVATE ${arg_LIBS} stt_warnings)
+  target_compile_definitions(stt_fuzz_replay_${name} PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME stt_fuzz_replay_${name} COMMAND stt_fuzz_replay_${name} ${inputs})
+  set_tests_properties(stt_fuzz_replay_${name} PROPERTIES TIMEOUT 120)
+  if(STT_FUZZ)
+    add_executable(fuzz_${name} ${arg_SOURCES})
+    target_link_libraries(fuzz_${name} PRIVATE ${arg_LIBS} stt_warnings)
+    target_compile_definitions(fuzz_${name} PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    set_property(GLOBAL APPEND PROPERTY STT_FUZZ_TARGETS fuzz_${name})
+  endif()
+endfunction()
+
+stt_add_fuzz_target(scenario SOURCES fuzz_scenario.cpp LIBS stt_scenario
+                    SEEDS ${PROJECT_SOURCE_DIR}/deploy/scenarios ${PROJECT_SOURCE_DIR}/tests/data/scenarios)
+
+if(NOT STT_BUILD_DDS)
+  return()
+endif()
+
+foreach(name plant_state tube command obstacle_measurements obstacle_estimates sim_events health)
+  stt_add_fuzz_target(${name} SOURCES fuzz_${name}.cpp harness_scenarios.cpp
+                      LIBS stt_dds stt_stages)
+endforeach()
+
+# Writes the message seed corpus (tests/fuzz/corpus/<name>/*.cdr is its committed output).
+add_executable(stt_fuzz_make_seeds make_seeds.cpp)
+target_link_libraries(stt_fuzz_make_seeds PRIVATE stt_dds stt_warnings)
+
+# One target building every fuzz_<name> (STT_FUZZ=ON only).
+get_property(stt_fuzz_targets GLOBAL PROPERTY STT_FUZZ_TARGETS)
+if(stt_fuzz_targets)
+  add_custom_target(stt_fuzz_all DEPENDS ${stt_fuzz_targets})
+endif()

@@ -1,0 +1,27 @@
+// Fuzz target: bytes of rt/stt/obstacle_estimates -> EstimateBatch adapter -> tube stage.
+#include "message_harness.hpp"
+#include "stt/stages.hpp"
+#include "stt_msgs/msg/ObstacleEstimatesPubSubTypes.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace stt::fuzz;
+  static const char* const kTarget = "fuzz_obstacle_estimates";
+  return FuzzMessage<stt_msgs::msg::ObstacleEstimatesPubSubType>(
+      kTarget, data, size,
+      [](const auto& m, int n, stt::dds::DropCounter& drops) { return FromMsg(m, n, drops); },
+      [](const stt::dds::Received<stt::dds::EstimateBatch>& r, int n) {
+        const stt::dds::EstimateBatch& b = r.value;
+        Expect(std::isfinite(b.t) && b.output.merges >= 0, kTarget,
+               "accepted a non-finite t or negative merges");
+        for (const stt::Obstacle& o : b.output.estimates) {
+          Expect(FiniteOfLength(o.center, n) && FiniteOfLength(o.velocity, n) &&
+                     std::isfinite(o.radius) && o.radius > 0.0 && o.members >= 1,
+                 kTarget, "accepted an estimate with a non-finite or out-of-range field");
+        }
+        static const stt::TubeStage planar(ScenarioOfDimension(2)), spatial(ScenarioOfDimension(3));
+        const stt::TubeStage& tubes = n == 2 ? planar : spatial;
+        const stt::TubeSample s = tubes.Evaluate(tubes.InitialState(), b.t, b.output);
+        Expect(s.center.size() == n && s.center_rate.size() == n, kTarget,
+               "the tube stage made a sample of the wrong length");
+      });
+}

@@ -1,0 +1,125 @@
+// Writes the seed corpus of the message fuzz targets: serialized samples (as a DataWriter sends
+// them: encapsulation header + CDR) of every topic type, built from core values through the
+// adapters (ToMsg), valid ones of dimension 2 and 3 and a few the adapters must reject.
+//   stt_fuzz_make_seeds OUT_DIR   (writes OUT_DIR/<target>/<name>.cdr; tests/fuzz/corpus is its
+//                                  committed output)
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "stt/dds/adapters.hpp"
+#include "stt/dds/topics.hpp"
+#include "stt_msgs/msg/CommandPubSubTypes.h"
+#include "stt_msgs/msg/HealthPubSubTypes.h"
+#include "stt_msgs/msg/ObstacleEstimatesPubSubTypes.h"
+#include "stt_msgs/msg/ObstacleMeasurementsPubSubTypes.h"
+#include "stt_msgs/msg/PlantStatePubSubTypes.h"
+#include "stt_msgs/msg/SimEventsPubSubTypes.h"
+#include "stt_msgs/msg/TubePubSubTypes.h"
+
+namespace {
+
+using namespace stt::dds;
+using stt::Vec;
+namespace fs = std::filesystem;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+fs::path g_out;
+
+template <class PubSubType>
+void Write(const std::string& target, const std::string& name, typename PubSubType::type msg) {
+  PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&msg)());
+  if (!type.serialize(&msg, &payload)) {
+    std::fprintf(stderr, "cannot serialize %s/%s\n", target.c_str(), name.c_str());
+    std::exit(1);
+  }
+  fs::create_directories(g_out / target);
+  std::ofstream(g_out / target / (name + ".cdr"), std::ios::binary)
+      .write(reinterpret_cast<const char*>(payload.data), payload.length);
+}
+
+Vec V(int n, double value) { return Vec::Constant(n, value); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s OUT_DIR\n", argv[0]);
+    return 2;
+  }
+  g_out = argv[1];
+  namespace msg = stt_msgs::msg;
+  const Meta meta{1000000, 1, kPlantSimNode};
+  for (int n : {2, 3}) {
+    const std::string d = std::to_string(n) + "d";
+    Write<msg::PlantStatePubSubType>("plant_state", "valid_" + d,
+                                     ToMsg(stt::PlantState{0.001, V(n, 0.5), V(n, -0.1)}, meta));
+    stt::TubeSample tube;
+    tube.t = 0.001;
+    tube.center = V(n, 0.4);
+    tube.center_rate = V(n, 0.2);
+    tube.radius = 0.5;
+    tube.radius_rate = -0.01;
+    tube.mode = stt::TubeMode::kAvoid;
+    tube.nearest_obstacle = 3;
+    tube.nearest_distance = 1.5;
+    tube.merges = 1;
+    tube.acting_sets = 2;
+    Write<msg::TubePubSubType>("tube", "valid_" + d, ToMsg(tube, meta));
+    tube.nearest_distance = kInf;
+    Write<msg::TubePubSubType>("tube", "no_obstacle_" + d, ToMsg(tube, meta));
+    stt::ControlOutput u;
+    u.tau = V(n, 1.5);
+    u.e1 = 0.3;
+    u.v_r = u.e_v = u.rho_v = u.eps_v = V(n, 0.1);
+    u.flags = stt::kControlOutsideFunnel;
+    Write<msg::CommandPubSubType>("command", "valid_" + d, ToMsg(CommandSample{0.001, u}, meta));
+    u.v_r = u.e_v = u.rho_v = u.eps_v = Vec();
+    Write<msg::CommandPubSubType>("command", "brake_" + d, ToMsg(CommandSample{0.001, u}, meta));
+    MeasurementBatch z;
+    z.t = 0.002;
+    z.measurements = {{0, 0.002, V(n, 2.0), 0.3}, {7, 0.002, V(n, -1.0), 0.1}};
+    Write<msg::ObstacleMeasurementsPubSubType>("obstacle_measurements", "valid_" + d,
+                                               ToMsg(z, meta));
+    EstimateBatch e;
+    e.t = 0.002;
+    e.output.merges = 1;
+    e.output.estimates = {{0, V(n, 2.0), V(n, 0.1), 0.4, 2}, {7, V(n, -1.0), V(n, 0.0), 0.2, 1}};
+    Write<msg::ObstacleEstimatesPubSubType>("obstacle_estimates", "valid_" + d, ToMsg(e, meta));
+  }
+  // Samples the adapters must reject (and count).
+  Write<msg::PlantStatePubSubType>(
+      "plant_state", "nan_x", ToMsg(stt::PlantState{0.0, Vec::Constant(2, kNaN), V(2, 0.0)}, meta));
+  Write<msg::PlantStatePubSubType>("plant_state", "empty",
+                                   ToMsg(stt::PlantState{0.0, Vec(), Vec()}, meta));
+  Write<msg::ObstacleMeasurementsPubSubType>("obstacle_measurements", "empty",
+                                             ToMsg(MeasurementBatch{}, meta));
+  for (SimEventKind kind :
+       {SimEventKind::kContact, SimEventKind::kRunStarted, SimEventKind::kRunFinished,
+        SimEventKind::kFault, SimEventKind::kRunAborted}) {
+    SimEvent ev{0.5, kind, kind == SimEventKind::kContact ? 2 : -1, 0.01, "detail"};
+    Write<msg::SimEventPubSubType>("sim_events", "kind_" + std::to_string(static_cast<int>(kind)),
+                                   ToMsg(ev, meta));
+  }
+  HealthReport h;
+  h.node = kControllerNode;
+  h.state = HealthState::kDegraded;
+  h.processed = 100;
+  h.dropped = 2;
+  h.stale = 3;
+  h.input_age = kInf;
+  h.detail = "stale input";
+  Write<msg::HealthPubSubType>("health", "degraded", ToMsg(h, meta));
+  h.state = HealthState::kRunning;
+  h.input_age = 0.001;
+  h.detail.clear();
+  Write<msg::HealthPubSubType>("health", "running", ToMsg(h, meta));
+  return 0;
+}

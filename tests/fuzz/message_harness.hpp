@@ -1,0 +1,79 @@
+// The shared part of the message fuzz targets: fuzz input -> SerializedPayload -> the generated
+// PubSubType's deserialize -> the topic's adapter (stt::dds::FromMsg, the one place IDL meets the
+// core) for n = 2 and n = 3 -> the core. A sample the deserializer refuses never reaches the
+// stack (Fast DDS drops it); one the adapter refuses must be counted exactly once in the
+// DropCounter; one it accepts must hold finite, in-range values, checked by the target's own
+// `check`, which also feeds it to the core stage that consumes it. A target file names only its
+// PubSubType, its adapter call and its checks on core types, so an IDL rename touches the type
+// name and nothing else.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "stt/dds/adapters.hpp"
+#include "stt/scenario.hpp"
+#include "stt/types.hpp"
+
+namespace stt::fuzz {
+
+[[noreturn]] inline void Finding(const char* target, const std::string& what) {
+  std::fprintf(stderr, "%s: finding: %s\n", target, what.c_str());
+  std::abort();
+}
+
+// Aborts (a finding) unless `condition`.
+inline void Expect(bool condition, const char* target, const std::string& what) {
+  if (!condition) Finding(target, what);
+}
+
+inline bool FiniteOfLength(const Vec& v, int n) { return v.size() == n && v.allFinite(); }
+// A diagnostic vector: empty or finite of length n.
+inline bool EmptyOrFiniteOfLength(const Vec& v, int n) {
+  return v.size() == 0 || FiniteOfLength(v, n);
+}
+
+// The scenarios the core stages of the targets are built from (shipped case studies, one per
+// dimension), loaded once.
+const Scenario& ScenarioOfDimension(int n);
+
+// Deserializes `data` with PubSubType; nullptr-free: returns false when the deserializer refuses.
+template <class PubSubType>
+bool Deserialize(const std::uint8_t* data, std::size_t size, typename PubSubType::type& out) {
+  if (size == 0 || size > 65536) return false;  // no DDS sample of the stack is larger
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
+  std::memcpy(payload.data, data, size);
+  payload.length = static_cast<std::uint32_t>(size);
+  PubSubType type;
+  return type.deserialize(&payload, &out);
+}
+
+// convert(msg, n, drops) -> std::optional<Received<T>>; check(received, n) aborts on a finding.
+template <class PubSubType, class Convert, class Check>
+int FuzzMessage(const char* target, const std::uint8_t* data, std::size_t size, Convert convert,
+                Check check) {
+  typename PubSubType::type msg;
+  if (!Deserialize<PubSubType>(data, size, msg)) return 0;
+  for (int n : {2, 3}) {
+    dds::DropCounter drops;
+    const auto received = convert(msg, n, drops);
+    if (received) {
+      Expect(drops.total() == 0, target, "an accepted sample was counted as dropped");
+      check(*received, n);
+    } else {
+      Expect(drops.total() == 1, target,
+             "a rejected sample was counted " + std::to_string(drops.total()) + " times");
+      Expect(!drops.last_reason().empty(), target, "a rejected sample has no reason");
+    }
+  }
+  return 0;
+}
+
+}  // namespace stt::fuzz
