@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test job on a fresh Debian machine: install the Debian packages, build with warnings as
-# errors, check the one clang-format style, and run the whole ctest suite. Where the loopback
+# errors, check the one clang-format style, run the whole ctest suite, then the unit suite under
+# ASan + UBSan and every fuzz target for a bounded time (docs/FUZZING.md). Where the loopback
 # guard ../shared/tools/no-offhost-traffic exists (developer machines, CI) the suite runs inside
 # it, after the apt-get set-up (which needs the network): it fails if any packet leaves loopback.
 #
@@ -35,3 +36,36 @@ cmake --build "$build" -j"$(nproc)"
 echo "== ctest ${guard:+inside ${guard[0]}}"
 cd "$build"
 "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 "$@"
+
+# The unit suite once more under AddressSanitizer + UndefinedBehaviorSanitizer (gcc; a finding
+# aborts the test): every test that starts no DDS process (docs/FUZZING.md).
+echo "== unit suite under ASan + UBSan"
+sanitize_build=${STT_SANITIZE_BUILD_DIR:-$root/build-sanitize}
+cmake -S "$root" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release -DSTT_SANITIZE=ON \
+  -DSTT_BUILD_DDS=OFF -DSTT_BUILD_BENCHMARKS=OFF
+cmake --build "$sanitize_build" -j"$(nproc)"
+(cd "$sanitize_build" &&
+  ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 -E '^stt_processes_lib$')
+
+# Every libFuzzer target for a bounded time (clang, ASan + UBSan), starting from its committed
+# seeds and regressions; new inputs go to a scratch corpus, a crash leaves its input in
+# $fuzz_build/artifacts (commit it under tests/fuzz/regressions/<target>/ with the fix).
+fuzz_seconds=${STT_FUZZ_SECONDS:-20}
+echo "== fuzzing, ${fuzz_seconds} s per target"
+fuzz_build=${STT_FUZZ_BUILD_DIR:-$root/build-fuzz}
+cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DSTT_FUZZ=ON -DSTT_BUILD_BENCHMARKS=OFF
+cmake --build "$fuzz_build" -j"$(nproc)" --target stt_fuzz_all
+mkdir -p "$fuzz_build/artifacts"
+for target in "$fuzz_build"/tests/fuzz/fuzz_*; do
+  name=${target##*/fuzz_}
+  seeds=("$root/tests/fuzz/corpus/$name" "$root/tests/fuzz/regressions/$name")
+  [[ $name == scenario ]] && seeds+=("$root/deploy/scenarios" "$root/tests/data/scenarios")
+  scratch=$(mktemp -d)
+  echo "-- fuzz_$name"
+  ASAN_OPTIONS=halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    "$target" -max_total_time="$fuzz_seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$fuzz_build/artifacts/$name-" "$scratch" "${seeds[@]}"
+  rm -rf "$scratch"
+done

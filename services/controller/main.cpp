@@ -30,10 +30,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   using TubeReader = Reader<msg::Tube, msg::TubePubSubType>;
   const auto mode = rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue;
   Participant participant(kControllerNode, o.domain);
+  // Realtime: only samples the adapters accept reach the mailboxes (a writer flooding garbage on
+  // a topic cannot displace the newest valid sample); the refused ones count as dropped.
   StateReader states(participant, kPlantStateTopic,
-                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode);
+                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode,
+                     AcceptedByAdapter<msg::PlantState>(n));
   TubeReader tubes(participant, kTubeTopic, QosProfileName(kTubeTopic, rt, Endpoint::kReader),
-                   rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue);
+                   rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue,
+                   AcceptedByAdapter<msg::Tube>(n));
   Writer<msg::Command, msg::CommandPubSubType> commands(
       participant, kCommandTopic, QosProfileName(kCommandTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kControllerNode, o);
@@ -114,7 +118,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
         publish(u, s->value.t, s->meta.seq, s->meta.stamp_ns);
       }
     }
-    common.report.dropped = common.drops.total();
+    common.report.dropped = common.drops.total() + states.rejected() + tubes.rejected();
     common.report.deadline_missed = states.deadline_missed() + tubes.deadline_missed();
     common.report.detail = was_stale ? "stale input: bounded brake" : "";
     common.health.update(common.report, stamp, next_k);
@@ -123,7 +127,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   log.info(
       "published {} commands ({} with the stale brake), dropped {} messages; requested-deadline "
       "misses: plant state {}, tube {}",
-      common.report.processed, common.report.stale, common.drops.total(), states.deadline_missed(),
+      common.report.processed, common.report.stale, common.report.dropped, states.deadline_missed(),
       tubes.deadline_missed());
   return code;
 }

@@ -33,11 +33,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   using EstReader = Reader<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType>;
   const auto mode = rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue;
   Participant participant(kTubeGeneratorNode, o.domain);
+  // Realtime: only samples the adapters accept reach the mailboxes (as in the controller).
   StateReader states(participant, kPlantStateTopic,
-                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode);
+                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode,
+                     AcceptedByAdapter<msg::PlantState>(n));
   EstReader estimates(participant, kObstacleEstimatesTopic,
                       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kReader),
-                      rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue);
+                      rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue,
+                      AcceptedByAdapter<msg::ObstacleEstimates>(n));
   Writer<msg::Tube, msg::TubePubSubType> tubes(participant, kTubeTopic,
                                                QosProfileName(kTubeTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kTubeGeneratorNode, o);
@@ -114,7 +117,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
         common.report.input_age = std::max(common.report.input_age, Seconds(now - est->arrival));
     }
     common.report.state = HealthState::kRunning;
-    common.report.dropped = common.drops.total();
+    common.report.dropped = common.drops.total() + states.rejected() + estimates.rejected();
     common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
     common.health.update(common.report, stamp, next_k);
   }

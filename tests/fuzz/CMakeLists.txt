@@ -31,9 +31,12 @@ if(NOT STT_BUILD_DDS)
   return()
 endif()
 
+# The scenarios the message targets' core stages are built from (compiled once for all targets).
+add_library(stt_fuzz_support STATIC harness_scenarios.cpp)
+target_link_libraries(stt_fuzz_support PUBLIC stt_dds stt_stages PRIVATE stt_warnings)
+target_compile_definitions(stt_fuzz_support PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(name plant_state tube command obstacle_measurements obstacle_estimates sim_events health)
-  stt_add_fuzz_target(${name} SOURCES fuzz_${name}.cpp harness_scenarios.cpp
-                      LIBS stt_dds stt_stages)
+  stt_add_fuzz_target(${name} SOURCES fuzz_${name}.cpp LIBS stt_fuzz_support)
 endforeach()
 
 # Writes the message seed corpus (tests/fuzz/corpus/<name>/*.cdr is its committed output).

@@ -19,6 +19,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "stt/dds/adapters.hpp"
+#include "stt/dds/participant.hpp"
 #include "stt/scenario.hpp"
 #include "stt/types.hpp"
 
@@ -44,14 +45,15 @@ inline bool EmptyOrFiniteOfLength(const Vec& v, int n) {
 // dimension), loaded once.
 const Scenario& ScenarioOfDimension(int n);
 
-// Deserializes `data` with PubSubType; nullptr-free: returns false when the deserializer refuses.
+// Deserializes `data` as the stack's readers do (the generated PubSubType behind
+// stt::dds::NoThrowType); false when the deserializer refuses.
 template <class PubSubType>
 bool Deserialize(const std::uint8_t* data, std::size_t size, typename PubSubType::type& out) {
   if (size == 0 || size > 65536) return false;  // no DDS sample of the stack is larger
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
-  PubSubType type;
+  dds::NoThrowType<PubSubType> type;
   return type.deserialize(&payload, &out);
 }
 

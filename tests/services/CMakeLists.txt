@@ -74,3 +74,9 @@ set_tests_properties(stt_dds_multihost_discovery_server PROPERTIES SKIP_RETURN_C
 
 # Ctrl-C on a terminal (SIGINT to launch.sh's process group) leaves no process, no SHM file.
 stt_add_stack_test(stt_dds_ctrl_c_cleanup 70 ctrl_c.sh 300)
+
+# Garbage flood on rt/stt/plant_state during a realtime run (docs/FUZZING.md).
+add_executable(stt_flood_plant_state flood_plant_state.cpp)
+target_link_libraries(stt_flood_plant_state PRIVATE stt_dds stt_warnings)
+stt_add_stack_test(stt_dds_flood_plant_state 160 flood.sh 1000 $<TARGET_FILE:stt_flood_plant_state>)
+set_tests_properties(stt_dds_flood_plant_state PROPERTIES LABELS long)

@@ -14,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -86,12 +87,38 @@ class Matchable {
   virtual const std::string& description() const = 0;
 };
 
+// The generated PubSubType with a deserialize that never throws. The generated code catches only
+// Fast CDR's NotEnoughMemoryException; malformed bytes from any participant on the domain make
+// Fast CDR throw others (a BadParamException for a bad encapsulation header, a bad_alloc for a
+// huge sequence length), which would terminate the process from a DDS thread. Here they refuse
+// the sample (Fast DDS then drops it), counted per type in Failures().
+template <class PubSubType>
+class NoThrowType final : public PubSubType {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    bool decoded = false;
+    try {
+      decoded = PubSubType::deserialize(payload, data);
+    } catch (const std::exception&) {  // Fast CDR's exceptions derive from std::exception
+      decoded = false;
+    }
+    if (!decoded) ++Failures();
+    return decoded;
+  }
+  // Samples of this type refused by deserialize, in this process.
+  static std::atomic<std::uint64_t>& Failures() {
+    static std::atomic<std::uint64_t> failures{0};
+    return failures;
+  }
+};
+
 template <class Msg, class PubSubType>
 class Writer final : public Matchable {
  public:
   Writer(Participant& participant, const std::string& topic, const std::string& profile)
       : description_("writer of " + topic + " (profile " + profile + ")") {
-    eprosima::fastdds::dds::Topic* t = participant.topic(topic, [] { return new PubSubType(); });
+    eprosima::fastdds::dds::Topic* t =
+        participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
     writer_ = participant.create_writer(t, profile);
   }
   // False when DDS refused the sample (e.g. a reliable writer blocked beyond max_blocking_time).
@@ -131,11 +158,17 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
  public:
   enum class Mode { kQueue, kMailbox };
   using Message = Msg;
-  Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode)
+  // Mailbox mode with `accept`: a sample it refuses (e.g. one its adapter drops) never reaches
+  // the mailbox and is counted in rejected(), so a writer of garbage cannot displace the newest
+  // valid sample, however fast it publishes. `accept` runs on the DDS listener thread.
+  Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode,
+         std::function<bool(const Msg&)> accept = nullptr)
       : description_("reader of " + topic + " (profile " + profile + ")"),
         topic_(topic),
-        mode_(mode) {
-    eprosima::fastdds::dds::Topic* t = participant.topic(topic, [] { return new PubSubType(); });
+        mode_(mode),
+        accept_(std::move(accept)) {
+    eprosima::fastdds::dds::Topic* t =
+        participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
     reader_ = participant.create_reader(t, profile, mode == Mode::kMailbox ? this : nullptr);
   }
   ~Reader() override {
@@ -171,6 +204,11 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   }
   const std::string& description() const override { return description_; }
   const std::string& topic() const { return topic_; }
+  // Mailbox mode: samples `accept` refused so far, plus (any mode) those of this type that did
+  // not deserialize in this process.
+  std::uint64_t rejected() const {
+    return rejected_.load() + NoThrowType<PubSubType>::Failures().load();
+  }
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
@@ -180,6 +218,10 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
+      if (accept_ && !accept_(scratch_.msg)) {
+        ++rejected_;
+        continue;
+      }
       const auto now = std::chrono::steady_clock::now();
       const std::int64_t seq = scratch_.msg.header().seq();
       if (scratch_.count == 0 || seq != scratch_seq_) scratch_.first_arrival = now;
@@ -193,6 +235,8 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   std::string description_;
   std::string topic_;
   Mode mode_;
+  std::function<bool(const Msg&)> accept_;
+  std::atomic<std::uint64_t> rejected_{0};
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   Latest<Msg> scratch_;  // listener thread only
   std::int64_t scratch_seq_ = 0;

@@ -176,6 +176,16 @@ class IdleWatchdog {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+// The filter of a realtime (mailbox) reader: accepts a sample when its adapter does (dimension n).
+// The drop is counted by the reader (Reader::rejected()), not in a DropCounter.
+template <class Msg>
+std::function<bool(const Msg&)> AcceptedByAdapter(int n) {
+  return [n](const Msg& m) {
+    DropCounter refused;
+    return FromMsg(m, n, refused).has_value();
+  };
+}
+
 // Lockstep inputs of a stage: two queue-mode readers whose samples are validated (FromMsg: a
 // malformed one is dropped, counted and logged) and joined by their header seq.
 template <class ReaderA, class ReaderB>

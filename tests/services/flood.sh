@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Flood test: the realtime 2-D run through launch.sh while a participant publishes garbage on
+# rt/stt/plant_state as fast as it can (stt_flood_plant_state: bytes that do not deserialize and
+# well-formed samples the adapter drops). The run must still meet the task with zero collisions
+# and tube exits (lib.sh realtime_outcome_ok), the controller must keep its rate (commands >= 80 %
+# of rate x wall time), count the garbage it received as dropped, and never apply it (the plant
+# sees no more stale commands than 1 % of its steps: a displaced plant state would leave the
+# controller without input and the plant on the stale brake).
+#   flood.sh DOMAIN FLOOD_BINARY [SCENARIO]
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+domain=${1:?domain id}
+flood=${2:?stt_flood_plant_state binary}
+scenario=${3:-$STT_SOURCE_DIR/tests/services/data/realtime_2d.yaml}
+rate_hz=1000  # the controller's default --rate-hz
+
+spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
+  "$scenario" --realtime --out "$WORK/rt" --domain "$domain"
+launch_pid=$SPAWNED_PID
+spawn "$WORK/flood.log" "$flood" "$domain" "$PROFILE" 900
+flood_pid=$SPAWNED_PID
+rc=0; wait_pid "$launch_pid" 900 || rc=$?
+kill -TERM "$flood_pid" 2>/dev/null; wait_pid "$flood_pid" 30
+cat "$WORK/launch.log" "$WORK/flood.log"
+(( rc == 124 )) && fail "realtime run under flood timed out"
+grep -q '^flood: [1-9]' "$WORK/flood.log" || fail "the flooder published nothing"
+realtime_outcome_ok "$rc" "$WORK/rt/summary.json" ||
+  { tail -n 5 "$WORK"/rt/*.log >&2; fail "realtime run under flood exited $rc ($(exit_name "$rc"))"; }
+line=$(grep -o 'published [0-9]* commands ([0-9]* with the stale brake), dropped [0-9]* messages' \
+  "$WORK/rt/stt-controller.log" | tail -n 1)
+[[ -n $line ]] || fail "no final count in the controller's log"
+echo "controller: $line"
+python3 - "$WORK/rt/summary.json" "$WORK/rt/stack_report.json" "$line" "$rate_hz" <<'PY' || exit 1
+import json, re, sys
+summary, report = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+published, brake, dropped = map(int, re.findall(r"\d+", sys.argv[3]))
+rate, wall, steps = float(sys.argv[4]), summary["wall_time"], summary["steps"]
+print(f"wall {wall:.1f} s, steps {steps}, commands {published} ({published / wall:.0f}/s), "
+      f"dropped {dropped}, plant stale commands {report['stale_commands']}")
+ok = True
+if published < 0.8 * rate * wall:
+    print(f"FAIL: the controller did not keep its rate ({published / wall:.0f}/s < 0.8 x {rate:.0f})")
+    ok = False
+if dropped < 100:
+    print(f"FAIL: the controller counted {dropped} drops under the flood")
+    ok = False
+if report["stale_commands"] > 0.01 * steps:
+    print(f"FAIL: the plant ran {report['stale_commands']} steps on stale commands")
+    ok = False
+sys.exit(0 if ok else 1)
+PY
+echo "PASS flood on rt/stt/plant_state"
