@@ -42,7 +42,8 @@ class PlantSimulator {
 
   int run() {
     io_.health_tick(health_, 0, 0, true);
-    if (const std::string unmatched = io_.wait_for_stack(o_.match_timeout); !unmatched.empty()) {
+    if (const std::string unmatched = io_.wait_for_stack(o_.match_timeout, o_.extra_readers);
+        !unmatched.empty()) {
       log_.error("{}", unmatched);
       return kExitFault;
     }

@@ -1,7 +1,7 @@
 // Fuzz target: bytes of rt/stt/sim_events (the plant's run control: started, finished, aborted,
 // faults, contacts; every stage leaves its loop on finished/aborted) -> SimEvent adapter.
 #include "message_harness.hpp"
-#include "stt_msgs/msg/SimEventsPubSubTypes.h"
+#include "stt_msgs/msg/SimEventPubSubTypes.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace stt::fuzz;

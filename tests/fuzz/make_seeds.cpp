@@ -18,7 +18,7 @@
 #include "stt_msgs/msg/ObstacleEstimatesPubSubTypes.h"
 #include "stt_msgs/msg/ObstacleMeasurementsPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
-#include "stt_msgs/msg/SimEventsPubSubTypes.h"
+#include "stt_msgs/msg/SimEventPubSubTypes.h"
 #include "stt_msgs/msg/TubePubSubTypes.h"
 
 namespace {

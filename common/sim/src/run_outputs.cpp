@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "stt/plant/spacecraft_allocation.hpp"
+
 namespace stt {
 namespace {
 
@@ -42,9 +44,12 @@ nlohmann::ordered_json ExtremeToJson(const CertificateExtreme& x, double ratio) 
 
 }  // namespace
 
-OutputFile::OutputFile(std::filesystem::path path) : path_(std::move(path)) {
+OutputFile::OutputFile(std::filesystem::path path)
+    : path_(std::move(path)), buffer_(new char[kBufferBytes]) {
   file_ = std::fopen(path_.c_str(), "w");
   if (file_ == nullptr) fail("cannot open", errno);
+  // Our own buffer: with a null one glibc ignores the size and picks its own.
+  if (std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferBytes) != 0) fail("cannot buffer", errno);
 }
 
 OutputFile::~OutputFile() {
@@ -58,13 +63,17 @@ void OutputFile::fail(const char* what, int error) const {
 
 void OutputFile::write(std::string_view bytes) {
   if (file_ == nullptr) fail("write to closed file", EBADF);
+  // Flush before a write that would not fit, so the stream never writes part of `bytes`.
+  if (buffered_ + bytes.size() >= kBufferBytes) flush();
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
     fail("cannot write", errno);
   }
+  buffered_ += bytes.size();
 }
 
 void OutputFile::flush() {
   if (file_ != nullptr && std::fflush(file_) != 0) fail("cannot write", errno);
+  buffered_ = 0;
 }
 
 void OutputFile::close() {
@@ -95,10 +104,12 @@ nlohmann::ordered_json JsonVec(const Vec& v) {
   return out;
 }
 
-RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, OutputOptions options)
+RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, OutputOptions options,
+                                 const Vec& spacecraft_inertia)
     : directory_(directory),
       n_(dimension),
       options_(options),
+      spacecraft_inertia_(spacecraft_inertia),
       trace_(CreatedFolder(directory) / "trace.csv"),
       obstacles_(std::filesystem::path(directory) / "obstacles.csv") {
   if (options_.trace_every < 1 || options_.obstacles_every < 1) {
@@ -110,7 +121,9 @@ RunOutputWriter::RunOutputWriter(const std::string& directory, int dimension, Ou
   }
   header += ",r";
   for (int i = 0; i < n_; ++i) header += ",tau" + std::to_string(i);
-  header += ",e1,clearance,crowded,clamped\n";
+  header += ",e1,clearance,crowded,clamped";
+  if (spacecraft_inertia_.size() > 0) header += ",tau_body0,tau_body1,tau_body2";
+  header += "\n";
   trace_.write(header);
   std::string obstacle_header = "t,id";
   for (int i = 0; i < n_; ++i) obstacle_header += ",o" + std::to_string(i);
@@ -141,7 +154,16 @@ void RunOutputWriter::write_step(const StepRecord& r, const std::vector<Obstacle
     line_ += ',';
     AppendNumber(line_, r.clearance);
     line_ += ',' + std::to_string(r.tube.crowded);
-    line_ += r.tube.lambda_clamped ? ",1\n" : ",0\n";
+    line_ += r.tube.lambda_clamped ? ",1" : ",0";
+    if (spacecraft_inertia_.size() > 0) {
+      const Eigen::Vector3d body =
+          plant::AllocatedBodyTorque(spacecraft_inertia_, r.state.x, r.control.tau);
+      for (int i = 0; i < 3; ++i) {
+        line_ += ',';
+        AppendNumber(line_, body[i]);
+      }
+    }
+    line_ += '\n';
     trace_.write(line_);
   }
   if (r.k % options_.obstacles_every == 0) {
@@ -187,6 +209,20 @@ nlohmann::ordered_json CertificateToJson(const CertificateReport& c) {
     }
     entry["outside"] = ExtremeToJson(e.outside, e.outside_ratio());
     j[ToString(e.quantity)] = std::move(entry);
+  }
+  // Spacecraft with plant.body_torque_max only: every other summary keeps its keys.
+  if (c.body_torque.present) {
+    const BodyTorqueCheck& b = c.body_torque;
+    nlohmann::ordered_json entry;
+    entry["observed"] = JsonVec(b.observed);
+    entry["bound"] = JsonVec(b.bound);
+    entry["limit"] = JsonVec(b.limit);
+    entry["ratio"] = JsonNumber(b.ratio());
+    entry["holds"] = b.holds();
+    entry["t"] = b.samples > 0 ? JsonNumber(b.t) : nullptr;
+    entry["samples"] = b.samples;
+    entry["exceedances"] = b.exceedances;
+    j["body_torque"] = std::move(entry);
   }
   return j;
 }

@@ -1,8 +1,13 @@
 #include "stt/dds/service.hpp"
 
+#include <sched.h>
+
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,6 +15,7 @@
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 
+#include "stt/dds/security.hpp"
 #include "stt/dds/topics.hpp"
 
 namespace stt::dds {
@@ -41,6 +47,10 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
   app.add_option("--domain", o.domain, "DDS domain id")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
+  app.add_option("--secure", o.secure,
+                 "DDS-Security folder of deploy/security/make-keys.sh (ca.pem, governance.p7s, "
+                 "<node>/cert.pem, key.pem, permissions.p7s): authenticated, encrypted, "
+                 "access-controlled participant (default: plain DDS)");
   app.add_option("--out", o.out, "output folder (log file, readiness file, run outputs)");
   app.add_flag("--realtime", o.realtime,
                "run on wall time with the latest inputs (default: the scenario's sim.clock)");
@@ -57,6 +67,19 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
   app.add_option("--health-period", o.health_period, "s between health messages")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--rt-priority", o.rt_priority,
+                 "realtime: run the process (and every DDS thread it creates) under SCHED_FIFO "
+                 "with this priority, so a loaded host does not starve the 1 kHz loop (0: off; "
+                 "not permitted: a warning, normal scheduling)")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
+  app.add_option("--partition", o.partition,
+                 "DDS partition of the run (every publisher and subscriber; deploy/launch.sh "
+                 "picks one per run so that two stacks on one domain never match)");
+  app.add_option("--extra-readers", o.extra_readers,
+                 "readers outside the stack (e.g. stt-record) each writer must also match before "
+                 "its first sample")
+      ->check(CLI::Range(0, 100));
 }
 
 void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_help) {
@@ -65,6 +88,11 @@ void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_hel
       ->capture_default_str();
   app.add_option("--idle-timeout", o.idle_timeout_s,
                  "lockstep: s without input after the start before giving up")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--stale-fault", o.stale_fault_s,
+                 "realtime: s of continuously stale or missing inputs (the stage holding its safe "
+                 "behaviour) before it exits with a fault")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }
@@ -103,6 +131,7 @@ Scenario PrepareService(ServiceOptions& options, const ServiceEndpoints& endpoin
     readers.push_back(QosProfileName(t, options.realtime, Endpoint::kReader));
   }
   LoadProfiles(options.profile, writers, readers);
+  SetParticipantSetup({options.partition, LossyDropPercentFromEnvironment()});
   return scenario;
 }
 
@@ -129,8 +158,16 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
   Scenario scenario;
   try {
     scenario = PrepareService(options, endpoints);
+    if (!options.secure.empty()) {
+      const SecurityFiles files = SecurityFilesFor(options.secure, node);
+      CheckSecurityFiles(files, std::time(nullptr));
+      EnableSecurity(files);
+    }
   } catch (const ScenarioError& e) {
     log->error("scenario '{}' rejected: {}", options.scenario, e.what());
+    return kExitConfig;
+  } catch (const SecurityError& e) {
+    log->error("security files rejected: {}", e.what());
     return kExitConfig;
   } catch (const ConfigError& e) {
     log->error("profile rejected: {}", e.what());
@@ -139,10 +176,28 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
     log->error("configuration error: {}", e.what());
     return kExitConfig;
   }
-  log->info("scenario '{}' ({}), profile '{}', domain {}, clock {}", scenario.name,
-            options.scenario, options.profile, options.domain,
-            options.realtime ? "realtime" : "lockstep");
+  log->info("scenario '{}' ({}), profile '{}', domain {}, partition '{}', clock {}, {}{}",
+            scenario.name, options.scenario, options.profile, options.domain, options.partition,
+            options.realtime ? "realtime" : "lockstep",
+            options.secure.empty() ? std::string("plain DDS (no security)")
+                                   : "DDS-Security from '" + options.secure + "'",
+            GetParticipantSetup().lossy_udp_drop_percent < 0
+                ? ""
+                : ", LOSSY test UDP transport dropping " +
+                      std::to_string(GetParticipantSetup().lossy_udp_drop_percent) +
+                      "% of DATA submessages");
   InstallStopHandlers();
+  if (options.realtime && options.rt_priority > 0) {
+    // Before any DDS entity: the threads Fast DDS creates inherit the policy.
+    sched_param param{};
+    param.sched_priority = options.rt_priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &param) == 0) {
+      log->info("scheduling: SCHED_FIFO priority {}", options.rt_priority);
+    } else {
+      log->warn("--rt-priority {}: SCHED_FIFO not permitted ({}); normal scheduling",
+                options.rt_priority, std::strerror(errno));
+    }
+  }
   try {
     const int code = run(scenario, options, *log);
     log->info("exit code {}", code);
@@ -191,6 +246,9 @@ bool StageCommon::join(const std::vector<MatchRequirement>& endpoints, const std
                        spdlog::logger& log) {
   health.update(report, 0, 0, true);
   std::vector<MatchRequirement> all = endpoints;
+  for (MatchRequirement& r : all) {
+    if (r.endpoint->is_writer()) r.count += options.extra_readers;
+  }
   all.push_back({&events, 1});
   const std::string unmatched = WaitForMatches(all, options.match_timeout, StopFlag());
   if (!unmatched.empty()) {

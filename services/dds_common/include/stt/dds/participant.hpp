@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -27,7 +28,11 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "stt/dds/input_watch.hpp"
+#include <spdlog/spdlog.h>
+
 #include "stt/dds/realtime_buffer.hpp"
+#include "stt/dds/topics.hpp"
 
 namespace stt::dds {
 
@@ -49,6 +54,31 @@ class DdsError : public std::runtime_error {
 // the missing profile. Call once per process.
 void LoadProfiles(const std::string& path, const std::vector<std::string>& writer_profiles,
                   const std::vector<std::string>& reader_profiles);
+
+// What every participant of this process gets beyond its XML profile, set once by the service
+// skeleton before the first participant exists (PrepareService).
+struct ParticipantSetup {
+  // The run's DDS partition: every publisher and subscriber joins it, so two stacks on one domain
+  // never match ("" = the default partition). Chosen by deploy/launch.sh (--partition).
+  std::string partition;
+  // Tests only: >= 0 replaces the profile's transports by Fast DDS's test UDPv4 transport (UDP
+  // only, 127.0.0.1 whitelisted) dropping this percentage of the DATA submessages it sends
+  // (environment STT_DDS_LOSSY_UDP_DROP_PERCENT, 0..100). -1: the profile's transports.
+  int lossy_udp_drop_percent = -1;
+};
+// Throws ConfigError for a partition with DDS wildcard characters (* ? [ ] \) or a drop
+// percentage outside 0..100.
+void SetParticipantSetup(const ParticipantSetup& setup);
+const ParticipantSetup& GetParticipantSetup();
+// STT_DDS_LOSSY_UDP_DROP_PERCENT as a percentage (-1 when unset); throws ConfigError naming the
+// variable and its value when it is not an integer in 0..100.
+int LossyDropPercentFromEnvironment();
+
+// A single-writer topic's reader follows one writer: the first it hears from. A sample of
+// another writer is rejected (counted, the first one logged) while the followed writer is
+// alive; after kWriterSilence without a sample from it, the next writer is followed instead
+// (a restarted stage takes over). Health has several writers and is not checked.
+inline constexpr std::chrono::milliseconds kWriterSilence{1000};
 
 class Participant {
  public:
@@ -85,6 +115,8 @@ class Matchable {
   virtual ~Matchable() = default;
   virtual int matched() const = 0;
   virtual const std::string& description() const = 0;
+  // Writers' match counts also include readers outside the stack (ServiceOptions::extra_readers).
+  virtual bool is_writer() const { return false; }
 };
 
 // The generated PubSubType with a deserialize that never throws. The generated code catches only
@@ -135,6 +167,7 @@ class Writer final : public Matchable {
     return status.current_count;
   }
   const std::string& description() const override { return description_; }
+  bool is_writer() const override { return true; }
 
  private:
   std::string description_;
@@ -158,21 +191,33 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
  public:
   enum class Mode { kQueue, kMailbox };
   using Message = Msg;
-  // Mailbox mode with `accept`: a sample it refuses (e.g. one its adapter drops) never reaches
-  // the mailbox and is counted in rejected(), so a writer of garbage cannot displace the newest
-  // valid sample, however fast it publishes. `accept` runs on the DDS listener thread.
+  // Mailbox mode with `wake`: the listener notifies it after each new sample and on every
+  // liveliness change of the matched writers (the realtime loop waits on it, never polls).
+  // With `accept`: a sample it refuses (e.g. one its adapter drops) never reaches the mailbox
+  // (or take()) and is counted in rejected(), so a writer of garbage cannot displace the newest
+  // valid sample, however fast it publishes, nor become the followed writer. `accept` runs on
+  // the thread that takes (the DDS listener thread in mailbox mode).
   Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode,
-         std::function<bool(const Msg&)> accept = nullptr)
+         InputSignal* wake = nullptr, std::function<bool(const Msg&)> accept = nullptr)
       : description_("reader of " + topic + " (profile " + profile + ")"),
         topic_(topic),
         mode_(mode),
-        accept_(std::move(accept)) {
+        wake_(wake),
+        accept_(std::move(accept)),
+        single_writer_(topic != kHealthTopic) {
     eprosima::fastdds::dds::Topic* t =
         participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
     reader_ = participant.create_reader(t, profile, mode == Mode::kMailbox ? this : nullptr);
   }
   ~Reader() override {
     if (reader_ != nullptr) reader_->set_listener(nullptr);
+    if (rejected() > 0) {
+      spdlog::warn(
+          "{}: rejected {} samples ({} refused by the adapter, {} of writers other than the one it "
+          "follows, {} undecodable of this type in this process)",
+          description_, rejected(), rejected_by_accept_.load(), rejected_by_writer_.load(),
+          NoThrowType<PubSubType>::Failures().load());
+    }
   }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
@@ -181,7 +226,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   bool take(Msg& out) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK) {
-      if (info.valid_data) return true;
+      if (info.valid_data && accepted(out) && from_followed_writer(info)) return true;
     }
     return false;
   }
@@ -202,45 +247,114 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     reader_->get_requested_deadline_missed_status(status);
     return static_cast<std::uint64_t>(status.total_count);
   }
+  // Liveliness (QoS: automatic, a lease of a few periods): true once a writer that was alive
+  // lost it (killed, hung, or its host gone) and none is alive now; noticed within the lease.
+  bool writer_lost() {
+    eprosima::fastdds::dds::LivelinessChangedStatus status;
+    reader_->get_liveliness_changed_status(status);
+    if (status.alive_count > 0) ever_alive_ = true;
+    return ever_alive_ && status.alive_count == 0;
+  }
+  // Matched writers alive / not alive now, and the requested lease (s) of the reader's QoS.
+  struct LivelinessCounts {
+    int alive = 0;
+    int not_alive = 0;
+    double lease_s = 0.0;
+  };
+  LivelinessCounts liveliness() const {
+    eprosima::fastdds::dds::LivelinessChangedStatus status;
+    reader_->get_liveliness_changed_status(status);
+    const auto lease = reader_->get_qos().liveliness().lease_duration;
+    return {status.alive_count, status.not_alive_count,
+            static_cast<double>(lease.seconds) + 1e-9 * static_cast<double>(lease.nanosec)};
+  }
   const std::string& description() const override { return description_; }
   const std::string& topic() const { return topic_; }
-  // Mailbox mode: samples `accept` refused so far, plus (any mode) those of this type that did
-  // not deserialize in this process.
+  // Every sample of this reader refused before the stage saw it (any thread): by `accept`
+  // (adapter), by the writer check (another writer than the followed one), plus those of this
+  // type that did not deserialize in this process. The stages add it to their `dropped`.
   std::uint64_t rejected() const {
-    return rejected_.load() + NoThrowType<PubSubType>::Failures().load();
+    return rejected_by_accept_.load(std::memory_order_relaxed) +
+           rejected_by_writer_.load(std::memory_order_relaxed) +
+           NoThrowType<PubSubType>::Failures().load(std::memory_order_relaxed);
   }
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+  void on_liveliness_changed(
+      eprosima::fastdds::dds::DataReader* /*reader*/,
+      const eprosima::fastdds::dds::LivelinessChangedStatus& /*s*/) override {
+    if (wake_ != nullptr) wake_->notify();
+  }
+  // The `accept` filter (adapter check), before the writer check so that garbage never becomes
+  // the followed writer.
+  bool accepted(const Msg& msg) {
+    if (!accept_ || accept_(msg)) return true;
+    rejected_by_accept_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  // The writer check (kWriterSilence); called by the one thread that takes from this reader.
+  bool from_followed_writer(const eprosima::fastdds::dds::SampleInfo& info) {
+    if (!single_writer_) return true;
+    const auto now = std::chrono::steady_clock::now();
+    const eprosima::fastrtps::rtps::GUID_t& writer = info.sample_identity.writer_guid();
+    if (!following_ || writer == followed_ || now - last_sample_ > kWriterSilence) {
+      if (following_ && writer != followed_) {
+        spdlog::info(
+            "{}: following writer {} (the previous one was silent for {} ms)", description_,
+            GuidText(writer),
+            std::chrono::duration_cast<std::chrono::milliseconds>(now - last_sample_).count());
+      }
+      following_ = true;
+      followed_ = writer;
+      last_sample_ = now;
+      return true;
+    }
+    if (rejected_by_writer_.fetch_add(1, std::memory_order_relaxed) == 0) {
+      spdlog::warn("{}: rejected a sample of writer {}, it follows writer {} (another stack?)",
+                   description_, GuidText(writer), GuidText(followed_));
+    }
+    return false;
+  }
+  static std::string GuidText(const eprosima::fastrtps::rtps::GUID_t& guid) {
+    std::ostringstream text;
+    text << guid;
+    return text.str();
+  }
   // DDS listener thread: takes into its own scratch sample (the listener's allocations never
   // reach the control thread) and hands it over through the mailbox.
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      if (accept_ && !accept_(scratch_.msg)) {
-        ++rejected_;
-        continue;
-      }
+      if (!info.valid_data || !accepted(scratch_.msg) || !from_followed_writer(info)) continue;
       const auto now = std::chrono::steady_clock::now();
-      const std::int64_t seq = scratch_.msg.header().seq();
+      const std::int64_t seq = scratch_.msg.seq();
       if (scratch_.count == 0 || seq != scratch_seq_) scratch_.first_arrival = now;
       scratch_seq_ = seq;
       scratch_.arrival = now;
       ++scratch_.count;
       mailbox_.write(scratch_);
+      if (wake_ != nullptr) wake_->notify();
     }
   }
 
   std::string description_;
   std::string topic_;
   Mode mode_;
+  InputSignal* wake_ = nullptr;
   std::function<bool(const Msg&)> accept_;
-  std::atomic<std::uint64_t> rejected_{0};
+  bool ever_alive_ = false;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   Latest<Msg> scratch_;  // listener thread only
   std::int64_t scratch_seq_ = 0;
   RealtimeBuffer<Latest<Msg>> mailbox_;
+  // Writer check state: the thread that takes only; the count is read by any.
+  bool single_writer_;
+  bool following_ = false;
+  eprosima::fastrtps::rtps::GUID_t followed_;
+  std::chrono::steady_clock::time_point last_sample_;
+  std::atomic<std::uint64_t> rejected_by_writer_{0};
+  std::atomic<std::uint64_t> rejected_by_accept_{0};
 };
 
 // One endpoint and how many remote endpoints it must match before the process starts.
