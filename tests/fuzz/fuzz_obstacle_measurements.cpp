@@ -22,8 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const stt::TrackerStage& tracker = n == 2 ? planar : spatial;
         const auto result = tracker.Step(stt::TrackerState{}, b.measurements, b.t);
         for (const stt::Obstacle& o : result.estimates.estimates) {
-          Expect(o.center.size() == n && o.velocity.size() == n && !std::isnan(o.radius), kTarget,
-                 "the tracker made an estimate of the wrong length or a NaN radius");
+          Expect(FiniteOfLength(o.center, n) && FiniteOfLength(o.velocity, n) &&
+                     std::isfinite(o.radius) && o.radius > 0.0,
+                 kTarget, "the tracker made an estimate of the wrong length or a non-finite field");
         }
       });
 }

@@ -1,8 +1,10 @@
 // Writes the seed corpus of the message fuzz targets: serialized samples (as a DataWriter sends
 // them: encapsulation header + CDR) of every topic type, built from core values through the
 // adapters (ToMsg), valid ones of dimension 2 and 3 and a few the adapters must reject.
-//   stt_fuzz_make_seeds OUT_DIR   (writes OUT_DIR/<target>/<name>.cdr; tests/fuzz/corpus is its
-//                                  committed output)
+//   stt_fuzz_make_seeds OUT_DIR [REGRESSIONS_DIR]
+// writes OUT_DIR/<target>/<name>.cdr (tests/fuzz/corpus is its committed output) and, given
+// REGRESSIONS_DIR (tests/fuzz/regressions), the rebuilt inputs of findings whose fuzzer inputs no
+// longer decode after an IDL change (docs/FUZZING.md, findings 3 and 4).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,11 +49,42 @@ void Write(const std::string& target, const std::string& name, typename PubSubTy
 
 Vec V(int n, double value) { return Vec::Constant(n, value); }
 
+// Finding 3: members near INT32_MAX (only >= 1 was checked) overflowed the int32 sum when the tube
+// law merged two close estimates. Finding 4: finite but huge measurement values (positions,
+// radii, times far apart) made the tracker's prediction overflow into a NaN radius.
+void WriteRegressions(const fs::path& dir, const Meta& meta) {
+  namespace msg = stt_msgs::msg;
+  g_out = dir;
+  constexpr std::int32_t kBig = std::numeric_limits<std::int32_t>::max();
+  for (int n : {2, 3}) {
+    const std::string d = std::to_string(n) + "d";
+    EstimateBatch e;
+    e.t = 0.002;
+    e.output.estimates = {{0, V(n, 2.0), V(n, 0.0), 0.4, kBig},
+                          {1, V(n, 2.1), V(n, 0.0), 0.4, kBig}};
+    Write<msg::ObstacleEstimatesPubSubType>("obstacle_estimates", "members_overflow_" + d,
+                                            ToMsg(e, meta));
+    e.output.estimates = {{0, V(n, 2.0), V(n, 0.0), 0.4, kBig - 1},
+                          {1, V(n, 2.1), V(n, 0.0), 0.4, 2}};
+    Write<msg::ObstacleEstimatesPubSubType>("obstacle_estimates", "members_sum_overflow_" + d,
+                                            ToMsg(e, meta));
+    MeasurementBatch z;
+    z.t = 1e300;
+    z.measurements = {{0, 0.0, V(n, 1.0), 0.3}, {0, 1e300, V(n, 1.0), 0.3}};
+    Write<msg::ObstacleMeasurementsPubSubType>("obstacle_measurements",
+                                               "huge_time_gap_nan_radius_" + d, ToMsg(z, meta));
+    z.t = 0.002;
+    z.measurements = {{0, 0.002, V(n, 1e308), 1.5e308}, {1, 0.002, V(n, -1e308), 1.5e308}};
+    Write<msg::ObstacleMeasurementsPubSubType>("obstacle_measurements",
+                                               "huge_radius_nan_radius_" + d, ToMsg(z, meta));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUT_DIR\n", argv[0]);
+  if (argc != 2 && argc != 3) {
+    std::fprintf(stderr, "usage: %s OUT_DIR [REGRESSIONS_DIR]\n", argv[0]);
     return 2;
   }
   g_out = argv[1];
@@ -121,5 +154,6 @@ int main(int argc, char** argv) {
   h.input_age = 0.001;
   h.detail.clear();
   Write<msg::HealthPubSubType>("health", "running", ToMsg(h, meta));
+  if (argc == 3) WriteRegressions(argv[2], meta);
   return 0;
 }

@@ -110,6 +110,31 @@ TEST(Adapters, EstimatesRoundTripAndDrop) {
   b.output.estimates[0].members = 0;
   EXPECT_FALSE(FromMsg(ToMsg(b, kMeta), 2, drops));
   EXPECT_EQ(drops.total(), 2u);
+  // The members of a batch count original obstacles: their total must fit in int32 (the tube
+  // law's merges sum them).
+  b.output.estimates[0].members = std::numeric_limits<std::int32_t>::max();
+  b.output.estimates.push_back(b.output.estimates[0]);
+  EXPECT_FALSE(FromMsg(ToMsg(b, kMeta), 2, drops));
+  EXPECT_EQ(drops.total(), 3u);
+  EXPECT_NE(drops.last_reason().find("members total"), std::string::npos) << drops.last_reason();
+  b.output.estimates[0].members = std::numeric_limits<std::int32_t>::max() - 1;
+  b.output.estimates[1].members = 1;
+  EXPECT_TRUE(FromMsg(ToMsg(b, kMeta), 2, drops));
+}
+
+TEST(Adapters, MeasurementsBeyondTheTrackersMagnitudeBoundAreDropped) {
+  const double big = 2.0 * stt::kTrackerMaxMagnitude;
+  DropCounter drops;
+  const auto one = [](double t, double x, double radius) {
+    return MeasurementBatch{0.0, {{1, t, V({x, 0.0}), radius}}};
+  };
+  EXPECT_TRUE(FromMsg(ToMsg(one(0.0, stt::kTrackerMaxMagnitude, 0.2), kMeta), 2, drops));
+  EXPECT_FALSE(FromMsg(ToMsg(one(big, 0.0, 0.2), kMeta), 2, drops));
+  EXPECT_FALSE(FromMsg(ToMsg(one(0.0, -big, 0.2), kMeta), 2, drops));
+  EXPECT_FALSE(FromMsg(ToMsg(one(0.0, 0.0, big), kMeta), 2, drops));
+  EXPECT_FALSE(FromMsg(ToMsg(MeasurementBatch{big, {}}, kMeta), 2, drops));
+  EXPECT_EQ(drops.total(), 4u);
+  EXPECT_NE(drops.last_reason().find("beyond"), std::string::npos) << drops.last_reason();
 }
 
 TEST(Adapters, TubeRoundTripAndDrop) {

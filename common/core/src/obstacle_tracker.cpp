@@ -27,6 +27,16 @@ TrackState Predict(const TrackState& track, double t, double q) {
   return out;
 }
 
+bool WithinMagnitude(double value) { return std::abs(value) <= kTrackerMaxMagnitude; }
+
+bool Usable(const ObstacleMeasurement& m, int n) {
+  if (m.position.size() != n || !WithinMagnitude(m.t) || !WithinMagnitude(m.radius)) return false;
+  for (Eigen::Index i = 0; i < m.position.size(); ++i) {
+    if (!WithinMagnitude(m.position[i])) return false;  // also false for NaN
+  }
+  return m.radius >= 0.0;
+}
+
 }  // namespace
 
 ObstacleTracker::ObstacleTracker(int dimension, TrackerParameters parameters)
@@ -48,8 +58,7 @@ TrackerState ObstacleTracker::update(const TrackerState& state,
   const double r = std::max(p_.position_noise * p_.position_noise, kMinVariance);
   const double q = p_.acceleration_noise * p_.acceleration_noise;
   for (const ObstacleMeasurement& m : z) {
-    if (m.position.size() != n_ || !m.position.allFinite() || !std::isfinite(m.t) ||
-        !std::isfinite(m.radius) || m.radius < 0.0) {
+    if (!Usable(m, n_)) {
       ++out.rejected;
       continue;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 
@@ -21,7 +22,11 @@ Obstacle EnclosingBall(const Obstacle& a, const Obstacle& b) {
   const double dist = diff.norm();
   Obstacle out;
   out.id = std::min(a.id, b.id);
-  out.members = a.members + b.members;
+  // Saturates instead of overflowing: members comes from the wire (an adapter bounds the batch's
+  // total to int32, so the exact sum fits there) and is a diagnostic count.
+  const std::int64_t members = std::int64_t{a.members} + std::int64_t{b.members};
+  out.members = static_cast<std::int32_t>(
+      std::min<std::int64_t>(members, std::numeric_limits<std::int32_t>::max()));
   const double wa = a.radius / (a.radius + b.radius);
   out.velocity = wa * a.velocity + (1.0 - wa) * b.velocity;
   if (dist + b.radius <= a.radius) {  // b inside a

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 #include "stt/dds/topics.hpp"
@@ -56,6 +58,14 @@ class Check {
   }
   double finite(double value, const char* field) {
     if (ok() && !std::isfinite(value)) fail(std::string(field) + " is not finite");
+    return value;
+  }
+  // Finite with |value| <= bound.
+  double bounded(double value, double bound, const char* field) {
+    if (ok() && !(std::abs(value) <= bound)) {
+      fail(std::string(field) + " = " + std::to_string(value) + " is beyond +-" +
+           std::to_string(bound));
+    }
     return value;
   }
   double positive(double value, const char* field) {
@@ -278,15 +288,21 @@ std::optional<Received<MeasurementBatch>> FromMsg(const msg::ObstacleMeasurement
                                                   DropCounter& drops) {
   Check c(kObstacleMeasurementsTopic);
   Received<MeasurementBatch> r{c.header(m, kWorldFrame), {}};
-  r.value.t = c.finite(m.t(), "t");
+  r.value.t = c.bounded(m.t(), kTrackerMaxMagnitude, "t");
   r.value.measurements.reserve(m.measurements().size());
   for (const msg::ObstacleMeasurement& e : m.measurements()) {
     ObstacleMeasurement z;
     z.id = e.id();
     c.require(z.id >= 0, "measurements.id is negative");
-    z.t = c.finite(e.t(), "measurements.t");
+    // Bounded as the tracker requires (kTrackerMaxMagnitude): it rejects larger values too, but
+    // here the whole batch is refused and counted with its reason.
+    z.t = c.bounded(e.t(), kTrackerMaxMagnitude, "measurements.t");
     z.position = c.vec(e.position(), n, "measurements.position");
+    for (Eigen::Index i = 0; i < z.position.size(); ++i) {
+      c.bounded(z.position[i], kTrackerMaxMagnitude, "measurements.position");
+    }
     z.radius = c.positive(e.radius(), "measurements.radius");
+    c.bounded(z.radius, kTrackerMaxMagnitude, "measurements.radius");
     r.value.measurements.push_back(std::move(z));
   }
   if (!c.done(drops)) return std::nullopt;
@@ -301,6 +317,7 @@ std::optional<Received<EstimateBatch>> FromMsg(const msg::ObstacleEstimates& m, 
   r.value.output.merges = m.merges();
   c.require(m.merges() >= 0, "merges is negative");
   r.value.output.estimates.reserve(m.estimates().size());
+  std::int64_t members_total = 0;  // original obstacles in the batch: the merges' sums stay below
   for (const msg::ObstacleEstimate& e : m.estimates()) {
     Obstacle o;
     o.id = e.id();
@@ -309,6 +326,10 @@ std::optional<Received<EstimateBatch>> FromMsg(const msg::ObstacleEstimates& m, 
     o.radius = c.positive(e.radius(), "estimates.radius");
     o.members = e.members();
     c.require(o.members >= 1, "estimates.members must be >= 1");
+    members_total += o.members;
+    c.require(members_total <= std::numeric_limits<std::int32_t>::max(),
+              "estimates.members total " + std::to_string(members_total) +
+                  " exceeds 2147483647 (the batch's count of original obstacles is int32)");
     r.value.output.estimates.push_back(std::move(o));
   }
   if (!c.done(drops)) return std::nullopt;

@@ -77,6 +77,21 @@ TEST(ObstacleTracker, DropsAndCountsNonFiniteOrMisshapenMeasurements) {
   EXPECT_EQ(s.tracks.size(), 1u);
 }
 
+// A huge finite time gap used to overflow the prediction (dt^3) into a NaN radius.
+TEST(ObstacleTracker, DropsAndCountsMeasurementsBeyondTheMagnitudeBound) {
+  const ObstacleTracker tracker(2, Params(0.0));
+  const double big = 2.0 * kTrackerMaxMagnitude;
+  const TrackerState s = tracker.update({}, {ObstacleMeasurement{0, 0.0, V2(1.0, 1.0), 0.2},
+                                             ObstacleMeasurement{0, big, V2(1, 1), 0.2},
+                                             ObstacleMeasurement{1, 0.0, V2(-big, 0.0), 0.2},
+                                             ObstacleMeasurement{2, 0.0, V2(0.0, 0.0), big}});
+  EXPECT_EQ(s.rejected, 3);
+  ASSERT_EQ(s.tracks.size(), 1u);
+  for (const Obstacle& o : tracker.estimates(s, kTrackerMaxMagnitude).estimates) {
+    EXPECT_TRUE(std::isfinite(o.radius) && o.center.allFinite());
+  }
+}
+
 TEST(ObstacleTracker, MergesEstimatesThatBreakAssumptionFour) {
   const ObstacleTracker tracker(2, Params(0.0));
   const TrackerState s = tracker.update({}, {ObstacleMeasurement{0, 0.0, V2(0.0, 0.0), 0.2},

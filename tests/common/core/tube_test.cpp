@@ -525,5 +525,18 @@ TEST(TubeClosedLoop, AnUnsafeSetFasterThanK2PushesTheCentreIntoTheMarginAndIsRep
   EXPECT_TRUE(k2_refused);
 }
 
+// members comes from the wire; a sum beyond int32 used to overflow (UBSan: signed overflow).
+TEST(MergeCloseObstacles, SaturatesTheMembersCountInsteadOfOverflowing) {
+  Obstacle a = MakeObstacle(0, V2(0.0, 0.0), 0.4, V2(0.0, 0.0));
+  Obstacle b = MakeObstacle(1, V2(0.1, 0.0), 0.4, V2(0.0, 0.0));
+  a.members = b.members = std::numeric_limits<std::int32_t>::max();
+  const MergeResult merged = MergeCloseObstacles({a, b}, 0.5);
+  ASSERT_EQ(merged.obstacles.size(), 1u);
+  EXPECT_EQ(merged.obstacles[0].members, std::numeric_limits<std::int32_t>::max());
+  a.members = 2;
+  b.members = 3;
+  EXPECT_EQ(MergeCloseObstacles({a, b}, 0.5).obstacles[0].members, 5);
+}
+
 }  // namespace
 }  // namespace stt

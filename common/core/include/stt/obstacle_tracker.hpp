@@ -11,6 +11,12 @@
 
 namespace stt {
 
+// Largest magnitude of a measurement's time (s), position components and radius (units) the
+// tracker fuses. Far beyond any workspace or run, and small enough that the filter's arithmetic
+// (dt^3 in the process noise, squared innovations) stays finite: a measurement beyond it is
+// rejected like a non-finite one (a huge finite value used to overflow into a NaN radius).
+inline constexpr double kTrackerMaxMagnitude = 1e9;
+
 struct ObstacleMeasurement {
   std::int32_t id = 0;
   double t = 0.0;       // s, time the position was measured
@@ -40,7 +46,8 @@ struct TrackState {
 
 struct TrackerState {
   std::map<std::int32_t, TrackState> tracks;
-  std::int64_t rejected = 0;  // measurements dropped as non-finite or of the wrong dimension
+  std::int64_t rejected = 0;  // measurements dropped: non-finite, beyond kTrackerMaxMagnitude,
+                              // of the wrong dimension, or out of order
 };
 
 struct TrackerOutput {

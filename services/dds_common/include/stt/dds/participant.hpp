@@ -28,8 +28,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include "stt/dds/input_watch.hpp"
 #include <spdlog/spdlog.h>
+#include "stt/dds/input_watch.hpp"
 
 #include "stt/dds/realtime_buffer.hpp"
 #include "stt/dds/topics.hpp"
