@@ -9,7 +9,10 @@ function(stt_add_test name)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main stt_warnings)
   target_compile_definitions(${name} PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              STT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Label gtest: the GoogleTests start no DDS process; deploy/run-tests.sh runs them sanitized
+  # (target stt_gtests builds them all).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gtest)
+  set_property(GLOBAL APPEND PROPERTY STT_GTEST_TARGETS ${name})
 endfunction()
 
 add_subdirectory(common/core)
@@ -22,6 +25,12 @@ add_subdirectory(services/tools)
 add_subdirectory(services/design)
 add_subdirectory(services/campaign)
 add_subdirectory(fuzz)
+# The sanitized subset of deploy/run-tests.sh: every GoogleTest (label gtest) and every fuzz
+# replay (label fuzz_replay), built by these two targets without the rest of the tree.
+get_property(stt_gtest_targets GLOBAL PROPERTY STT_GTEST_TARGETS)
+add_custom_target(stt_gtests DEPENDS ${stt_gtest_targets})
+get_property(stt_fuzz_replays GLOBAL PROPERTY STT_FUZZ_REPLAYS)
+add_custom_target(stt_fuzz_replays DEPENDS ${stt_fuzz_replays})
 if(STT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

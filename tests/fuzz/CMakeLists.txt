@@ -14,7 +14,8 @@ function(stt_add_fuzz_target name)
   target_link_libraries(stt_fuzz_replay_${name} PRIVATE ${arg_LIBS} stt_warnings)
   target_compile_definitions(stt_fuzz_replay_${name} PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME stt_fuzz_replay_${name} COMMAND stt_fuzz_replay_${name} ${inputs})
-  set_tests_properties(stt_fuzz_replay_${name} PROPERTIES TIMEOUT 120)
+  set_tests_properties(stt_fuzz_replay_${name} PROPERTIES TIMEOUT 120 LABELS fuzz_replay)
+  set_property(GLOBAL APPEND PROPERTY STT_FUZZ_REPLAYS stt_fuzz_replay_${name})
   if(STT_FUZZ)
     add_executable(fuzz_${name} ${arg_SOURCES})
     target_link_libraries(fuzz_${name} PRIVATE ${arg_LIBS} stt_warnings)
@@ -39,11 +40,15 @@ foreach(name plant_state tube command obstacle_measurements obstacle_estimates s
   stt_add_fuzz_target(${name} SOURCES fuzz_${name}.cpp LIBS stt_fuzz_support)
 endforeach()
 
-# Writes the message seed corpus (tests/fuzz/corpus/<name>/*.cdr is its committed output).
-add_executable(stt_fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(stt_fuzz_make_seeds PRIVATE stt_dds stt_warnings)
+# The bag reader (stt-replay's and stt-bag's input): a .db3 file or an offered_qos_profiles text.
+stt_add_fuzz_target(bag SOURCES fuzz_bag.cpp LIBS stt_bag)
 
-# One target building every fuzz_<name> (STT_FUZZ=ON only).
+# Writes the message and bag seed corpus (tests/fuzz/corpus/<name>/ is its committed output).
+add_executable(stt_fuzz_make_seeds make_seeds.cpp)
+target_link_libraries(stt_fuzz_make_seeds PRIVATE stt_dds stt_bag stt_warnings)  # stt_bag: SQLite too
+
+# One target building every fuzz_<name> (STT_FUZZ=ON only); stt_fuzz_replays (tests/CMakeLists.txt)
+# builds every replay.
 get_property(stt_fuzz_targets GLOBAL PROPERTY STT_FUZZ_TARGETS)
 if(stt_fuzz_targets)
   add_custom_target(stt_fuzz_all DEPENDS ${stt_fuzz_targets})

@@ -4,7 +4,11 @@
 //   stt_fuzz_make_seeds OUT_DIR [REGRESSIONS_DIR]
 // writes OUT_DIR/<target>/<name>.cdr (tests/fuzz/corpus is its committed output) and, given
 // REGRESSIONS_DIR (tests/fuzz/regressions), the rebuilt inputs of findings whose fuzzer inputs no
-// longer decode after an IDL change (docs/FUZZING.md, findings 3 and 4).
+// longer decode after an IDL change (docs/FUZZING.md, findings 3 and 4). The bag target's seeds
+// (OUT_DIR/bag/: a small bag database and offered_qos_profiles texts) are written by the bag
+// writer the recorder uses.
+#include <sqlite3.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +16,8 @@
 #include <string>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "stt/bag/bag.hpp"
 
 #include "stt/dds/adapters.hpp"
 #include "stt/dds/topics.hpp"
@@ -48,6 +54,68 @@ void Write(const std::string& target, const std::string& name, typename PubSubTy
 }
 
 Vec V(int n, double value) { return Vec::Constant(n, value); }
+
+template <class PubSubType>
+std::vector<std::uint8_t> Bytes(typename PubSubType::type msg) {
+  PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&msg)());
+  if (!type.serialize(&msg, &payload)) std::exit(1);
+  return {payload.data, payload.data + payload.length};
+}
+
+void WriteText(const std::string& target, const std::string& name, const std::string& text) {
+  fs::create_directories(g_out / target);
+  std::ofstream(g_out / target / name, std::ios::binary) << text;
+}
+
+// The bag target's seeds: offered_qos_profiles texts and a bag of two topics written by BagWriter,
+// compacted to 512-byte pages without WAL (a standalone file of a few KB that the fuzzer can
+// mutate within its -max_len).
+void WriteBagSeeds(const Meta& meta) {
+  namespace msg = stt_msgs::msg;
+  stt::bag::Qos reliable;
+  reliable.history = 1;
+  reliable.depth = 10;
+  reliable.deadline_ns = 100000000;
+  reliable.liveliness = 3;
+  reliable.liveliness_lease_ns = 1500000000;
+  stt::bag::Qos best_effort;
+  best_effort.reliability = 2;
+  best_effort.durability = 1;
+  const std::string qos = stt::bag::QosProfilesYaml({reliable, best_effort});
+  WriteText("bag", "qos_two_profiles.yaml", qos);
+  WriteText("bag", "qos_infinite.yaml", stt::bag::QosProfilesYaml({stt::bag::Qos{}}));
+  const fs::path dir = fs::temp_directory_path() / "stt_fuzz_make_seeds_bag";
+  fs::remove_all(dir);
+  std::string db_path;
+  {
+    stt::bag::BagWriter writer(dir.string(), 100, 1000.0);
+    const std::int64_t state = writer.add_topic(stt::bag::RosTopicName(kPlantStateTopic),
+                                                "stt_msgs/msg/PlantState", qos, {});
+    const std::int64_t event = writer.add_topic(stt::bag::RosTopicName(kSimEventsTopic),
+                                                "stt_msgs/msg/SimEvent", qos, {"ros2idl", "x"});
+    for (int i = 0; i < 3; ++i) {
+      const auto b = Bytes<msg::PlantStatePubSubType>(
+          ToMsg(stt::PlantState{0.001 * i, V(2, 0.5), V(2, -0.1)}, meta));
+      writer.write(state, 1000 + i, b.data(), b.size());
+    }
+    const auto e = Bytes<msg::SimEventPubSubType>(
+        ToMsg(SimEvent{0.0, SimEventKind::kRunStarted, -1, 0.0, ""}, meta));
+    writer.write(event, 999, e.data(), e.size());
+    writer.close();
+    db_path = writer.db_path();
+  }
+  sqlite3* db = nullptr;
+  if (sqlite3_open(db_path.c_str(), &db) != SQLITE_OK ||
+      sqlite3_exec(db, "PRAGMA journal_mode=DELETE; PRAGMA page_size=512; VACUUM;", nullptr,
+                   nullptr, nullptr) != SQLITE_OK) {
+    std::fprintf(stderr, "cannot compact %s: %s\n", db_path.c_str(), sqlite3_errmsg(db));
+    std::exit(1);
+  }
+  sqlite3_close(db);
+  fs::copy_file(db_path, g_out / "bag" / "two_topics.db3", fs::copy_options::overwrite_existing);
+  fs::remove_all(dir);
+}
 
 // Finding 3: members near INT32_MAX (only >= 1 was checked) overflowed the int32 sum when the tube
 // law merged two close estimates. Finding 4: finite but huge measurement values (positions,
@@ -134,6 +202,43 @@ int main(int argc, char** argv) {
                                    ToMsg(stt::PlantState{0.0, Vec(), Vec()}, meta));
   Write<msg::ObstacleMeasurementsPubSubType>("obstacle_measurements", "empty",
                                              ToMsg(MeasurementBatch{}, meta));
+  // One refused sample per adapter check that a target's properties guard, so that the replay
+  // (not only a fuzzing run) fails when the check is lost (docs/FUZZING.md, "Every target can
+  // fail").
+  {
+    stt::TubeSample tube;
+    tube.t = 0.001;
+    tube.center = tube.center_rate = V(2, 0.0);
+    tube.radius = 0.5;
+    tube.nearest_distance = kNaN;
+    Write<msg::TubePubSubType>("tube", "nan_nearest_distance", ToMsg(tube, meta));
+    stt::ControlOutput u;
+    u.tau = V(2, 1.0);
+    u.e1 = kNaN;
+    Write<msg::CommandPubSubType>("command", "nan_e1", ToMsg(CommandSample{0.001, u}, meta));
+    u.e1 = 0.1;
+    u.tau = Vec::Constant(2, kInf);
+    Write<msg::CommandPubSubType>("command", "infinite_tau", ToMsg(CommandSample{0.001, u}, meta));
+    MeasurementBatch z;
+    z.t = 0.002;
+    z.measurements = {{0, 0.002, V(2, 2.0), 0.0}};
+    Write<msg::ObstacleMeasurementsPubSubType>("obstacle_measurements", "zero_radius",
+                                               ToMsg(z, meta));
+    EstimateBatch e;
+    e.t = 0.002;
+    e.output.estimates = {{0, V(2, 2.0), V(2, 0.0), 0.4, 0}};
+    Write<msg::ObstacleEstimatesPubSubType>("obstacle_estimates", "zero_members", ToMsg(e, meta));
+    Write<msg::SimEventPubSubType>(
+        "sim_events", "unknown_kind",
+        ToMsg(SimEvent{0.5, static_cast<SimEventKind>(200), -1, 0.0, ""}, meta));
+    HealthReport h;
+    h.node = kControllerNode;
+    h.state = static_cast<HealthState>(200);
+    Write<msg::HealthPubSubType>("health", "unknown_state", ToMsg(h, meta));
+    h.state = HealthState::kRunning;
+    h.node.clear();
+    Write<msg::HealthPubSubType>("health", "empty_node", ToMsg(h, meta));
+  }
   for (SimEventKind kind :
        {SimEventKind::kContact, SimEventKind::kRunStarted, SimEventKind::kRunFinished,
         SimEventKind::kFault, SimEventKind::kRunAborted}) {
@@ -154,6 +259,7 @@ int main(int argc, char** argv) {
   h.input_age = 0.001;
   h.detail.clear();
   Write<msg::HealthPubSubType>("health", "running", ToMsg(h, meta));
+  WriteBagSeeds(meta);
   if (argc == 3) WriteRegressions(argv[2], meta);
   return 0;
 }

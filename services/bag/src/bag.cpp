@@ -35,11 +35,19 @@ void PutDuration(std::ostringstream& out, const char* key, std::int64_t ns) {
   out << "  " << key << ":\n    sec: " << sec << "\n    nsec: " << nsec << "\n";
 }
 
-std::int64_t GetDuration(const YAML::Node& node) {
+// A duration of offered_qos_profiles in ns: one of the infinite forms (rmw's, or Fast DDS's
+// 2147483647 s 4294967295 ns), else sec >= 0 and nsec in [0, 1e9), so that the sum fits int64
+// (a bag's text is input: a negative or huge sec or nsec overflowed it, docs/FUZZING.md).
+std::int64_t GetDuration(const YAML::Node& node, const char* key) {
   if (!node) return Qos::kInfiniteNs;
   const auto sec = node["sec"].as<std::int64_t>(kInfiniteSec);
   const auto nsec = node["nsec"].as<std::int64_t>(kInfiniteNsec);
   if (sec >= kInfiniteSec || (sec == 2147483647 && nsec == 4294967295)) return Qos::kInfiniteNs;
+  if (sec < 0 || nsec < 0 || nsec >= 1000000000) {
+    throw BagError("offered_qos_profiles: " + std::string(key) + " sec " + std::to_string(sec) +
+                   ", nsec " + std::to_string(nsec) +
+                   " is not a duration (sec >= 0, nsec in [0, 999999999], or infinite)");
+  }
   return sec * 1000000000 + nsec;
 }
 
@@ -127,10 +135,11 @@ std::vector<Qos> ParseQosProfilesYaml(const std::string& text) {
       q.depth = n["depth"].as<int>(0);
       q.reliability = n["reliability"].as<int>(1);
       q.durability = n["durability"].as<int>(2);
-      q.deadline_ns = GetDuration(n["deadline"]);
-      q.lifespan_ns = GetDuration(n["lifespan"]);
+      q.deadline_ns = GetDuration(n["deadline"], "deadline");
+      q.lifespan_ns = GetDuration(n["lifespan"], "lifespan");
       q.liveliness = n["liveliness"].as<int>(1);
-      q.liveliness_lease_ns = GetDuration(n["liveliness_lease_duration"]);
+      q.liveliness_lease_ns =
+          GetDuration(n["liveliness_lease_duration"], "liveliness_lease_duration");
       out.push_back(q);
     }
   } catch (const YAML::Exception& e) {
