@@ -45,36 +45,20 @@ echo "== ctest ${guard:+inside ${guard[0]}}"
 cd "$build"
 "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 "$@"
 
-# Opt-in steps (docs/FUZZING.md, "CI"): neither has yet been measured green within the CI budget
-# on the 2-core machine, so each runs only when asked for.
-#   STT_CI_SANITIZE=1  the unit suite once more under ASan + UBSan (gcc, a second full build of
-#                      the non-DDS targets; LeakSanitizer works here and stays on)
-#   STT_CI_FUZZ=1      the clang build of the fuzz targets only, then each for STT_FUZZ_SECONDS
-#                      (default 20; 8 targets: ~3 min of fuzzing after the build)
-if [[ ${STT_CI_SANITIZE:-0} == 1 ]]; then
-  # Every test that starts no DDS process; a finding aborts the test.
-  echo "== unit suite under ASan + UBSan"
-  sanitize_build=${STT_SANITIZE_BUILD_DIR:-$root/build-sanitize}
-  cmake -S "$root" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release -DSTT_SANITIZE=ON \
-    -DSTT_BUILD_DDS=OFF -DSTT_BUILD_BENCHMARKS=OFF
-  cmake --build "$sanitize_build" -j"$(nproc)"
-  (cd "$sanitize_build" &&
-    ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 -E '^stt_processes_lib$')
-else
-  echo "== unit suite under ASan + UBSan: skipped (STT_CI_SANITIZE=1 runs it)"
-fi
-
-# Every libFuzzer target for a bounded time (clang, ASan + UBSan), starting from its committed
-# seeds and regressions; new inputs go to a scratch corpus, a crash leaves its input in
-# $fuzz_build/artifacts (commit it under tests/fuzz/regressions/<target>/ with the fix). Only the
-# fuzz targets are built (and what they link), not the rest of the tree.
+# Opt-in steps (docs/FUZZING.md, "CI": not yet measured green to the end on the 2-core machine):
+#   STT_CI_FUZZ=1      the clang build (ASan + UBSan + libFuzzer) of the fuzz targets only (and
+#                      what they link), then every target for STT_FUZZ_SECONDS (default 20) from
+#                      its committed seeds and regressions; new inputs go to a scratch corpus, a
+#                      crash leaves its input in $fuzz_build/artifacts (commit it under
+#                      tests/fuzz/regressions/<target>/ with the fix).
+#   STT_CI_SANITIZE=1  the whole non-DDS suite once more under ASan + UBSan (gcc, a second build;
+#                      not clang: clang 14's ASan runtime aborts at start-up in closed_loop_tests).
 if [[ ${STT_CI_FUZZ:-0} == 1 ]]; then
   fuzz_seconds=${STT_FUZZ_SECONDS:-20}
   fuzz_names=(scenario plant_state tube command obstacle_measurements obstacle_estimates sim_events
-    health)
-  echo "== fuzzing, ${fuzz_seconds} s per target"
+    health bag)
   fuzz_build=${STT_FUZZ_BUILD_DIR:-$root/build-fuzz}
+  echo "== fuzz targets (clang, ASan + UBSan + libFuzzer), ${fuzz_seconds} s each"
   cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     -DSTT_FUZZ=ON -DSTT_BUILD_BENCHMARKS=OFF
   cmake --build "$fuzz_build" -j"$(nproc)" --target "${fuzz_names[@]/#/fuzz_}"
@@ -83,15 +67,31 @@ if [[ ${STT_CI_FUZZ:-0} == 1 ]]; then
     target=$fuzz_build/tests/fuzz/fuzz_$name
     seeds=("$root/tests/fuzz/corpus/$name" "$root/tests/fuzz/regressions/$name")
     [[ $name == scenario ]] && seeds+=("$root/deploy/scenarios" "$root/tests/data/scenarios")
+    max_len=4096  # the stack's samples and scenarios are smaller; the bag seed is 5.5 KB
+    [[ $name == bag ]] && max_len=16384
     scratch=$(mktemp -d)
     echo "-- fuzz_$name"
     # -max_total_time bounds the run; -timeout (s per input) and -rss_limit_mb bound one input.
     ASAN_OPTIONS=halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      timeout $((fuzz_seconds + 120)) "$target" -max_total_time="$fuzz_seconds" -max_len=4096 \
+      timeout $((fuzz_seconds + 120)) "$target" -max_total_time="$fuzz_seconds" -max_len=$max_len \
       -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$fuzz_build/artifacts/$name-" "$scratch" "${seeds[@]}"
     rm -rf "$scratch"
   done
 else
   echo "== fuzzing: skipped (STT_CI_FUZZ=1 runs it)"
+fi
+
+if [[ ${STT_CI_SANITIZE:-0} == 1 ]]; then
+  # Every test that starts no DDS process; a finding aborts the test.
+  echo "== the whole non-DDS suite under ASan + UBSan"
+  sanitize_build=${STT_SANITIZE_BUILD_DIR:-$root/build-sanitize}
+  cmake -S "$root" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release -DSTT_SANITIZE=ON \
+    -DSTT_BUILD_DDS=OFF -DSTT_BUILD_BENCHMARKS=OFF
+  cmake --build "$sanitize_build" -j"$(nproc)"
+  (cd "$sanitize_build" &&
+    ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 -E '^stt_processes_lib$')
+else
+  echo "== whole non-DDS suite under ASan + UBSan: skipped (STT_CI_SANITIZE=1 runs it)"
 fi
