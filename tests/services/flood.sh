@@ -2,7 +2,7 @@
 # Flood test: the realtime 2-D run through launch.sh while a participant publishes garbage on
 # rt/stt/plant_state as fast as it can (stt_flood_plant_state: bytes that do not deserialize and
 # well-formed samples the adapter drops). The run must still meet the task with zero collisions
-# and tube exits (lib.sh realtime_outcome_ok), the controller must keep its rate (commands >= 80 %
+# and tube exits (lib.sh degraded_realtime_outcome_ok: the flood costs CPU), the controller must keep its rate (commands >= 80 %
 # of rate x wall time: a displaced plant state leaves it without input, and it publishes nothing
 # that cycle), count the garbage it received as dropped, and never apply it (the plant drops no
 # malformed command or tube).
@@ -13,17 +13,18 @@ flood=${2:?stt_flood_plant_state binary}
 scenario=${3:-$STT_SOURCE_DIR/tests/services/data/realtime_2d.yaml}
 rate_hz=1000  # the controller's default --rate-hz
 
+partition=stt-flood-$$  # the run's partition, which the flooder joins
 spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
-  "$scenario" --realtime --out "$WORK/rt" --domain "$domain"
+  "$scenario" --realtime --out "$WORK/rt" --domain "$domain" --partition "$partition"
 launch_pid=$SPAWNED_PID
-spawn "$WORK/flood.log" "$flood" "$domain" "$PROFILE" 900
+spawn "$WORK/flood.log" "$flood" "$domain" "$PROFILE" 900 "$partition"
 flood_pid=$SPAWNED_PID
 rc=0; wait_pid "$launch_pid" 900 || rc=$?
 kill -TERM "$flood_pid" 2>/dev/null; wait_pid "$flood_pid" 30
 cat "$WORK/launch.log" "$WORK/flood.log"
 (( rc == 124 )) && fail "realtime run under flood timed out"
 grep -q '^flood: [1-9]' "$WORK/flood.log" || fail "the flooder published nothing"
-realtime_outcome_ok "$rc" "$WORK/rt/summary.json" ||
+degraded_realtime_outcome_ok "$rc" "$WORK/rt/summary.json" ||
   { tail -n 5 "$WORK"/rt/*.log >&2; fail "realtime run under flood exited $rc ($(exit_name "$rc"))"; }
 line=$(grep -o 'published [0-9]* commands ([0-9]* with the stale brake), dropped [0-9]* messages' \
   "$WORK/rt/stt-controller.log" | tail -n 1)

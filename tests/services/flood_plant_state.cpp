@@ -72,8 +72,8 @@ std::vector<std::uint8_t> Serialized(const stt::PlantState& s, std::int64_t seq)
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: %s DOMAIN PROFILE_XML SECONDS\n", argv[0]);
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr, "usage: %s DOMAIN PROFILE_XML SECONDS [PARTITION]\n", argv[0]);
     return 2;
   }
   const int domain = std::stoi(argv[1]);
@@ -83,6 +83,8 @@ int main(int argc, char** argv) {
   const std::string writer_profile =
       stt::dds::QosProfileName(stt::dds::kPlantStateTopic, true, stt::dds::Endpoint::kWriter);
   stt::dds::LoadProfiles(argv[2], {writer_profile}, {});
+  // The run's partition (launch.sh --partition): in another one the stack never sees the flood.
+  if (argc == 5) stt::dds::SetParticipantSetup({argv[4], -1});
   stt::dds::Participant participant("stt-flood", domain);
   auto* topic =
       participant.topic(stt::dds::kPlantStateTopic, [] { return new RawPlantStateType(); });
