@@ -539,6 +539,18 @@ BagReader::BagReader(const std::string& path) {
       throw BagError("bag file '" + db_path_ + "' is not an SQLite database");
     }
   }
+  // A refused bag must not leak its connection (the destructor does not run when the constructor
+  // throws; docs/FUZZING.md, finding 6): every throw below closes it first.
+  try {
+    OpenAndCheck();
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+void BagReader::OpenAndCheck() {
   // Read-write open (not immutable) so that a WAL left by a killed recorder is replayed.
   if (sqlite3_open_v2(db_path_.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK &&
       (sqlite3_close(db_),

@@ -165,6 +165,7 @@ class BagReader {
                 const std::function<bool(const BagMessage&)>& f) const;
 
  private:
+  void OpenAndCheck();  // the constructor's SQLite part; throws BagError
   std::string db_path_;
   sqlite3* db_ = nullptr;
   std::vector<TopicInfo> topics_;
