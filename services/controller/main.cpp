@@ -42,12 +42,16 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   using TubeReader = Reader<msg::Tube, msg::TubePubSubType>;
   const auto mode = rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue;
   Participant participant(kControllerNode, o.domain);
-  // Realtime: each new state (and a liveliness change of either input) wakes the loop.
+  // Realtime: each new state (and a liveliness change of either input) wakes the loop. Only
+  // samples the adapters accept reach the mailboxes (a writer flooding garbage on a topic cannot
+  // displace the newest valid sample); the refused ones count as dropped.
   InputSignal wake;
   StateReader states(participant, kPlantStateTopic,
-                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake);
+                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake,
+                     AcceptedByAdapter<msg::PlantState>(n));
   TubeReader tubes(participant, kTubeTopic, QosProfileName(kTubeTopic, rt, Endpoint::kReader),
-                   rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue, &wake);
+                   rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue, &wake,
+                   AcceptedByAdapter<msg::Tube>(n));
   Writer<msg::Command, msg::CommandPubSubType> commands(
       participant, kCommandTopic, QosProfileName(kCommandTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kControllerNode, o);
@@ -185,7 +189,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
       common.report.state = was_stale ? HealthState::kDegraded : HealthState::kRunning;
       if (!was_stale) common.report.detail.clear();
     }
-    common.report.dropped = common.drops.total();
+    common.report.dropped = common.drops.total() + states.rejected() + tubes.rejected();
     common.report.deadline_missed = states.deadline_missed() + tubes.deadline_missed();
     common.health.update(common.report, stamp, next_k);
   }
@@ -193,7 +197,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   log.info(
       "published {} commands ({} with the stale brake), dropped {} messages; requested-deadline "
       "misses: plant state {}, tube {}",
-      common.report.processed, common.report.stale, common.drops.total(), states.deadline_missed(),
+      common.report.processed, common.report.stale, common.report.dropped, states.deadline_missed(),
       tubes.deadline_missed());
   return code;
 }

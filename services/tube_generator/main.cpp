@@ -44,12 +44,16 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   using EstReader = Reader<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType>;
   const auto mode = rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue;
   Participant participant(kTubeGeneratorNode, o.domain);
-  InputSignal wake;  // realtime: each new plant state wakes the loop
+  // Realtime: each new plant state wakes the loop; only samples the adapters accept reach the
+  // mailboxes (as in the controller).
+  InputSignal wake;
   StateReader states(participant, kPlantStateTopic,
-                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake);
+                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake,
+                     AcceptedByAdapter<msg::PlantState>(n));
   EstReader estimates(participant, kObstacleEstimatesTopic,
                       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kReader),
-                      rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue);
+                      rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue, nullptr,
+                      AcceptedByAdapter<msg::ObstacleEstimates>(n));
   Writer<msg::Tube, msg::TubePubSubType> tubes(participant, kTubeTopic,
                                                QosProfileName(kTubeTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kTubeGeneratorNode, o);
@@ -204,7 +208,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
           g.state == StaleGuard::State::kFresh ? HealthState::kRunning : HealthState::kDegraded;
       common.report.input_age = OldestHealthAge(state_age, est_age);
     }
-    common.report.dropped = common.drops.total();
+    common.report.dropped = common.drops.total() + states.rejected() + estimates.rejected();
     common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
     common.health.update(common.report, stamp, next_k);
   }

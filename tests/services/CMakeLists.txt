@@ -149,3 +149,9 @@ set_tests_properties(stt_dds_lossy_10_realtime_meets_the_2d_case
                      stt_dds_realtime_under_cpu_load_only_brakes PROPERTIES LABELS long)
 # Recording and replay (ROS 2 bags): tests/services/bag, domains 110-119.
 add_subdirectory(bag)
+
+# Garbage flood on rt/stt/plant_state during a realtime run (docs/FUZZING.md).
+add_executable(stt_flood_plant_state flood_plant_state.cpp)
+target_link_libraries(stt_flood_plant_state PRIVATE stt_dds stt_warnings)
+stt_add_stack_test(stt_dds_flood_plant_state 160 flood.sh 1000 $<TARGET_FILE:stt_flood_plant_state>)
+set_tests_properties(stt_dds_flood_plant_state PROPERTIES LABELS long)

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -155,12 +156,38 @@ class Matchable {
   virtual bool is_writer() const { return false; }
 };
 
+// The generated PubSubType with a deserialize that never throws. The generated code catches only
+// Fast CDR's NotEnoughMemoryException; malformed bytes from any participant on the domain make
+// Fast CDR throw others (a BadParamException for a bad encapsulation header, a bad_alloc for a
+// huge sequence length), which would terminate the process from a DDS thread. Here they refuse
+// the sample (Fast DDS then drops it), counted per type in Failures().
+template <class PubSubType>
+class NoThrowType final : public PubSubType {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    bool decoded = false;
+    try {
+      decoded = PubSubType::deserialize(payload, data);
+    } catch (const std::exception&) {  // Fast CDR's exceptions derive from std::exception
+      decoded = false;
+    }
+    if (!decoded) ++Failures();
+    return decoded;
+  }
+  // Samples of this type refused by deserialize, in this process.
+  static std::atomic<std::uint64_t>& Failures() {
+    static std::atomic<std::uint64_t> failures{0};
+    return failures;
+  }
+};
+
 template <class Msg, class PubSubType>
 class Writer final : public Matchable {
  public:
   Writer(Participant& participant, const std::string& topic, const std::string& profile)
       : description_("writer of " + topic + " (profile " + profile + ")") {
-    eprosima::fastdds::dds::Topic* t = participant.topic(topic, [] { return new PubSubType(); });
+    eprosima::fastdds::dds::Topic* t =
+        participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
     writer_ = participant.create_writer(t, profile);
   }
   // False when DDS refused the sample (e.g. a reliable writer blocked beyond max_blocking_time).
@@ -203,21 +230,30 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   using Message = Msg;
   // Mailbox mode with `wake`: the listener notifies it after each new sample and on every
   // liveliness change of the matched writers (the realtime loop waits on it, never polls).
+  // With `accept`: a sample it refuses (e.g. one its adapter drops) never reaches the mailbox
+  // (or take()) and is counted in rejected(), so a writer of garbage cannot displace the newest
+  // valid sample, however fast it publishes, nor become the followed writer. `accept` runs on
+  // the thread that takes (the DDS listener thread in mailbox mode).
   Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode,
-         InputSignal* wake = nullptr)
+         InputSignal* wake = nullptr, std::function<bool(const Msg&)> accept = nullptr)
       : description_("reader of " + topic + " (profile " + profile + ")"),
         topic_(topic),
         mode_(mode),
         wake_(wake),
+        accept_(std::move(accept)),
         single_writer_(topic != kHealthTopic) {
-    eprosima::fastdds::dds::Topic* t = participant.topic(topic, [] { return new PubSubType(); });
+    eprosima::fastdds::dds::Topic* t =
+        participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
     reader_ = participant.create_reader(t, profile, mode == Mode::kMailbox ? this : nullptr);
   }
   ~Reader() override {
     if (reader_ != nullptr) reader_->set_listener(nullptr);
     if (rejected() > 0) {
-      spdlog::warn("{}: rejected {} samples of writers other than the one it follows", description_,
-                   rejected());
+      spdlog::warn(
+          "{}: rejected {} samples ({} refused by the adapter, {} of writers other than the one it "
+          "follows, {} undecodable of this type in this process)",
+          description_, rejected(), rejected_by_accept_.load(), rejected_by_writer_.load(),
+          NoThrowType<PubSubType>::Failures().load());
     }
   }
   Reader(const Reader&) = delete;
@@ -227,7 +263,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   bool take(Msg& out) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK) {
-      if (info.valid_data && from_followed_writer(info)) return true;
+      if (info.valid_data && accepted(out) && from_followed_writer(info)) return true;
     }
     return false;
   }
@@ -271,8 +307,14 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   }
   const std::string& description() const override { return description_; }
   const std::string& topic() const { return topic_; }
-  // Samples rejected because another writer than the followed one sent them (any thread).
-  std::uint64_t rejected() const { return rejected_.load(std::memory_order_relaxed); }
+  // Every sample of this reader refused before the stage saw it (any thread): by `accept`
+  // (adapter), by the writer check (another writer than the followed one), plus those of this
+  // type that did not deserialize in this process. The stages add it to their `dropped`.
+  std::uint64_t rejected() const {
+    return rejected_by_accept_.load(std::memory_order_relaxed) +
+           rejected_by_writer_.load(std::memory_order_relaxed) +
+           NoThrowType<PubSubType>::Failures().load(std::memory_order_relaxed);
+  }
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
@@ -280,6 +322,13 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
       eprosima::fastdds::dds::DataReader* /*reader*/,
       const eprosima::fastdds::dds::LivelinessChangedStatus& /*s*/) override {
     if (wake_ != nullptr) wake_->notify();
+  }
+  // The `accept` filter (adapter check), before the writer check so that garbage never becomes
+  // the followed writer.
+  bool accepted(const Msg& msg) {
+    if (!accept_ || accept_(msg)) return true;
+    rejected_by_accept_.fetch_add(1, std::memory_order_relaxed);
+    return false;
   }
   // The writer check (kWriterSilence); called by the one thread that takes from this reader.
   bool from_followed_writer(const eprosima::fastdds::dds::SampleInfo& info) {
@@ -298,7 +347,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
       last_sample_ = now;
       return true;
     }
-    if (rejected_.fetch_add(1, std::memory_order_relaxed) == 0) {
+    if (rejected_by_writer_.fetch_add(1, std::memory_order_relaxed) == 0) {
       spdlog::warn("{}: rejected a sample of writer {}, it follows writer {} (another stack?)",
                    description_, GuidText(writer), GuidText(followed_));
     }
@@ -314,7 +363,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data || !from_followed_writer(info)) continue;
+      if (!info.valid_data || !accepted(scratch_.msg) || !from_followed_writer(info)) continue;
       const auto now = std::chrono::steady_clock::now();
       const std::int64_t seq = scratch_.msg.seq();
       if (scratch_.count == 0 || seq != scratch_seq_) scratch_.first_arrival = now;
@@ -330,6 +379,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   std::string topic_;
   Mode mode_;
   InputSignal* wake_ = nullptr;
+  std::function<bool(const Msg&)> accept_;
   bool ever_alive_ = false;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   Latest<Msg> scratch_;  // listener thread only
@@ -340,7 +390,8 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   bool following_ = false;
   eprosima::fastrtps::rtps::GUID_t followed_;
   std::chrono::steady_clock::time_point last_sample_;
-  std::atomic<std::uint64_t> rejected_{0};
+  std::atomic<std::uint64_t> rejected_by_writer_{0};
+  std::atomic<std::uint64_t> rejected_by_accept_{0};
 };
 
 // One endpoint and how many remote endpoints it must match before the process starts.
