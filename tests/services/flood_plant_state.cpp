@@ -84,7 +84,11 @@ int main(int argc, char** argv) {
       stt::dds::QosProfileName(stt::dds::kPlantStateTopic, true, stt::dds::Endpoint::kWriter);
   stt::dds::LoadProfiles(argv[2], {writer_profile}, {});
   // The run's partition (launch.sh --partition): in another one the stack never sees the flood.
-  if (argc == 5) stt::dds::SetParticipantSetup({argv[4], -1});
+  if (argc == 5) {
+    stt::dds::ParticipantSetup setup;
+    setup.partition = argv[4];
+    stt::dds::SetParticipantSetup(setup);
+  }
   stt::dds::Participant participant("stt-flood", domain);
   auto* topic =
       participant.topic(stt::dds::kPlantStateTopic, [] { return new RawPlantStateType(); });
