@@ -296,8 +296,8 @@ TEST(AnUnknownKey, IsReportedBeforeTheMissingKeyItProbablyMisspells) {
 TEST(AnErrorMessage, PointsAtTheLineAndColumnOfTheValue) {
   std::string text = test::kValid2d;
   text.replace(text.find("  nu: 50.0"), 10, "  nu: 0.5");
-  // "nu:" is on line 27 of kValid2d; its value starts in column 7.
-  ExpectScenarioError([&] { ParseScenario(text, "here.yaml"); }, "tube.nu", "(here.yaml:27:7)");
+  // "nu:" is on line 28 of kValid2d; its value starts in column 7.
+  ExpectScenarioError([&] { ParseScenario(text, "here.yaml"); }, "tube.nu", "(here.yaml:28:7)");
 }
 
 }  // namespace
