@@ -171,7 +171,7 @@ std::optional<std::vector<ExplicitObstacle>> DrawObstacles(Draws& draws, const S
       // certificate refuses the draw (domain[i], docs/CERTIFICATE.md) and most multi-set draws go.
       if (s.bounds.domain_lower.size() == n && s.bounds.domain_upper.size() == n) {
         const Vec end = o.center + duration * o.velocity;
-        const double reach = o.radius + s.tube.r_min + s.tube.acting_radius + s.tube.r_max;
+        const double reach = ActingRegionRadius(s.tube, o.radius) + s.tube.r_max;
         const bool inside =
             (o.center.cwiseMin(end).array() - reach >= s.bounds.domain_lower.array()).all() &&
             (o.center.cwiseMax(end).array() + reach <= s.bounds.domain_upper.array()).all();

@@ -22,14 +22,7 @@ start() {
   pid[$1]=$SPAWNED_PID
 }
 for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
-deadline=$((SECONDS + 40))
-for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
-  until [[ -f $out/$n.ready ]]; do
-    (( SECONDS > deadline )) && fail "$n not ready"
-    kill -0 "${pid[$n]}" 2>/dev/null || { cat "$out/$n.console.log" >&2; fail "$n died before ready"; }
-    sleep 0.1
-  done
-done
+wait_ready "$out" 40 stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim
 sleep 4
 kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
 killed_at=$(date +%s.%N)

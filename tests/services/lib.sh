@@ -35,6 +35,21 @@ wait_pid() {
   wait "$pid"
 }
 
+# wait_ready DIR SECONDS NAME...: waits until every NAME has written DIR/NAME.ready (the
+# services' readiness file); fails when one exits first (printing DIR/NAME.console.log) or when
+# SECONDS pass. The PIDs come from the caller's associative array `pid` (pid[NAME]).
+wait_ready() {
+  local dir=$1 deadline=$((SECONDS + $2)) n
+  shift 2
+  for n in "$@"; do
+    until [[ -f $dir/$n.ready ]]; do
+      (( SECONDS > deadline )) && fail "$n not ready"
+      kill -0 "${pid[$n]}" 2>/dev/null || { cat "$dir/$n.console.log" >&2; fail "$n died before ready"; }
+      sleep 0.1
+    done
+  done
+}
+
 # exit_name CODE: the name of an exit code of the table, for messages.
 exit_name() {
   case $1 in

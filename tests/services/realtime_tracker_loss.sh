@@ -27,14 +27,7 @@ for n in "${names[@]}"; do
   spawn "$out/$n.console.log" "$STT_BIN_DIR/$n" "${args[@]}" "${own[@]}"
   pid[$n]=$SPAWNED_PID
 done
-deadline=$((SECONDS + 60))
-for n in "${names[@]}"; do
-  until [[ -f $out/$n.ready ]]; do
-    (( SECONDS > deadline )) && fail "$n not ready"
-    kill -0 "${pid[$n]}" 2>/dev/null || { cat "$out/$n.console.log" >&2; fail "$n died before ready"; }
-    sleep 0.1
-  done
-done
+wait_ready "$out" 60 "${names[@]}"
 sleep 3
 kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
 grep -q "inputs fresh: tube published" "$out/stt-tube-generator.log" || fail "no tube before the kill"

@@ -240,9 +240,9 @@ TubeEnclosure ComputeTubeEnclosure(const TubeParameters& tube,
     const bool moving = o.velocity.size() == n && o.velocity.norm() > 0.0;
     if (moving && !(horizon_s >= 0.0 && std::isfinite(horizon_s))) return e;
     const Vec end = moving ? Vec(o.center + horizon_s * o.velocity) : o.center;
-    // Avoid branch: d1 - r_min <= r_a, i.e. ||c - o|| <= r_o + r_min + r_a (tube.cpp); one Euler
-    // step of the centre (step_margin) may carry it that much further before the next sample.
-    const double reach = o.radius + tube.r_min + tube.acting_radius + step_margin;
+    // The avoid branch acts only inside the acting region (ActingRegionRadius); one Euler step of
+    // the centre (step_margin) may carry it that much further before the next sample.
+    const double reach = ActingRegionRadius(tube, o.radius) + step_margin;
     swept.push_back({o.center.cwiseMin(end).array() - reach, o.center.cwiseMax(end).array() + reach,
                      o.id, false});
   }

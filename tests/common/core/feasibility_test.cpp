@@ -164,23 +164,8 @@ TEST(CheckFeasibility, UsesThePaperStatementOnlyWhenAskedAndReportsBothBounds) {
 // Lemma 3 certifies it, the bound its proof derives needs about 23 N per axis against 10 N.
 DesignInputs QuadrotorPaperGains() {
   DesignInputs d;
-  d.tube.start = V3(1.0, 1.0, 1.0);
-  d.tube.target = V3(8.0, 8.0, 8.0);
-  d.tube.target_radius = 1.0;
-  d.tube.k1 = 0.4;
-  d.tube.k2 = 1.0;
-  d.tube.k3 = 1.0;
-  d.tube.epsilon = 0.3;
-  d.tube.acting_radius = 0.6;
-  d.tube.r_max = 0.54;
-  d.tube.r_min = 0.42;
-  d.tube.nu = 50.0;
-  d.controller.tau_max = V3(10.0, 10.0, 10.0);
-  d.controller.v_max = 3.15;
-  d.controller.mu_v = 0.1;
-  d.controller.p_v = V3(0.1, 0.1, 0.1);
-  d.controller.q_v = V3(0.05, 0.05, 0.05);
-  d.controller.psi_a = 1.0;
+  d.tube = test::Quadrotor3DTube();
+  d.controller = test::Quadrotor3DController();
   d.bounds.tau_max = d.controller.tau_max;
   d.bounds.m_lower = 4.8;
   d.bounds.m_i = 5.2;

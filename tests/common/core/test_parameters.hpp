@@ -106,6 +106,69 @@ inline ControllerParameters Quadrotor3DController() {
   return p;
 }
 
+// --- deploy/scenarios/spacecraft_attitude.yaml (Section VI-C, the thin tube the certificate takes)
+
+inline TubeParameters SpacecraftAttitudeTube() {
+  TubeParameters p;
+  p.start = V3(0.0, 0.0, 0.0);
+  p.target = V3(2.5, 2.0, 1.5);
+  p.target_radius = 0.6;
+  p.k1 = 0.003;
+  p.k2 = 0.0015;
+  p.k3 = 0.0015;
+  p.epsilon = 0.1;
+  p.acting_radius = 0.06;
+  p.r_max = 0.05;
+  p.r_min = 0.04;
+  p.nu = 300.0;
+  return p;
+}
+
+inline ControllerParameters SpacecraftAttitudeController() {
+  ControllerParameters p;
+  p.tau_max = V3(0.075, 0.075, 0.075);
+  p.v_max = 0.008;
+  p.mu_v = 0.5;
+  p.p_v = V3(0.001, 0.001, 0.001);
+  p.q_v = V3(0.0002, 0.0002, 0.0002);
+  p.psi_a = 1.0;
+  return p;
+}
+
+inline PlantBounds SpacecraftAttitudeBounds() {
+  PlantBounds b;
+  b.tau_max = V3(0.075, 0.075, 0.075);
+  b.m_lower = 0.5;
+  b.m_i = 1.0;
+  b.d_max = V3(0.0005, 0.0005, 0.0005);
+  b.vm_max = V3(0.0155, 0.0155, 0.00025);
+  b.domain_lower = V3(-1000.0, -1000.0, -1.555);
+  b.domain_upper = V3(1000.0, 1000.0, 1.555);
+  return b;
+}
+
+// The whole design, with its unsafe attitude, body-torque limit and Euler-angle model.
+inline DesignInputs SpacecraftAttitudeDesign() {
+  DesignInputs d;
+  d.tube = SpacecraftAttitudeTube();
+  d.controller = SpacecraftAttitudeController();
+  d.bounds = SpacecraftAttitudeBounds();
+  d.initial_set = Ball{d.tube.start, 0.6};
+  d.target_set = Ball{d.tube.target, 0.6};
+  d.initial_state = PlantState{0.0, V3(0.0, 0.0, 0.0), V3(0.0, 0.0, 0.0)};
+  Obstacle sun;
+  sun.id = 0;
+  sun.center = V3(1.8, 1.5, 1.0);
+  sun.radius = 0.4;
+  sun.velocity = V3(0.0, 0.0, 0.0);
+  d.initial_obstacles = {sun};
+  d.sample_period = 0.001;  // sim.dt
+  d.horizon = 2500.0;       // sim.duration
+  d.body_torque_max = V3(0.23, 0.23, 0.23);
+  d.spacecraft = SpacecraftModel{0.001};  // plant.damping
+  return d;
+}
+
 // --- deploy/scenarios/comparison_rt_stt.yaml (the Real-Time STT baseline, Section VII-A) -------
 
 inline TubeParameters ComparisonTube() {

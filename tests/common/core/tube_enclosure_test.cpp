@@ -167,44 +167,7 @@ TEST(SpacecraftVmBound, IsInfiniteAtTheEulerSingularityAndGrowsAsOneOverCosPsi) 
 // its tube can leave (its run met the singularity at t = 2012.75 s). Without a domain that keeps
 // |psi| < pi/2 the vm_max rows are infinite; with one, the tube must stay inside it.
 TEST(CheckFeasibility, RefusesASpacecraftWhoseTubeCanReachTheEulerSingularity) {
-  DesignInputs d;
-  d.tube.start = V3(0.0, 0.0, 0.0);
-  d.tube.target = V3(2.5, 2.0, 1.5);
-  d.tube.target_radius = 0.6;
-  d.tube.k1 = 0.003;
-  d.tube.k2 = 0.0015;
-  d.tube.k3 = 0.0015;
-  d.tube.epsilon = 0.1;
-  d.tube.acting_radius = 0.06;
-  d.tube.r_max = 0.05;
-  d.tube.r_min = 0.04;
-  d.tube.nu = 300.0;
-  d.controller.tau_max = V3(0.075, 0.075, 0.075);
-  d.controller.v_max = 0.008;
-  d.controller.mu_v = 0.5;
-  d.controller.p_v = V3(0.001, 0.001, 0.001);
-  d.controller.q_v = V3(0.0002, 0.0002, 0.0002);
-  d.controller.psi_a = 1.0;
-  d.bounds.tau_max = d.controller.tau_max;
-  d.bounds.m_lower = 0.5;
-  d.bounds.m_i = 1.0;
-  d.bounds.d_max = V3(0.0005, 0.0005, 0.0005);
-  d.bounds.vm_max = V3(0.0155, 0.0155, 0.00025);
-  d.bounds.domain_lower = V3(-1000.0, -1000.0, -1.555);
-  d.bounds.domain_upper = V3(1000.0, 1000.0, 1.555);
-  d.initial_set = Ball{d.tube.start, 0.6};
-  d.target_set = Ball{d.tube.target, 0.6};
-  d.initial_state = PlantState{0.0, V3(0.0, 0.0, 0.0), V3(0.0, 0.0, 0.0)};
-  Obstacle sun;
-  sun.id = 0;
-  sun.center = V3(1.8, 1.5, 1.0);
-  sun.radius = 0.4;
-  sun.velocity = V3(0.0, 0.0, 0.0);
-  d.initial_obstacles = {sun};
-  d.sample_period = 0.001;
-  d.horizon = 2500.0;
-  d.body_torque_max = V3(0.23, 0.23, 0.23);
-  d.spacecraft = SpacecraftModel{0.001};
+  const DesignInputs d = test::SpacecraftAttitudeDesign();
   const FeasibilityReport thin = CheckFeasibility(d);  // the shipped spacecraft_attitude.yaml
   EXPECT_TRUE(thin.feasible()) << thin.failure_message();
   EXPECT_LT(thin.enclosure.upper[2], 1.555);

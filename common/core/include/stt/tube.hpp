@@ -124,6 +124,11 @@ struct ActingUnsafeSet {
 };
 ActingUnsafeSet FindActingUnsafeSet(const Vec& center, const std::vector<Obstacle>& obstacles,
                                     double r_min, double acting_radius);
+// The acting region of an unsafe set of radius `set_radius` (units): the centres with
+// d1 - r_min <= r_a, i.e. ||c - o|| <= set_radius + r_min + r_a (the avoid branch acts only there).
+inline double ActingRegionRadius(const TubeParameters& tube, double set_radius) {
+  return set_radius + tube.r_min + tube.acting_radius;
+}
 
 // The parts of a tube sample both tube laws share: the acting set's identification before the
 // centre rate is chosen (BeginTubeSample), and the radius eqn:rad_sol, its rate
