@@ -31,8 +31,9 @@
 # STT_MH_FOREIGN_CA=1 (with STT_MH_SECURE=1): host B's two services get keys of another CA (a
 # second make-keys.sh folder). Expected, and the only way this variant passes: every service
 # gives up after --match-timeout (STT_MH_MATCH_TIMEOUT, default 6 s) with "matching timed out"
-# naming an endpoint of the other host, none gets ready, and authentication handshake messages
-# crossed the veth both ways (the hosts found each other; the authentication refused them).
+# naming an endpoint of the other host, none gets ready, both hosts' participant announcements
+# crossed the veth and so did authentication handshake messages (the hosts found each other;
+# the authentication refused them).
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 src=${STT_SOURCE_DIR:-$(cd "$here/../.." && pwd)}
@@ -255,6 +256,7 @@ stop_capture() {  # tcpdump writes each packet at once (-U); let the last ones l
   wait_pid "$tcpdump_pid" 20 >/dev/null
 }
 handshake='rtps.sm.wrEntityId == 0x000201c3'   # ParticipantStatelessMessage: the authentication
+participant_announcement='rtps.sm.wrEntityId == 0x000100c2'   # SPDP: a participant's announcement
 if [[ ${STT_MH_SECURE:-} == 1 ]]; then
   command -v tcpdump >/dev/null || fail "tcpdump is not installed (deploy/install-deps.sh)"
   command -v tshark >/dev/null || fail "tshark is not installed (deploy/install-deps.sh)"
@@ -308,14 +310,22 @@ if [[ $foreign_ca == 1 ]]; then
   tx=$(( $(counter "$ns_b" "$veth_b" tx_packets) - tx0 ))
   rx=$(( $(counter "$ns_b" "$veth_b" rx_packets) - rx0 ))
   echo "veth $veth_b (host B) while refused: $tx packets sent, $rx received"
-  # The hosts did reach each other and began to authenticate (handshake messages both ways):
-  # the refusal is the authentication's, not a network that carried nothing.
+  # The hosts did reach each other (participant announcements both ways) and began to
+  # authenticate (handshake messages): the refusal is the authentication's, not a network that
+  # carried nothing. Only one side of a pair sends the handshake request (PKI-DH picks the side
+  # by comparing the participants' GUIDs) and the other side, failing to validate the foreign
+  # certificate, sends nothing back; so the handshake may cross in one direction only.
   stop_capture
   sources=$(tshark -2 -n -r "$WORK/veth.pcap" -Y "$handshake" -T fields -e ip.src 2>/dev/null)
   hs_a=$(grep -cx "$server_ip" <<<"$sources") hs_b=$(grep -cx "$peer_ip" <<<"$sources")
-  echo "handshake messages over the veth: $hs_a from host A, $hs_b from host B"
-  (( hs_a > 0 && hs_b > 0 )) ||
-    fail "no authentication handshake between the hosts ($hs_a/$hs_b): not an authentication that refused (unreachable, or not secured?)"
+  announcers=$(tshark -2 -n -r "$WORK/veth.pcap" -Y "$participant_announcement" -T fields -e ip.src 2>/dev/null)
+  spdp_a=$(grep -cx "$server_ip" <<<"$announcers") spdp_b=$(grep -cx "$peer_ip" <<<"$announcers")
+  echo "over the veth: participant announcements $spdp_a from host A, $spdp_b from host B;" \
+       "handshake messages $hs_a from host A, $hs_b from host B"
+  (( spdp_a > 0 && spdp_b > 0 )) ||
+    fail "the hosts did not both announce their participants ($spdp_a/$spdp_b): unreachable?"
+  (( hs_a + hs_b > 0 )) ||
+    fail "no authentication handshake between the hosts ($hs_a/$hs_b): not an authentication that refused (not secured?)"
   echo "PASS keys of another CA on host B: no match across the hosts ($hs_a/$hs_b handshake messages, refused)"
   exit 0
 fi

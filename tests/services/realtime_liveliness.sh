@@ -66,7 +66,9 @@ else:
     # reason; its fault must then come within --stale-fault of the first stale report.
     print("plant killed during the tube outage: one stale episode, no new reason logged")
 print(f"controller fault {fault - tube:.2f} s after it started braking (--stale-fault {stale_fault} s)")
-assert stale_fault <= fault - tube <= stale_fault + 1.0, "fault not after --stale-fault"
+# The fault timer starts when the input went stale, which is up to a log tick (1 ms) before the
+# stale report is logged: allow that much early.
+assert stale_fault - 0.002 <= fault - tube <= stale_fault + 1.0, "fault not after --stale-fault"
 assert exited - fault <= 5.0, "controller did not exit soon after its fault"
 PY
 grep -q "DEGRADED\|stale input" "$out/stt-controller.log" || fail "stale input not reported"
