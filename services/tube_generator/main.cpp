@@ -5,12 +5,19 @@
 // loop, no polling): evaluate at that state's time with the newest estimates, after advancing the
 // centre by the time elapsed since the last sample. The tube is a function of the time since the
 // run's start (stt::RunTimeBase: any epoch of the plant's clock); the samples carry the plant's
-// time.
+// time. The estimates are supervised like the
+// controller supervises the tube: arrival within --stale from a live tracker, and made within
+// --estimates-age of the state's time, their balls grown by obstacles.speed_bound times that
+// limit (stt::EstimatesAt); otherwise no tube (the controller's bounded brake), health DEGRADED,
+// and a fault after --stale-fault (docs/FAULTS.md).
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <optional>
 
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
+#include "stt/obstacle_tracker.hpp"
 #include "stt/stages.hpp"
 #include "stt_msgs/msg/ObstacleEstimatesPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
@@ -25,6 +32,10 @@ using Clock = std::chrono::steady_clock;
 struct TubeGeneratorOptions : StageOptions {
   double resume_after_s = 0.1;  // realtime: a first state later than this (s) is a restart
   int tube_readers = 2;         // the controller and the plant (see --tube-readers)
+  // Realtime: largest |t_state - t_estimates| (s) a tube is made with. Not the wall-time stale
+  // limit (--stale catches a dead tracker): a plant catching up after a stall publishes states
+  // faster than wall time, and the newest estimates then lag by tens of ms of sim time.
+  double estimates_age_s = 0.25;
 };
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGeneratorOptions& opt,
@@ -36,12 +47,16 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   using EstReader = Reader<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType>;
   const auto mode = rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue;
   Participant participant(kTubeGeneratorNode, o.domain);
-  InputSignal wake;  // realtime: each new plant state wakes the loop
+  // Realtime: each new plant state wakes the loop; only samples the adapters accept reach the
+  // mailboxes (as in the controller).
+  InputSignal wake;
   StateReader states(participant, kPlantStateTopic,
-                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake);
+                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake,
+                     AcceptedByAdapter<msg::PlantState>(n));
   EstReader estimates(participant, kObstacleEstimatesTopic,
                       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kReader),
-                      rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue);
+                      rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue, nullptr,
+                      AcceptedByAdapter<msg::ObstacleEstimates>(n));
   Writer<msg::Tube, msg::TubePubSubType> tubes(participant, kTubeTopic,
                                                QosProfileName(kTubeTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kTubeGeneratorNode, o);
@@ -62,7 +77,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   std::optional<stt::TubeSample> last_sample;
   stt::RunTimeBase time_base;
   std::uint64_t seen_wake = 0;
-  StaleGuard guard({opt.stale_fault_s}, Seconds(Clock::now().time_since_epoch()));
+  const auto started = Clock::now();  // realtime: inputs missing since then have no age yet
+  StaleGuard guard({opt.stale_fault_s}, Seconds(started.time_since_epoch()));
   // Realtime: run control's RUN_STARTED reaches a restarted generator from the plant writer's
   // transient-local history, which Fast DDS resends on the writer's heartbeat (3 s by default):
   // measured 1.4 s after the match, later than the first states (another writer). Taking a
@@ -72,8 +88,16 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   // as for a plant without run control. A first start never waits: the plant writes RUN_STARTED
   // to matched readers before its first state.
   constexpr double kRunStartWaitS = 5.0;
-  const auto joined_at = Clock::now();
   bool origin_wait_logged = false;
+  const double speed_bound = scenario.obstacles.speed_bound;
+  static constexpr const char* kEstimatesTooOld =
+      "obstacle estimates older than --estimates-age in the state's time";
+  const char* stale_reason = "";    // string literals only: the loop never allocates for it
+  const char* episode_reason = "";  // the reason that began the current stale episode
+  bool estimates_too_old = false;
+  double estimates_age_used = 0.0;      // largest |t_state - t_estimates| a tube was made with (s)
+  double estimates_age_refused = 0.0;   // largest one refused (> --estimates-age), 0 if none
+  std::uint64_t estimates_refused = 0;  // states left without a tube for it
   const auto supervise_period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.stale / 2.0));
 
@@ -121,68 +145,114 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
       const auto now = Clock::now();
       const Latest<msg::PlantState>* state = states.latest();
       const Latest<msg::ObstacleEstimates>* est = estimates.latest();
-      // Fresh inputs: a state and estimates that arrived within --stale from live writers.
+      const InputAge state_age = AgeOf(state, now, started);
+      const InputAge est_age = AgeOf(est, now, started);
+      const bool plant_lost = states.writer_lost(), tracker_lost = estimates.writer_lost();
+      // Fresh inputs: a state and estimates that arrived within --stale from live writers, and
+      // (checked on each new state) estimates made within --estimates-age of the state's time.
       // Without them no tube is published (the controller's bounded brake is the safe
-      // behaviour); continuously for --stale-fault is a fault.
-      const double state_age = state ? Seconds(now - state->arrival) : 1e300;
-      const double est_age = est ? Seconds(now - est->arrival) : 1e300;
-      const bool fresh = state_age <= o.stale && est_age <= o.stale && !states.writer_lost() &&
-                         !estimates.writer_lost();
-      const double now_s = Seconds(now.time_since_epoch());
-      const StaleGuard::Update g = guard.update(now_s, fresh);
-      if (g.changed && g.state == StaleGuard::State::kStale) {
-        log.warn(
-            "stale input (state age {:.3f} s, estimates age {:.3f} s, limit {:.3f} s): no tube",
-            state_age, est_age, o.stale);
-      } else if (g.changed && g.state == StaleGuard::State::kFresh) {
-        log.info("inputs fresh: tube published");
+      // behaviour: no tube, hence no avoidance claim, rests on stale estimates); continuously
+      // for --stale-fault is a fault.
+      const char* why = "";
+      if (!state_age.fresh(o.stale) || plant_lost) {
+        why = plant_lost ? "plant state: writer liveliness lost" : "plant state stale or missing";
+      } else if (!est_age.fresh(o.stale) || tracker_lost) {
+        why = tracker_lost ? "obstacle estimates: writer liveliness lost (tracker gone)"
+                           : "obstacle estimates stale or missing (tracker silent)";
       }
-      if (g.state == StaleGuard::State::kFault) {
-        log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s)",
-                  guard.stale_for_s(now_s), opt.stale_fault_s);
-        code = kExitFault;
-        break;
-      }
-      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
-      common.report.state =
-          g.state == StaleGuard::State::kFresh ? HealthState::kRunning : HealthState::kDegraded;
       const bool origin_pending = !time_base.has_origin() && common.events.matched() > 0 &&
-                                  Seconds(now - joined_at) < kRunStartWaitS;
-      if (origin_pending && fresh && !origin_wait_logged) {
+                                  Seconds(now - started) < kRunStartWaitS;
+      if (origin_pending && *why == '\0' && !origin_wait_logged) {
         origin_wait_logged = true;
         log.info("a state before run control's start ({} run-control writer matched): waiting",
                  common.events.matched());
       }
-      if (fresh && !origin_pending && state->count != last_state_count) {
+      if (*why == '\0' && !origin_pending && state->count != last_state_count) {
         last_state_count = state->count;
         const auto s = FromMsg(state->msg, n, common.drops);
         const auto e = FromMsg(est->msg, n, common.drops);
         if (s && e) {
-          const double t = time_base.relative(s->value.t);
-          if (!last_sample && t > opt.resume_after_s) {
-            // A (re)start in the middle of a run (its start announced by run control earlier
-            // than the first state) has lost the tube's state: resume with the centre on the
-            // plant's configuration (e1 = 0) at the plant's time.
-            tube_state = stt::TubeState{t, s->value.x};
-            log.warn("resuming a run in progress at t = {:.3f} s: tube centre set to x", t);
-          } else if (last_sample && t > tube_state.t) {
-            tube_state = stage.Advance(tube_state, *last_sample, t - tube_state.t);
+          const double t_plant = s->value.t;
+          const double t = time_base.relative(t_plant);
+          // Estimates are predicted to the time of the measurements they came from; at the
+          // state's time every obstacle may have moved speed_bound * |age| since: each ball is
+          // grown by speed_bound * --estimates-age (constant per batch, stt::EstimatesAt).
+          const stt::EstimatesAtTime at =
+              stt::EstimatesAt(e->value.output, e->value.t, t_plant, opt.estimates_age_s,
+                               speed_bound);
+          estimates_too_old = !at.fresh;
+          if (estimates_too_old) {
+            ++estimates_refused;
+            estimates_age_refused = std::max(estimates_age_refused, at.age_s);
+          } else {
+            if (!last_sample && t > opt.resume_after_s) {
+              // A (re)start in the middle of a run (its start announced by run control earlier
+              // than the first state) has lost the tube's state: resume with the centre on the
+              // plant's configuration (e1 = 0) at the plant's time.
+              tube_state = stt::TubeState{t, s->value.x};
+              log.warn("resuming a run in progress at t = {:.3f} s: tube centre set to x", t);
+            } else if (last_sample && t > tube_state.t) {
+              tube_state = stage.Advance(tube_state, *last_sample, t - tube_state.t);
+            }
+            tube_state.t = t;
+            const stt::TubeSample sample = stage.Evaluate(tube_state, t, at.estimates);
+            publish(sample, t_plant, s->meta.seq, s->meta.stamp_ns);
+            last_sample = sample;
+            estimates_age_used = std::max(estimates_age_used, at.age_s);
           }
-          tube_state.t = t;
-          const stt::TubeSample sample = stage.Evaluate(tube_state, t, e->value.output);
-          publish(sample, s->value.t, s->meta.seq, s->meta.stamp_ns);
-          last_sample = sample;
         }
       }
-      common.report.input_age = std::max(state_age, est_age);
+      // The last state's verdict on the estimates' age holds until the next state.
+      if (*why == '\0' && estimates_too_old) why = kEstimatesTooOld;
+      const bool fresh = *why == '\0';
+      const double now_s = Seconds(now.time_since_epoch());
+      const StaleGuard::Update g = guard.update(now_s, fresh);
+      // Logged on entering the stale state and whenever its reason changes (the tracker dying
+      // during a plant-state gap is reported too), and announced in health at once.
+      if (g.state == StaleGuard::State::kStale &&
+          (g.changed || std::strcmp(why, stale_reason) != 0)) {
+        if (g.changed) episode_reason = why;
+        stale_reason = why;
+        log.warn("stale input ({}; state age {}, estimates age {}, limit {:.3f} s): no tube", why,
+                 state_age.text(), est_age.text(), o.stale);
+        common.report.detail = std::string("stale input: no tube (") + why + ")";
+        common.report.state = HealthState::kDegraded;
+        common.health.update(common.report, stamp, next_k, true);
+      } else if (g.changed && g.state == StaleGuard::State::kFresh) {
+        log.info("inputs fresh: tube published");
+      }
+      if (g.state == StaleGuard::State::kFault) {
+        // Both the reason now and the one that began the episode (a plant-state gap at the end
+        // of a tracker outage must not hide the outage).
+        log.error(
+            "fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {} (stale since: {})",
+            guard.stale_for_s(now_s), opt.stale_fault_s, why, episode_reason);
+        code = kExitFault;
+        break;
+      }
+      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
+      if (g.state == StaleGuard::State::kFresh) {
+        stale_reason = "";
+        common.report.detail.clear();
+      }
+      common.report.state =
+          g.state == StaleGuard::State::kFresh ? HealthState::kRunning : HealthState::kDegraded;
+      common.report.input_age = OldestHealthAge(state_age, est_age);
     }
-    common.report.dropped = common.drops.total();
+    common.report.dropped = common.drops.total() + states.rejected() + estimates.rejected();
     common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
     common.health.update(common.report, stamp, next_k);
   }
   common.health.finish(common.report, code, stamp, next_k);
   log.info("published {} tube samples, dropped {} messages", common.report.processed,
            common.drops.total());
+  if (rt) {
+    log.info(
+        "estimates age at use: max {:.4f} s (limit --estimates-age {:.3f} s; balls grown by "
+        "obstacles.speed_bound {} x the limit); {} states refused, largest refused age {:.4f} s",
+        estimates_age_used, opt.estimates_age_s, speed_bound, estimates_refused,
+        estimates_age_refused);
+  }
   return code;
 }
 
@@ -206,6 +276,13 @@ int main(int argc, char** argv) {
                        "and the plant (1: a plant that ignores the tube; deploy/launch.sh passes 1 "
                        "with --plant none or CMD)")
             ->check(CLI::Range(1, 100))
+            ->capture_default_str();
+        app.add_option("--estimates-age", o.estimates_age_s,
+                       "realtime: largest |t_state - t_estimates| in s of the obstacle estimates "
+                       "a tube is made with (their balls grown by obstacles.speed_bound x this "
+                       "limit); beyond: no tube (the controller brakes), a fault after "
+                       "--stale-fault")
+            ->check(CLI::PositiveNumber)
             ->capture_default_str();
       },
       Run);

@@ -26,14 +26,7 @@ for n in "${names[@]}"; do
   spawn "$out/$n.console.log" "$STT_BIN_DIR/$n" "${args[@]}" "${own[@]}"
   pid[$n]=$SPAWNED_PID
 done
-deadline=$((SECONDS + 40))
-for n in "${names[@]}"; do
-  until [[ -f $out/$n.ready ]]; do
-    (( SECONDS > deadline )) && fail "$n not ready"
-    kill -0 "${pid[$n]}" 2>/dev/null || { cat "$out/$n.console.log" >&2; fail "$n died before ready"; }
-    sleep 0.1
-  done
-done
+wait_ready "$out" 40 "${names[@]}"
 sleep 3
 kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
 tube_killed=$(date +%s.%N)
@@ -73,7 +66,8 @@ else:
     # reason; its fault must then come within --stale-fault of the first stale report.
     print("plant killed during the tube outage: one stale episode, no new reason logged")
 print(f"controller fault {fault - tube:.2f} s after it started braking (--stale-fault {stale_fault} s)")
-# Both times are log stamps, each rounded to 1 ms.
+# The fault timer starts when the input went stale, which is up to a log tick (1 ms) before the
+# stale report is logged: allow that much early.
 assert stale_fault - 0.002 <= fault - tube <= stale_fault + 1.0, "fault not after --stale-fault"
 assert exited - fault <= 5.0, "controller did not exit soon after its fault"
 PY

@@ -27,6 +27,16 @@ TrackState Predict(const TrackState& track, double t, double q) {
   return out;
 }
 
+bool WithinMagnitude(double value) { return std::abs(value) <= kTrackerMaxMagnitude; }
+
+bool Usable(const ObstacleMeasurement& m, int n) {
+  if (m.position.size() != n || !WithinMagnitude(m.t) || !WithinMagnitude(m.radius)) return false;
+  for (Eigen::Index i = 0; i < m.position.size(); ++i) {
+    if (!WithinMagnitude(m.position[i])) return false;  // also false for NaN
+  }
+  return m.radius >= 0.0;
+}
+
 }  // namespace
 
 ObstacleTracker::ObstacleTracker(int dimension, TrackerParameters parameters)
@@ -48,8 +58,7 @@ TrackerState ObstacleTracker::update(const TrackerState& state,
   const double r = std::max(p_.position_noise * p_.position_noise, kMinVariance);
   const double q = p_.acceleration_noise * p_.acceleration_noise;
   for (const ObstacleMeasurement& m : z) {
-    if (m.position.size() != n_ || !m.position.allFinite() || !std::isfinite(m.t) ||
-        !std::isfinite(m.radius) || m.radius < 0.0) {
+    if (!Usable(m, n_)) {
       ++out.rejected;
       continue;
     }
@@ -110,6 +119,25 @@ TrackerOutput ObstacleTracker::estimates(const TrackerState& state, double t) co
   } else {
     out.estimates = std::move(raw);
   }
+  return out;
+}
+
+TrackerOutput AgeEstimates(const TrackerOutput& estimates, double age_s, double speed_bound) {
+  if (!std::isfinite(age_s) || age_s < 0.0) {
+    detail::Fail("estimates age (s)", detail::FormatValue(age_s), "must be finite and >= 0");
+  }
+  detail::Require("obstacles.speed_bound", speed_bound);
+  TrackerOutput out = estimates;
+  for (Obstacle& o : out.estimates) o.radius += speed_bound * age_s;
+  return out;
+}
+
+EstimatesAtTime EstimatesAt(const TrackerOutput& estimates, double t_estimates_s, double t_use_s,
+                            double max_age_s, double speed_bound) {
+  EstimatesAtTime out;
+  out.age_s = std::abs(t_use_s - t_estimates_s);
+  out.fresh = std::isfinite(out.age_s) && out.age_s <= max_age_s;
+  out.estimates = out.fresh ? AgeEstimates(estimates, max_age_s, speed_bound) : estimates;
   return out;
 }
 

@@ -15,15 +15,19 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -64,13 +68,32 @@ struct ParticipantSetup {
   // The run's DDS partition: every publisher and subscriber joins it, so two stacks on one domain
   // never match ("" = the default partition). Chosen by deploy/launch.sh (--partition).
   std::string partition;
+  // The tools that only read (stt-record, stt-topic) may listen in every partition at once
+  // (--partition "*", kEveryPartition): their subscriber joins "*" (every named partition) and ""
+  // (the default one). `partition` is then "".
+  bool every_partition = false;
+  // > 0: the participant's receive side holds this many messages that arrived while its receive
+  // threads were not scheduled: the shared-memory port queue (Fast DDS's default: 512 messages)
+  // and the UDP socket's receive buffer (kReceiveBytesPerMessage each; the kernel caps it at
+  // net.core.rmem_max). stt-record sets it (--receive-queue): a best-effort sample that finds the
+  // queue full is dropped. 0: the profile's.
+  std::uint32_t receive_queue_messages = 0;
   // Tests only: >= 0 replaces the profile's transports by Fast DDS's test UDPv4 transport (UDP
   // only, 127.0.0.1 whitelisted) dropping this percentage of the DATA submessages it sends
   // (environment STT_DDS_LOSSY_UDP_DROP_PERCENT, 0..100). -1: the profile's transports.
   int lossy_udp_drop_percent = -1;
 };
+// UDP receive buffer per message of ParticipantSetup::receive_queue_messages (the stack's samples
+// are below 1 KiB; a larger one takes several).
+inline constexpr std::uint32_t kReceiveBytesPerMessage = 1024;
+
+// The --partition value of a reading tool that means "every partition and the default one".
+inline constexpr const char* kEveryPartition = "*";
+
 // Throws ConfigError for a partition with DDS wildcard characters (* ? [ ] \) or a drop
 // percentage outside 0..100.
+void CheckParticipantSetup(const ParticipantSetup& setup);
+// CheckParticipantSetup, then the setup of every participant created after this call.
 void SetParticipantSetup(const ParticipantSetup& setup);
 const ParticipantSetup& GetParticipantSetup();
 // STT_DDS_LOSSY_UDP_DROP_PERCENT as a percentage (-1 when unset); throws ConfigError naming the
@@ -86,11 +109,15 @@ inline constexpr std::chrono::milliseconds kWriterSilence{1000};
 class Participant {
  public:
   // Creates the participant from kParticipantProfile (named `name`) in `domain`, one publisher
-  // and one subscriber. Throws DdsError.
-  Participant(const std::string& name, int domain);
+  // and one subscriber, with the process's ParticipantSetup and security. `discovery` (the
+  // tools': stt-record, stt-topic) hears every remote writer and reader discovered (no status
+  // callbacks); it must outlive the participant. Throws DdsError.
+  Participant(const std::string& name, int domain,
+              eprosima::fastdds::dds::DomainParticipantListener* discovery = nullptr);
   // The same in `partition` instead of the run's: "" is the default partition, the one ROS 2
   // nodes use (the diff-drive bridge's robot side, rt/cmd_vel and rt/odom).
-  Participant(const std::string& name, int domain, const std::string& partition);
+  Participant(const std::string& name, int domain, const std::string& partition,
+              eprosima::fastdds::dds::DomainParticipantListener* discovery = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -104,6 +131,14 @@ class Participant {
   eprosima::fastdds::dds::DataReader* create_reader(
       eprosima::fastdds::dds::Topic* topic, const std::string& profile,
       eprosima::fastdds::dds::DataReaderListener* listener);
+  // The tools' endpoints, whose QoS follows a discovered or recorded endpoint instead of a
+  // profile. Throw DdsError.
+  eprosima::fastdds::dds::DataWriter* create_writer(
+      eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataWriterQos& qos);
+  eprosima::fastdds::dds::DataReader* create_reader(
+      eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataReaderQos& qos,
+      eprosima::fastdds::dds::DataReaderListener* listener,
+      const eprosima::fastdds::dds::StatusMask& mask = eprosima::fastdds::dds::StatusMask::all());
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   const std::string& name() const { return name_; }
 
@@ -125,12 +160,38 @@ class Matchable {
   virtual bool is_writer() const { return false; }
 };
 
+// The generated PubSubType with a deserialize that never throws. The generated code catches only
+// Fast CDR's NotEnoughMemoryException; malformed bytes from any participant on the domain make
+// Fast CDR throw others (a BadParamException for a bad encapsulation header, a bad_alloc for a
+// huge sequence length), which would terminate the process from a DDS thread. Here they refuse
+// the sample (Fast DDS then drops it), counted per type in Failures().
+template <class PubSubType>
+class NoThrowType final : public PubSubType {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    bool decoded = false;
+    try {
+      decoded = PubSubType::deserialize(payload, data);
+    } catch (const std::exception&) {  // Fast CDR's exceptions derive from std::exception
+      decoded = false;
+    }
+    if (!decoded) ++Failures();
+    return decoded;
+  }
+  // Samples of this type refused by deserialize, in this process.
+  static std::atomic<std::uint64_t>& Failures() {
+    static std::atomic<std::uint64_t> failures{0};
+    return failures;
+  }
+};
+
 template <class Msg, class PubSubType>
 class Writer final : public Matchable {
  public:
   Writer(Participant& participant, const std::string& topic, const std::string& profile)
       : description_("writer of " + topic + " (profile " + profile + ")") {
-    eprosima::fastdds::dds::Topic* t = participant.topic(topic, [] { return new PubSubType(); });
+    eprosima::fastdds::dds::Topic* t =
+        participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
     writer_ = participant.create_writer(t, profile);
   }
   // False when DDS refused the sample (e.g. a reliable writer blocked beyond max_blocking_time).
@@ -184,21 +245,30 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   using Message = Msg;
   // Mailbox mode with `wake`: the listener notifies it after each new sample and on every
   // liveliness change of the matched writers (the realtime loop waits on it, never polls).
+  // With `accept`: a sample it refuses (e.g. one its adapter drops) never reaches the mailbox
+  // (or take()) and is counted in rejected(), so a writer of garbage cannot displace the newest
+  // valid sample, however fast it publishes, nor become the followed writer. `accept` runs on
+  // the thread that takes (the DDS listener thread in mailbox mode).
   Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode,
-         InputSignal* wake = nullptr)
+         InputSignal* wake = nullptr, std::function<bool(const Msg&)> accept = nullptr)
       : description_("reader of " + topic + " (profile " + profile + ")"),
         topic_(topic),
         mode_(mode),
         wake_(wake),
+        accept_(std::move(accept)),
         single_writer_(topic != kHealthTopic) {
-    eprosima::fastdds::dds::Topic* t = participant.topic(topic, [] { return new PubSubType(); });
+    eprosima::fastdds::dds::Topic* t =
+        participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
     reader_ = participant.create_reader(t, profile, mode == Mode::kMailbox ? this : nullptr);
   }
   ~Reader() override {
     if (reader_ != nullptr) reader_->set_listener(nullptr);
     if (rejected() > 0) {
-      spdlog::warn("{}: rejected {} samples of writers other than the one it follows", description_,
-                   rejected());
+      spdlog::warn(
+          "{}: rejected {} samples ({} refused by the adapter, {} of writers other than the one it "
+          "follows, {} undecodable of this type in this process)",
+          description_, rejected(), rejected_by_accept_.load(), rejected_by_writer_.load(),
+          NoThrowType<PubSubType>::Failures().load());
     }
   }
   Reader(const Reader&) = delete;
@@ -208,7 +278,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   bool take(Msg& out) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&out, &info) == ReturnCode::RETCODE_OK) {
-      if (info.valid_data && from_followed_writer(info)) return true;
+      if (info.valid_data && accepted(out) && from_followed_writer(info)) return true;
     }
     return false;
   }
@@ -252,8 +322,14 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   }
   const std::string& description() const override { return description_; }
   const std::string& topic() const { return topic_; }
-  // Samples rejected because another writer than the followed one sent them (any thread).
-  std::uint64_t rejected() const { return rejected_.load(std::memory_order_relaxed); }
+  // Every sample of this reader refused before the stage saw it (any thread): by `accept`
+  // (adapter), by the writer check (another writer than the followed one), plus those of this
+  // type that did not deserialize in this process. The stages add it to their `dropped`.
+  std::uint64_t rejected() const {
+    return rejected_by_accept_.load(std::memory_order_relaxed) +
+           rejected_by_writer_.load(std::memory_order_relaxed) +
+           NoThrowType<PubSubType>::Failures().load(std::memory_order_relaxed);
+  }
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
@@ -261,6 +337,13 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
       eprosima::fastdds::dds::DataReader* /*reader*/,
       const eprosima::fastdds::dds::LivelinessChangedStatus& /*s*/) override {
     if (wake_ != nullptr) wake_->notify();
+  }
+  // The `accept` filter (adapter check), before the writer check so that garbage never becomes
+  // the followed writer.
+  bool accepted(const Msg& msg) {
+    if (!accept_ || accept_(msg)) return true;
+    rejected_by_accept_.fetch_add(1, std::memory_order_relaxed);
+    return false;
   }
   // The writer check (kWriterSilence); called by the one thread that takes from this reader.
   bool from_followed_writer(const eprosima::fastdds::dds::SampleInfo& info) {
@@ -279,7 +362,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
       last_sample_ = now;
       return true;
     }
-    if (rejected_.fetch_add(1, std::memory_order_relaxed) == 0) {
+    if (rejected_by_writer_.fetch_add(1, std::memory_order_relaxed) == 0) {
       spdlog::warn("{}: rejected a sample of writer {}, it follows writer {} (another stack?)",
                    description_, GuidText(writer), GuidText(followed_));
     }
@@ -295,7 +378,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data || !from_followed_writer(info)) continue;
+      if (!info.valid_data || !accepted(scratch_.msg) || !from_followed_writer(info)) continue;
       const auto now = std::chrono::steady_clock::now();
       const std::int64_t seq = HeaderSeq(scratch_.msg, 0);
       if (scratch_.count == 0 || seq != scratch_seq_) scratch_.first_arrival = now;
@@ -311,6 +394,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   std::string topic_;
   Mode mode_;
   InputSignal* wake_ = nullptr;
+  std::function<bool(const Msg&)> accept_;
   bool ever_alive_ = false;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   Latest<Msg> scratch_;  // listener thread only
@@ -321,7 +405,8 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   bool following_ = false;
   eprosima::fastrtps::rtps::GUID_t followed_;
   std::chrono::steady_clock::time_point last_sample_;
-  std::atomic<std::uint64_t> rejected_{0};
+  std::atomic<std::uint64_t> rejected_by_writer_{0};
+  std::atomic<std::uint64_t> rejected_by_accept_{0};
 };
 
 // One endpoint and how many remote endpoints it must match before the process starts.
