@@ -48,7 +48,7 @@ profile="${repo}/deploy/profiles/loopback.xml"
 py=/usr/bin/python3
 [[ -x "${py}" ]] || py=python3
 [[ "${duration}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "bench_latency.sh: DURATION_S must be a number" >&2; exit 2; }
-for b in stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker stt_dds_pingpong; do
+for b in stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker stt_dds_pingpong; do
   [[ -x "${build}/bin/${b}" ]] || { echo "bench_latency.sh: ${build}/bin/${b} missing (build it)" >&2; exit 2; }
 done
 

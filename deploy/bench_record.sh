@@ -27,7 +27,7 @@ repo="$(cd "${here}/.." && pwd)"
 build="$(cd "${1:-${repo}/build}" && pwd)" || exit 2
 duration="${2:-10}"
 domain="${STT_BENCH_DOMAIN:-96}"
-for b in stt-record stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker; do
+for b in stt-record stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker; do
   [[ -x "${build}/bin/${b}" ]] || { echo "bench_record.sh: ${build}/bin/${b} missing" >&2; exit 2; }
 done
 work=$(mktemp -d /tmp/stt-bench-record.XXXXXX)

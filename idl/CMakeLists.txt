@@ -23,7 +23,8 @@ set(STT_MSGS_TYPES
     Tube
     Command
     SimEvent
-    Health)
+    Health
+    RunControl)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR AND ament_cmake_FOUND)
   find_package(rosidl_default_generators REQUIRED)
@@ -51,8 +52,6 @@ set(STT_MSGS_STD_IDL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/std)
 set(STT_MSGS_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(STT_MSGS_INCLUDE_DIR ${STT_MSGS_GEN_DIR}/include)
 set(STT_MSGS_OUT_DIR ${STT_MSGS_INCLUDE_DIR}/stt_msgs/msg)
-set(STD_MSGS_OUT_DIR ${STT_MSGS_INCLUDE_DIR}/std_msgs/msg)
-set(BUILTIN_INTERFACES_OUT_DIR ${STT_MSGS_INCLUDE_DIR}/builtin_interfaces/msg)
 
 set(idl_files)
 set(staged_idl_files)
@@ -64,31 +63,49 @@ foreach(name IN LISTS STT_MSGS_TYPES)
     list(APPEND generated_files ${STT_MSGS_OUT_DIR}/${name}${suffix})
   endforeach()
 endforeach()
-set(std_idl_files ${STT_MSGS_STD_IDL_DIR}/std_msgs/msg/Header.idl
-                  ${STT_MSGS_STD_IDL_DIR}/builtin_interfaces/msg/Time.idl)
+# The standard ROS 2 types of std/ (same layouts and type names as ROS 2's): the Header the
+# messages carry, and those a robot bridge speaks (rt/cmd_vel, rt/odom; docs/BRIDGE.md).
+set(STD_MSGS_TYPES
+    builtin_interfaces/Time
+    std_msgs/Header
+    geometry_msgs/Vector3
+    geometry_msgs/Twist
+    geometry_msgs/Point
+    geometry_msgs/Quaternion
+    geometry_msgs/Pose
+    geometry_msgs/PoseWithCovariance
+    geometry_msgs/TwistWithCovariance
+    nav_msgs/Odometry)
 # fastddsgen -d writes every type of an IDL's includes into the one output folder; the standard
 # types are moved to their package's folder afterwards, so the generated
 # #include "std_msgs/msg/Header.h" resolves.
+set(std_idl_files)
+set(std_out_dirs)
 set(move_std_commands)
-foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx)
-  list(APPEND generated_files ${STD_MSGS_OUT_DIR}/Header${suffix}
-                              ${BUILTIN_INTERFACES_OUT_DIR}/Time${suffix})
-  list(APPEND move_std_commands
-       COMMAND ${CMAKE_COMMAND} -E rename ${STT_MSGS_OUT_DIR}/Header${suffix}
-               ${STD_MSGS_OUT_DIR}/Header${suffix}
-       COMMAND ${CMAKE_COMMAND} -E rename ${STT_MSGS_OUT_DIR}/Time${suffix}
-               ${BUILTIN_INTERFACES_OUT_DIR}/Time${suffix})
+foreach(entry IN LISTS STD_MSGS_TYPES)
+  string(REPLACE "/" ";" parts ${entry})
+  list(GET parts 0 pkg)
+  list(GET parts 1 type)
+  list(APPEND std_idl_files ${STT_MSGS_STD_IDL_DIR}/${pkg}/msg/${type}.idl)
+  list(APPEND std_out_dirs ${STT_MSGS_INCLUDE_DIR}/${pkg}/msg)
+  foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx)
+    list(APPEND generated_files ${STT_MSGS_INCLUDE_DIR}/${pkg}/msg/${type}${suffix})
+    list(APPEND move_std_commands COMMAND ${CMAKE_COMMAND} -E rename
+         ${STT_MSGS_OUT_DIR}/${type}${suffix} ${STT_MSGS_INCLUDE_DIR}/${pkg}/msg/${type}${suffix})
+  endforeach()
 endforeach()
+list(REMOVE_DUPLICATES std_out_dirs)
 
 # One fastddsgen call for all files: an IDL's includes are regenerated with it, so separate calls
 # per file would write the same outputs concurrently in a parallel build.
 add_custom_command(
   OUTPUT ${generated_files}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${STT_MSGS_STAGE_DIR}/stt_msgs/msg ${STT_MSGS_OUT_DIR}
-          ${STD_MSGS_OUT_DIR} ${BUILTIN_INTERFACES_OUT_DIR}
+          ${std_out_dirs}
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${idl_files} ${STT_MSGS_STAGE_DIR}/stt_msgs/msg
   COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -typeros2 -I ${STT_MSGS_STD_IDL_DIR} -I
           ${STT_MSGS_STAGE_DIR} -d ${STT_MSGS_OUT_DIR} ${staged_idl_files}
+          ${std_idl_files}
   ${move_std_commands}
   DEPENDS ${idl_files} ${std_idl_files}
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
@@ -101,3 +118,7 @@ add_library(stt_msgs ${generated_files})
 target_include_directories(stt_msgs SYSTEM PUBLIC $<BUILD_INTERFACE:${STT_MSGS_INCLUDE_DIR}>)
 target_link_libraries(stt_msgs PUBLIC fastrtps fastcdr)
 set_target_properties(stt_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The bridge's targets name the standard types' library; they are part of stt_msgs.
+add_library(ros_std_msgs INTERFACE)
+target_link_libraries(ros_std_msgs INTERFACE stt_msgs)

@@ -33,10 +33,13 @@ domain_min=0
 domain_max=232
 # The services' topics (services/*/main.cpp, services/plant_simulator/plant_io.cpp): NAME PUBLISH SUBSCRIBE.
 identities=(
-  "stt-plant-sim" "rt/stt/plant_state,rt/stt/obstacle_measurements,rt/stt/sim_events,rt/stt/health" "rt/stt/command,rt/stt/tube,rt/stt/health"
-  "stt-obstacle-tracker" "rt/stt/obstacle_estimates,rt/stt/health" "rt/stt/obstacle_measurements,rt/stt/sim_events"
-  "stt-tube-generator" "rt/stt/tube,rt/stt/health" "rt/stt/plant_state,rt/stt/obstacle_estimates,rt/stt/sim_events"
-  "stt-controller" "rt/stt/command,rt/stt/health" "rt/stt/plant_state,rt/stt/tube,rt/stt/sim_events"
+  "stt-plant-sim" "rt/stt/plant_state,rt/stt/sim_events,rt/stt/run_control,rt/stt/health" "rt/stt/command,rt/stt/tube,rt/stt/health"
+  "stt-world" "rt/stt/obstacle_measurements,rt/stt/health" "rt/stt/plant_state,rt/stt/run_control"
+  "stt-obstacle-tracker" "rt/stt/obstacle_estimates,rt/stt/health" "rt/stt/obstacle_measurements,rt/stt/run_control"
+  "stt-tube-generator" "rt/stt/tube,rt/stt/health" "rt/stt/plant_state,rt/stt/obstacle_estimates,rt/stt/run_control"
+  "stt-controller" "rt/stt/command,rt/stt/health" "rt/stt/plant_state,rt/stt/tube,rt/stt/run_control"
+  "stt-diffdrive-bridge" "rt/stt/plant_state,rt/stt/run_control,rt/stt/health,rt/cmd_vel" "rt/stt/command,rt/odom,rt/stt/tube"
+  "stt-diffdrive-sim" "rt/odom,rt/stt/health" "rt/cmd_vel"
 )
 while (( $# )); do
   case $1 in

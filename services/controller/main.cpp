@@ -10,7 +10,8 @@
 // controller with a fault. Without a new state there is nothing to command (the plant applies
 // its own bounded brake to a stale command); the loop then wakes at --stale / 2 to supervise.
 // In both modes the command's header carries the seq and stamp of the plant state it was
-// computed from (the plant simulator matches them to measure sense-to-act latency).
+// computed from (the plant simulator matches them to measure sense-to-act latency). The funnel
+// is a function of the time since the run's start (stt::RunTimeBase: any epoch).
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -63,6 +64,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   IdleWatchdog idle(opt.idle_timeout_s);
   std::int64_t next_k = 0, stamp = 0;
   bool was_stale = false;
+  stt::RunTimeBase time_base;
+  // The state on the run's time (the funnel rho_v(t) starts at the run's start).
+  auto relative = [&time_base](stt::PlantState s) {
+    s.t = time_base.relative(s.t);
+    return s;
+  };
   const char* stale_reason = "";  // string literals only: the loop never allocates
   // Realtime supervision: the fault limit counts from here until the first fresh inputs.
   const auto started = Clock::now();  // realtime: inputs missing since then have no age yet
@@ -86,12 +93,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
 
   int code = kExitOk;
   while (!StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log)) break;
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
     if (!rt) {
       // Read -> step -> write, one step at a time, in order.
       while (auto in = lockstep.next(next_k, 0.05)) {
         const stt::PlantState& s = in->first.value;
-        publish(stage.Step(s, in->second.value), s.t, next_k, TimeToNs(s.t));
+        publish(stage.Step(relative(s), in->second.value), s.t, next_k, TimeToNs(s.t));
         ++next_k;
         idle.fed();
       }
@@ -143,7 +150,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
             const stt::TubeAtTime at =
                 stt::ExtrapolateTube(held, s->value.t, opt.tube_age_s, floor);
             if (at.fresh) {
-              u = stage.Step(s->value, at.sample);
+              u = stage.Step(relative(s->value), at.sample);
             } else {
               fresh = false;
               why = "tube sample older than --tube-age in the state's time";
@@ -208,7 +215,7 @@ int main(int argc, char** argv) {
   return RunService<ControllerOptions>(
       argc, argv, kControllerNode, "Input-constrained controller of the STT stack (Fast DDS)",
       ServiceEndpoints{{kCommandTopic, kHealthTopic},
-                       {kPlantStateTopic, kTubeTopic, kSimEventsTopic}},
+                       {kPlantStateTopic, kTubeTopic, kRunControlTopic}},
       [](CLI::App& app, ControllerOptions& o) {
         AddStageOptions(app, o,
                         "unused: the realtime controller computes on each plant state's arrival");

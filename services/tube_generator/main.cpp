@@ -3,7 +3,9 @@
 // time, publish it with seq k, then advance the tube state by dt: exactly stt::RunClosedLoop's
 // order. Realtime: event-driven, on each new plant state (the state reader's listener wakes the
 // loop, no polling): evaluate at that state's time with the newest estimates, after advancing the
-// centre by the time elapsed since the last sample. The estimates are supervised like the
+// centre by the time elapsed since the last sample. The tube is a function of the time since the
+// run's start (stt::RunTimeBase: any epoch of the plant's clock); the samples carry the plant's
+// time. The estimates are supervised like the
 // controller supervises the tube: arrival within --stale from a live tracker, and made within
 // --estimates-age of the state's time, their balls grown by obstacles.speed_bound times that
 // limit (stt::EstimatesAt); otherwise no tube (the controller's bounded brake), health DEGRADED,
@@ -29,6 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 struct TubeGeneratorOptions : StageOptions {
   double resume_after_s = 0.1;  // realtime: a first state later than this (s) is a restart
+  int tube_readers = 2;         // the controller and the plant (see --tube-readers)
   // Realtime: largest |t_state - t_estimates| (s) a tube is made with. Not the wall-time stale
   // limit (--stale catches a dead tracker): a plant catching up after a stall publishes states
   // faster than wall time, and the newest estimates then lag by tens of ms of sim time.
@@ -57,8 +60,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   Writer<msg::Tube, msg::TubePubSubType> tubes(participant, kTubeTopic,
                                                QosProfileName(kTubeTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kTubeGeneratorNode, o);
-  if (!common.join({{&states, 1}, {&estimates, 1}, {&tubes, 2}},
-                   "plant state, estimates, tube (controller and plant simulator)", log))
+  // The tube's readers: the controller and, by default, the plant (the simulator and the
+  // diff-drive bridge read it). A plant that does not (docs/BRIDGE.md) runs with --tube-readers 1.
+  // Waiting for just one when the plant reads it too would be a race in lockstep: the first
+  // tube, written once the plant's reader matched, is lost for a controller matched later.
+  if (!common.join({{&states, 1}, {&estimates, 1}, {&tubes, opt.tube_readers}},
+                   "plant state, estimates, tube", log))
     return common.failed_start_code();
 
   const stt::TubeStage stage(scenario);
@@ -68,9 +75,20 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   std::int64_t next_k = 0, stamp = 0;
   std::uint64_t last_state_count = 0;
   std::optional<stt::TubeSample> last_sample;
+  stt::RunTimeBase time_base;
   std::uint64_t seen_wake = 0;
   const auto started = Clock::now();  // realtime: inputs missing since then have no age yet
   StaleGuard guard({opt.stale_fault_s}, Seconds(started.time_since_epoch()));
+  // Realtime: run control's RUN_STARTED reaches a restarted generator from the plant writer's
+  // transient-local history, which Fast DDS resends on the writer's heartbeat (3 s by default):
+  // measured 1.4 s after the match, later than the first states (another writer). Taking a
+  // state's time as the origin then restarts the tube at t = 0 instead of resuming the run. So
+  // while the run-control writer is matched and its start not yet heard, no state sets the
+  // origin (no tube: the controller brakes), for at most this long; then the first state's time,
+  // as for a plant without run control. A first start never waits: the plant writes RUN_STARTED
+  // to matched readers before its first state.
+  constexpr double kRunStartWaitS = 5.0;
+  bool origin_wait_logged = false;
   const double speed_bound = scenario.obstacles.speed_bound;
   static constexpr const char* kEstimatesTooOld =
       "obstacle estimates older than --estimates-age in the state's time";
@@ -83,7 +101,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   const auto supervise_period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.stale / 2.0));
 
-  auto publish = [&](const stt::TubeSample& sample, std::int64_t seq, std::int64_t ns) {
+  // Write: the sample of relative time sample.t, stamped with the plant's time `t_plant`.
+  auto publish = [&](stt::TubeSample sample, double t_plant, std::int64_t seq, std::int64_t ns) {
+    sample.t = t_plant;
     msg::Tube m = ToMsg(sample, Meta{ns, seq, kTubeGeneratorNode});
     if (!tubes.write(m)) log.warn("tube for step {} not written", seq);
     ++common.report.processed;
@@ -92,13 +112,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
 
   int code = kExitOk;
   while (!StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log)) break;
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
     if (!rt) {
       // Read -> step -> write, one step at a time, in order.
       while (auto in = lockstep.next(next_k, 0.05)) {
-        const double t = in->first.value.t;
+        const double t_plant = in->first.value.t;
+        const double t = time_base.relative(t_plant);
         const stt::TubeSample sample = stage.Evaluate(tube_state, t, in->second.value.output);
-        publish(sample, next_k, TimeToNs(t));
+        publish(sample, t_plant, next_k, TimeToNs(t_plant));
         tube_state.t = t;
         tube_state = stage.Advance(tube_state, sample, dt);
         ++next_k;
@@ -139,25 +160,35 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
         why = tracker_lost ? "obstacle estimates: writer liveliness lost (tracker gone)"
                            : "obstacle estimates stale or missing (tracker silent)";
       }
-      if (*why == '\0' && state->count != last_state_count) {
+      const bool origin_pending = !time_base.has_origin() && common.events.matched() > 0 &&
+                                  Seconds(now - started) < kRunStartWaitS;
+      if (origin_pending && *why == '\0' && !origin_wait_logged) {
+        origin_wait_logged = true;
+        log.info("a state before run control's start ({} run-control writer matched): waiting",
+                 common.events.matched());
+      }
+      if (*why == '\0' && !origin_pending && state->count != last_state_count) {
         last_state_count = state->count;
         const auto s = FromMsg(state->msg, n, common.drops);
         const auto e = FromMsg(est->msg, n, common.drops);
         if (s && e) {
-          const double t = s->value.t;
+          const double t_plant = s->value.t;
+          const double t = time_base.relative(t_plant);
           // Estimates are predicted to the time of the measurements they came from; at the
           // state's time every obstacle may have moved speed_bound * |age| since: each ball is
           // grown by speed_bound * --estimates-age (constant per batch, stt::EstimatesAt).
           const stt::EstimatesAtTime at =
-              stt::EstimatesAt(e->value.output, e->value.t, t, opt.estimates_age_s, speed_bound);
+              stt::EstimatesAt(e->value.output, e->value.t, t_plant, opt.estimates_age_s,
+                               speed_bound);
           estimates_too_old = !at.fresh;
           if (estimates_too_old) {
             ++estimates_refused;
             estimates_age_refused = std::max(estimates_age_refused, at.age_s);
           } else {
             if (!last_sample && t > opt.resume_after_s) {
-              // A (re)start in the middle of a run has lost the tube's state: resume with the
-              // centre on the plant's configuration (e1 = 0) at the plant's time.
+              // A (re)start in the middle of a run (its start announced by run control earlier
+              // than the first state) has lost the tube's state: resume with the centre on the
+              // plant's configuration (e1 = 0) at the plant's time.
               tube_state = stt::TubeState{t, s->value.x};
               log.warn("resuming a run in progress at t = {:.3f} s: tube centre set to x", t);
             } else if (last_sample && t > tube_state.t) {
@@ -165,7 +196,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
             }
             tube_state.t = t;
             const stt::TubeSample sample = stage.Evaluate(tube_state, t, at.estimates);
-            publish(sample, s->meta.seq, s->meta.stamp_ns);
+            publish(sample, t_plant, s->meta.seq, s->meta.stamp_ns);
             last_sample = sample;
             estimates_age_used = std::max(estimates_age_used, at.age_s);
           }
@@ -231,13 +262,20 @@ int main(int argc, char** argv) {
   return RunService<TubeGeneratorOptions>(
       argc, argv, kTubeGeneratorNode, "Spatiotemporal tube generator of the STT stack (Fast DDS)",
       ServiceEndpoints{{kTubeTopic, kHealthTopic},
-                       {kPlantStateTopic, kObstacleEstimatesTopic, kSimEventsTopic}},
+                       {kPlantStateTopic, kObstacleEstimatesTopic, kRunControlTopic}},
       [](CLI::App& app, TubeGeneratorOptions& o) {
         AddStageOptions(app, o, "unused: the realtime tube generator computes on each state");
         app.add_option("--resume-after", o.resume_after_s,
-                       "realtime: a first plant state later than this (s) means a restart in a "
-                       "running run; the tube then resumes on the plant's configuration")
+                       "realtime: a first plant state later than this (s after the run's start "
+                       "announced by run control) means a restart in a running run; the tube then "
+                       "resumes on the plant's configuration")
             ->check(CLI::NonNegativeNumber)
+            ->capture_default_str();
+        app.add_option("--tube-readers", o.tube_readers,
+                       "readers of rt/stt/tube to wait for before the first tube: the controller "
+                       "and the plant (1: a plant that ignores the tube; deploy/launch.sh passes 1 "
+                       "with --plant none or CMD)")
+            ->check(CLI::Range(1, 100))
             ->capture_default_str();
         app.add_option("--estimates-age", o.estimates_age_s,
                        "realtime: largest |t_state - t_estimates| in s of the obstacle estimates "

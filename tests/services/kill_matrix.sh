@@ -54,8 +54,10 @@ until grep -q "all processes matched" "$WORK/launch.log" 2>/dev/null; do
 done
 group=$(ps -o pgid= -p "$launcher" | tr -d ' ')
 read -r -a pids < <(sed -nE 's/.*\(pids ([0-9 ]+)\).*/\1/p' "$WORK/launch.log")
-declare -A pid_of=([stt-obstacle-tracker]=${pids[0]} [stt-tube-generator]=${pids[1]}
-                   [stt-controller]=${pids[2]} [stt-plant-sim]=${pids[3]})
+# launch.sh starts stt-world, the three stages, then the plant simulator, in that order.
+declare -A pid_of=([stt-world]=${pids[0]} [stt-obstacle-tracker]=${pids[1]}
+                   [stt-tube-generator]=${pids[2]} [stt-controller]=${pids[3]}
+                   [stt-plant-sim]=${pids[4]})
 # trace.csv reaches the disk in whole rows, 4 KiB at a time: step k is there up to ~20 steps
 # after it ran. The kill lands at the first poll that sees at least kill_step rows.
 rows() { local n; n=$(wc -l < "$out/trace.csv" 2>/dev/null) || n=1; echo $((n - 1)); }

@@ -21,8 +21,8 @@ start() {
   spawn "$out/$1.console.log" "$STT_BIN_DIR/$1" "${args[@]}"
   pid[$1]=$SPAWNED_PID
 }
-for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
-wait_ready "$out" 40 stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim
+for n in stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
+wait_ready "$out" 40 stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim
 sleep 4
 kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
 killed_at=$(date +%s.%N)

@@ -31,7 +31,7 @@ spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" STT_DDS_LOSSY_UDP_DROP_P
 rc=0; wait_pid "$SPAWNED_PID" 900 || rc=$?
 cat "$WORK/launch.log"
 (( rc == 124 )) && fail "launch.sh timed out"
-for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
+for n in stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
   grep -q "LOSSY test UDP transport dropping $percent% of DATA submessages" "$WORK/dds/$n.log" ||
     fail "$n did not use the lossy transport"
 done

@@ -36,7 +36,7 @@ partition() { sed -nE "s/.*partition '([^']*)'.*/\1/p" "$WORK/dds_$1/stt-plant-s
 pa=$(partition a) pb=$(partition b)
 [[ -n $pa && -n $pb && $pa != "$pb" ]] || fail "the runs' partitions are not distinct: '$pa' and '$pb'"
 for run in a b; do
-  for n in stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
+  for n in stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do
     [[ $(sed -nE "s/.*partition '([^']*)'.*/\1/p" "$WORK/dds_$run/$n.log" | head -n 1) == "$(partition "$run")" ]] ||
       fail "$n of run $run is not in its run's partition"
   done

@@ -257,6 +257,15 @@ msg::SimEvent ToMsg(const SimEvent& e, const Meta& meta) {
   return m;
 }
 
+msg::RunControl ToMsg(const RunControlEvent& e, const Meta& meta) {
+  msg::RunControl m;
+  SetHeader(m, meta, kNoFrame);
+  m.t(e.t);
+  m.kind(static_cast<std::uint8_t>(e.kind));
+  m.detail(e.detail);
+  return m;
+}
+
 msg::Health ToMsg(const HealthReport& h, const Meta& meta) {
   msg::Health m;
   SetHeader(m, meta, kNoFrame);
@@ -387,6 +396,19 @@ std::optional<Received<SimEvent>> FromMsg(const msg::SimEvent& m, DropCounter& d
   r.value.kind = static_cast<SimEventKind>(m.kind());
   r.value.obstacle_id = m.obstacle_id();
   r.value.value = c.not_nan(m.value(), "value");
+  r.value.detail = m.detail();
+  if (!c.done(drops)) return std::nullopt;
+  return r;
+}
+
+std::optional<Received<RunControlEvent>> FromMsg(const msg::RunControl& m, DropCounter& drops) {
+  Check c(kRunControlTopic);
+  Received<RunControlEvent> r{c.header(m, kNoFrame), {}};
+  r.value.t = c.finite(m.t(), "t");
+  c.require(m.kind() >= msg::RunControl_Constants::RUN_STARTED &&
+                m.kind() <= msg::RunControl_Constants::RUN_ABORTED,
+            "kind " + std::to_string(m.kind()) + " is not a RUN_*");
+  r.value.kind = static_cast<RunControlKind>(m.kind());
   r.value.detail = m.detail();
   if (!c.done(drops)) return std::nullopt;
   return r;

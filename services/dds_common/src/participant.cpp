@@ -46,8 +46,11 @@ std::string QosProfileName(const std::string& topic, bool realtime, Endpoint end
   std::string key = topic;
   const std::string prefix = "rt/stt/";
   if (key.rfind(prefix, 0) == 0) key = key.substr(prefix.size());
+  if (topic == kCmdVelTopic || topic == kOdomTopic) key = topic.substr(3);  // without "rt/"
   const char* end = endpoint == Endpoint::kWriter ? "writer" : "reader";
-  if (topic == kSimEventsTopic || topic == kHealthTopic) return "stt." + key + "." + end;
+  if (topic == kSimEventsTopic || topic == kHealthTopic || topic == kRunControlTopic ||
+      topic == kCmdVelTopic || topic == kOdomTopic)
+    return "stt." + key + "." + end;
   return "stt." + key + (realtime ? ".realtime." : ".lockstep.") + end;
 }
 
@@ -125,6 +128,10 @@ int LossyDropPercentFromEnvironment() {
 
 Participant::Participant(const std::string& name, int domain,
                          fdds::DomainParticipantListener* discovery)
+    : Participant(name, domain, g_setup.partition, discovery) {}
+
+Participant::Participant(const std::string& name, int domain, const std::string& partition,
+                         fdds::DomainParticipantListener* discovery)
     : name_(name) {
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
@@ -185,9 +192,9 @@ Participant::Participant(const std::string& name, int domain,
       publisher_qos.partition().push_back(p);
       subscriber_qos.partition().push_back(p);
     }
-  } else if (!g_setup.partition.empty()) {
-    publisher_qos.partition().push_back(g_setup.partition.c_str());
-    subscriber_qos.partition().push_back(g_setup.partition.c_str());
+  } else if (!partition.empty()) {
+    publisher_qos.partition().push_back(partition.c_str());
+    subscriber_qos.partition().push_back(partition.c_str());
   }
   publisher_ = participant_->create_publisher(publisher_qos);
   if (publisher_ == nullptr) {

@@ -7,6 +7,8 @@ stt_add_test(core_tests
   obstacle_tracker_test.cpp
   parameters_test.cpp
   demand_test.cpp
+  run_time_base_test.cpp
+  diff_drive_test.cpp
   tube_extrapolation_test.cpp
   tube_enclosure_test.cpp)
 target_link_libraries(core_tests PRIVATE stt_core)

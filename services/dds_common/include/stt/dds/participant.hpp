@@ -114,6 +114,10 @@ class Participant {
   // callbacks); it must outlive the participant. Throws DdsError.
   Participant(const std::string& name, int domain,
               eprosima::fastdds::dds::DomainParticipantListener* discovery = nullptr);
+  // The same in `partition` instead of the run's: "" is the default partition, the one ROS 2
+  // nodes use (the diff-drive bridge's robot side, rt/cmd_vel and rt/odom).
+  Participant(const std::string& name, int domain, const std::string& partition,
+              eprosima::fastdds::dds::DomainParticipantListener* discovery = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -222,6 +226,17 @@ struct Latest {
   std::chrono::steady_clock::time_point first_arrival;
   std::uint64_t count = 0;  // samples received so far (a new one when it changes)
 };
+
+// The seq of an stt_msgs message; 0 for a message without one (the ROS 2 standard types:
+// Odometry and Twist carry no seq).
+template <class M>
+auto HeaderSeq(const M& m, int) -> decltype(static_cast<std::int64_t>(m.seq())) {
+  return m.seq();
+}
+template <class M>
+std::int64_t HeaderSeq(const M& /*m*/, long) {
+  return 0;
+}
 
 template <class Msg, class PubSubType>
 class Reader final : public Matchable, private eprosima::fastdds::dds::DataReaderListener {
@@ -365,7 +380,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data || !accepted(scratch_.msg) || !from_followed_writer(info)) continue;
       const auto now = std::chrono::steady_clock::now();
-      const std::int64_t seq = scratch_.msg.seq();
+      const std::int64_t seq = HeaderSeq(scratch_.msg, 0);
       if (scratch_.count == 0 || seq != scratch_seq_) scratch_.first_arrival = now;
       scratch_seq_ = seq;
       scratch_.arrival = now;
