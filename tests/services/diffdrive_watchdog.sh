@@ -43,7 +43,10 @@ m = re.search(r"stopped ([\d.]+) s after .*?, ([\d.]+) m from .*watchdog ([\d.]+
 t, d, wd, tb, dist = map(float, m.groups())
 # Margins: one odometry period (20 ms) and one bridge cycle (10 ms) of detection, the wheels'
 # own lag behind the commanded twist (50 ms), and 5 mm of the point's rotation while stopping.
-assert t <= wd + tb + 0.2, f"stop took {t} s > {wd} + {tb} + 0.2 s"
+# The time is wall time, and the Bullet robot is a process on the same shared cores: with the
+# suite running two tests at once it lagged its wall clock by more than 0.2 s once, so the time
+# gets 0.5 s; the distance (the robot's own physics, load-independent) keeps its tight margin.
+assert t <= wd + tb + 0.5, f"stop took {t} s > {wd} + {tb} + 0.5 s"
 assert d <= dist + 0.005 + 0.05 * 0.5, f"travelled {d} m > braking distance {dist} m + margin"
 PY
 echo "PASS diffdrive watchdog"
