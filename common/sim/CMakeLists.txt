@@ -1,6 +1,6 @@
 # The stack's stages as pure steps and the law factories: no plant, no Bullet, no middleware.
 # Every DDS stage but the plant simulator links this and stt_run only.
-add_library(stt_stages src/stages.cpp)
+add_library(stt_stages src/stages.cpp src/tube_resume.cpp)
 target_include_directories(stt_stages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stt_stages PUBLIC stt_core stt_scenario PRIVATE stt_warnings)
 set_target_properties(stt_stages PROPERTIES POSITION_INDEPENDENT_CODE ON)
