@@ -171,5 +171,22 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
     </data_reader>
+    <!-- rt/stt/tube_checkpoint: the realtime tube generator's checkpoint of its last tube, read
+         back by a restarted generator (services/tube_generator/checkpoint.hpp, docs/FAULTS.md):
+         reliable, KEEP_LAST 1, durability TRANSIENT in Fast DDS's SQLite persistence under a
+         fixed persistence GUID (the process sets the file: one per run). About 10 Hz, written
+         off the tube loop's thread. -->
+    <data_writer profile_name="stt.tube_checkpoint.writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability><durability><kind>TRANSIENT</kind></durability></qos>
+      <propertiesPolicy><properties>
+        <property><name>dds.persistence.plugin</name><value>builtin.SQLITE3</value></property>
+        <property><name>dds.persistence.guid</name><value>73.74.74.2e.74.75.62.65.2e.63.6b.70|00.00.01.03</value></property>
+      </properties></propertiesPolicy>
+    </data_writer>
+    <data_reader profile_name="stt.tube_checkpoint.reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+    </data_reader>
   </profiles>
 </dds>

@@ -35,7 +35,7 @@ domain_max=232
 identities=(
   "stt-plant-sim" "rt/stt/plant_state,rt/stt/obstacle_measurements,rt/stt/sim_events,rt/stt/health" "rt/stt/command,rt/stt/tube,rt/stt/health"
   "stt-obstacle-tracker" "rt/stt/obstacle_estimates,rt/stt/health" "rt/stt/obstacle_measurements,rt/stt/sim_events"
-  "stt-tube-generator" "rt/stt/tube,rt/stt/health" "rt/stt/plant_state,rt/stt/obstacle_estimates,rt/stt/sim_events"
+  "stt-tube-generator" "rt/stt/tube,rt/stt/health,rt/stt/tube_checkpoint" "rt/stt/plant_state,rt/stt/obstacle_estimates,rt/stt/sim_events,rt/stt/tube_checkpoint"
   "stt-controller" "rt/stt/command,rt/stt/health" "rt/stt/plant_state,rt/stt/tube,rt/stt/sim_events"
 )
 while (( $# )); do

@@ -13,10 +13,12 @@
 #include <cstring>
 #include <optional>
 
+#include "checkpoint.hpp"
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
 #include "stt/obstacle_tracker.hpp"
 #include "stt/stages.hpp"
+#include "stt/tube_resume.hpp"
 #include "stt_msgs/msg/ObstacleEstimatesPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
 #include "stt_msgs/msg/TubePubSubTypes.h"
@@ -33,6 +35,7 @@ struct TubeGeneratorOptions : StageOptions {
   // limit (--stale catches a dead tracker): a plant catching up after a stall publishes states
   // faster than wall time, and the newest estimates then lag by tens of ms of sim time.
   double estimates_age_s = 0.25;
+  CheckpointOptions checkpoint;  // realtime: the persisted last tube a restart resumes from
 };
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGeneratorOptions& opt,
@@ -60,6 +63,11 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   if (!common.join({{&states, 1}, {&estimates, 1}, {&tubes, 2}},
                    "plant state, estimates, tube (controller and plant simulator)", log))
     return common.failed_start_code();
+  // The run: its partition (launch.sh: one per launch) and scenario; a checkpoint of another
+  // run in the same out folder is refused (checkpoint.hpp).
+  ReadBackCheckpoint restored;
+  const auto checkpoint = StartTubeCheckpoint(participant, rt, o.out, opt.checkpoint,
+                                              o.partition + "/" + scenario.name, n, restored, log);
 
   const stt::TubeStage stage(scenario);
   stt::TubeState tube_state = stage.InitialState();
@@ -156,16 +164,19 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
             estimates_age_refused = std::max(estimates_age_refused, at.age_s);
           } else {
             if (!last_sample && t > opt.resume_after_s) {
-              // A (re)start in the middle of a run has lost the tube's state: resume with the
-              // centre on the plant's configuration (e1 = 0) at the plant's time.
-              tube_state = stt::TubeState{t, s->value.x};
-              log.warn("resuming a run in progress at t = {:.3f} s: tube centre set to x", t);
+              // A restart in the middle of a run: the checkpoint advanced to the plant's time, or
+              // (none, refused) the centre on the plant's configuration (e1 = 0). Once per run.
+              const stt::TubeResume r = stt::ResumeTube(stage, restored.state, t, s->value.x,
+                                                        at.estimates, dt, opt.checkpoint.max_age_s);
+              tube_state = r.state;
+              LogResume(log, r, restored, t);
             } else if (last_sample && t > tube_state.t) {
               tube_state = stage.Advance(tube_state, *last_sample, t - tube_state.t);
             }
             tube_state.t = t;
             const stt::TubeSample sample = stage.Evaluate(tube_state, t, at.estimates);
             publish(sample, s->meta.seq, s->meta.stamp_ns);
+            if (checkpoint) checkpoint->offer(sample, s->meta.seq, s->meta.stamp_ns);
             last_sample = sample;
             estimates_age_used = std::max(estimates_age_used, at.age_s);
           }
@@ -230,13 +241,15 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
 int main(int argc, char** argv) {
   return RunService<TubeGeneratorOptions>(
       argc, argv, kTubeGeneratorNode, "Spatiotemporal tube generator of the STT stack (Fast DDS)",
-      ServiceEndpoints{{kTubeTopic, kHealthTopic},
-                       {kPlantStateTopic, kObstacleEstimatesTopic, kSimEventsTopic}},
+      ServiceEndpoints{
+          {kTubeTopic, kHealthTopic, kTubeCheckpointTopic},
+          {kPlantStateTopic, kObstacleEstimatesTopic, kSimEventsTopic, kTubeCheckpointTopic}},
       [](CLI::App& app, TubeGeneratorOptions& o) {
         AddStageOptions(app, o, "unused: the realtime tube generator computes on each state");
         app.add_option("--resume-after", o.resume_after_s,
                        "realtime: a first plant state later than this (s) means a restart in a "
-                       "running run; the tube then resumes on the plant's configuration")
+                       "running run; the tube then resumes from its checkpoint, else on the "
+                       "plant's configuration")
             ->check(CLI::NonNegativeNumber)
             ->capture_default_str();
         app.add_option("--estimates-age", o.estimates_age_s,
@@ -246,6 +259,7 @@ int main(int argc, char** argv) {
                        "--stale-fault")
             ->check(CLI::PositiveNumber)
             ->capture_default_str();
+        AddCheckpointOptions(app, o.checkpoint);
       },
       Run);
 }

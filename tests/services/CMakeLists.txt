@@ -71,6 +71,10 @@ stt_add_stack_test(stt_dds_realtime_2d 63 realtime_run.sh 1000)
 set_tests_properties(stt_dds_realtime_2d PROPERTIES LABELS long)
 stt_add_stack_test(stt_dds_kill_restart 64 kill_restart.sh 1000)
 set_tests_properties(stt_dds_kill_restart PROPERTIES LABELS long)
+# Realtime: a tube generator killed at about 3 s and restarted resumes from its persisted
+# checkpoint (rt/stt/tube_checkpoint), continuing the last tube before the kill.
+stt_add_stack_test(stt_dds_realtime_tube_checkpoint_resume 190 realtime_tube_checkpoint.sh 1000)
+set_tests_properties(stt_dds_realtime_tube_checkpoint_resume PROPERTIES LABELS long)
 # Realtime: a killed tube generator, then plant, noticed by the controller within the liveliness
 # lease; the controller brakes, then exits with a fault after --stale-fault.
 stt_add_stack_test(stt_dds_realtime_liveliness 120 realtime_liveliness.sh 300)

@@ -47,7 +47,8 @@ std::string QosProfileName(const std::string& topic, bool realtime, Endpoint end
   const std::string prefix = "rt/stt/";
   if (key.rfind(prefix, 0) == 0) key = key.substr(prefix.size());
   const char* end = endpoint == Endpoint::kWriter ? "writer" : "reader";
-  if (topic == kSimEventsTopic || topic == kHealthTopic) return "stt." + key + "." + end;
+  if (topic == kSimEventsTopic || topic == kHealthTopic || topic == kTubeCheckpointTopic)
+    return "stt." + key + "." + end;
   return "stt." + key + (realtime ? ".realtime." : ".lockstep.") + end;
 }
 
@@ -243,6 +244,14 @@ fdds::DataReader* Participant::create_reader(fdds::Topic* topic, const std::stri
                    "' from profile '" + profile + "'");
   }
   return reader;
+}
+
+fdds::DataWriterQos Participant::writer_qos(const std::string& profile) const {
+  fdds::DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw ConfigError("writer profile '" + profile + "' is not defined");
+  }
+  return qos;
 }
 
 fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const fdds::DataWriterQos& qos) {

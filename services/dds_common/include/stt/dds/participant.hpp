@@ -135,6 +135,9 @@ class Participant {
       eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataReaderQos& qos,
       eprosima::fastdds::dds::DataReaderListener* listener,
       const eprosima::fastdds::dds::StatusMask& mask = eprosima::fastdds::dds::StatusMask::all());
+  // The QoS of writer profile `profile` (to adjust before create_writer(topic, qos), e.g. a
+  // persistence file per run). Throws ConfigError for an unknown profile.
+  eprosima::fastdds::dds::DataWriterQos writer_qos(const std::string& profile) const;
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   const std::string& name() const { return name_; }
 

@@ -13,6 +13,9 @@ inline constexpr const char kTubeTopic[] = "rt/stt/tube";
 inline constexpr const char kCommandTopic[] = "rt/stt/command";
 inline constexpr const char kSimEventsTopic[] = "rt/stt/sim_events";
 inline constexpr const char kHealthTopic[] = "rt/stt/health";
+// The realtime tube generator's own checkpoint of its last tube (the Tube type), persisted so that
+// a restarted generator resumes from it (docs/FAULTS.md); written and read by that process only.
+inline constexpr const char kTubeCheckpointTopic[] = "rt/stt/tube_checkpoint";
 
 // header.frame_id of the messages (docs/MESSAGES.md). Every vector of the stack is expressed in
 // the world frame (inertial, fixed to the scenario's origin; axes as the scenario's coordinates);
@@ -29,7 +32,7 @@ inline constexpr const char kParticipantProfile[] = "stt_participant";
 enum class Endpoint { kWriter, kReader };
 
 // "stt.<key>.<lockstep|realtime>.<writer|reader>" for the per-step topics (key is the topic name
-// without "rt/stt/"), "stt.<key>.<writer|reader>" for sim_events and health.
+// without "rt/stt/"), "stt.<key>.<writer|reader>" for sim_events, health and tube_checkpoint.
 std::string QosProfileName(const std::string& topic, bool realtime, Endpoint endpoint);
 
 // Process names (also the source_id of their messages and the stem of their log/ready files).

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# Realtime: a tube generator killed (SIGKILL) at about 3 s and restarted at once resumes from its
+# persisted checkpoint (rt/stt/tube_checkpoint, services/tube_generator/checkpoint.hpp), not from
+# the robot's position:
+#  - its log says "resuming a run in progress at t = T s from the checkpoint of t = T_ck s";
+#  - the checkpoint is a tube published before the kill (its centre is in trace.csv) and at most
+#    one checkpoint period (+ slack) older than the last tube before the kill;
+#  - the first tube after the restart continues the last one before it: |c_first - c_last| <=
+#    v_c (t_first - t_last) + 1 mm, v_c = max(k1, hypot(k2, k3)) the bound of |dc/dt| (eqn:cen_dyn:
+#    dc/dt = lambda k1 gamma + (1 - lambda)(k2 m + k3 m_perp), |gamma| < 1, m and m_perp orthonormal,
+#    lambda in [0, 1]); for tests/services/data/realtime_2d.yaml v_c = 0.06 m/s, so about 0.1 m for
+#    a 1.5 s outage, a quarter of r_max = 0.45 m;
+#  - and it is not the robot's x (a centre-on-x resume makes them equal up to the braked robot's
+#    motion in one step): |c_first - x| >= 2 mm, where the tube kept moving during the outage
+#    (>= v_c-scale 0.06 m/s x the outage) while the controller braked the robot;
+#  - the run meets its task as kill_restart.sh's does (reached, no tube exit, no collision,
+#    |tau| <= tau_max; the funnel may be exceeded after the outage, same reason).
+#   realtime_tube_checkpoint.sh DOMAIN [SCENARIO]
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+domain=${1:?domain id}
+scenario=${2:-$STT_SOURCE_DIR/tests/services/data/realtime_2d.yaml}
+out=$WORK/run
+stale=0.05
+period=0.1
+mkdir -p "$out"
+args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$out" --realtime
+      --stale "$stale" --rt-priority 20 --partition "stt-checkpoint-test-$$")
+declare -A pid
+start() {
+  spawn "$out/$1.console.log" "$STT_BIN_DIR/$1" "${args[@]}" "${@:2}"
+  pid[$1]=$SPAWNED_PID
+}
+for n in stt-obstacle-tracker stt-controller stt-plant-sim; do start "$n"; done
+start stt-tube-generator --checkpoint-period "$period"
+wait_ready "$out" 40 stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim
+sleep 3
+kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
+kill -KILL "${pid[stt-tube-generator]}"
+wait "${pid[stt-tube-generator]}" 2>/dev/null
+[[ -f $out/stt-tube-generator.checkpoint.db ]] || fail "no checkpoint file in the out folder"
+rm -f "$out/stt-tube-generator.ready"
+start stt-tube-generator --checkpoint-period "$period"
+until [[ -f $out/stt-tube-generator.ready ]]; do
+  kill -0 "${pid[stt-tube-generator]}" 2>/dev/null || fail "restarted tube generator died"
+  sleep 0.1
+done
+rc=0; wait_pid "${pid[stt-plant-sim]}" 600 || rc=$?
+(( rc == 124 )) && fail "the run did not end after the restart"
+rc_gen=0; wait_pid "${pid[stt-tube-generator]}" 30 || rc_gen=$?
+(( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) || { tail -n 5 "$out"/*.log >&2; fail "plant simulator exited $rc ($(exit_name "$rc")), expected $EXIT_TASK_MET or $EXIT_TASK_NOT_MET"; }
+grep "resuming a run in progress" "$out/stt-tube-generator.log" >&2 || fail "no resume logged"
+grep -q "from the checkpoint of t =" "$out/stt-tube-generator.log" || fail "the restarted generator did not resume from its checkpoint"
+grep "checkpoints written" "$out/stt-tube-generator.log" >&2 || true
+python3 - "$out" "$stale" "$period" "$rc" "$scenario" <<'PY' || fail "checkpoint resume"
+import csv, json, math, re, sys
+d, stale, period = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+plant_exit_code, scenario = int(sys.argv[4]), sys.argv[5]
+def number(key):  # a scalar of the scenario's tube block
+    m = re.search(rf"^\s*{key}:\s*([0-9.eE+-]+)", open(scenario).read(), re.M)
+    return float(m.group(1))
+k1, k2, k3, r_max = number("k1"), number("k2"), number("k3"), number("r_max")
+v_c = max(k1, math.hypot(k2, k3))  # bound of |dc/dt| (header)
+line = [l for l in open(f"{d}/stt-tube-generator.log") if "from the checkpoint of t =" in l][-1]
+m = re.search(r"at t = ([0-9.]+) s from the checkpoint of t = ([0-9.]+) s \(centre \[([^\]]*)\] "
+              r"advanced to \[([^\]]*)\]\)", line)
+assert m, line
+t_resume, t_ck = float(m.group(1)), float(m.group(2))
+c_ck = [float(v) for v in m.group(3).split(",")]
+c_adv = [float(v) for v in m.group(4).split(",")]
+n = len(c_ck)
+rows = list(csv.DictReader(open(f"{d}/trace.csv")))
+t = [float(r["t"]) for r in rows]
+c = [[float(r[f"c{i}"]) for i in range(n)] for r in rows]
+x = [[float(r[f"x{i}"]) for i in range(n)] for r in rows]
+dist = lambda a, b: math.sqrt(sum((p - q) ** 2 for p, q in zip(a, b)))
+r = json.load(open(d + "/stack_report.json")); s = json.load(open(d + "/summary.json"))
+fault = next(f for f in r["fault_log"] if "tube stale" in f)
+t_stale = float(re.match(r"t = ([0-9.]+) s", fault).group(1))
+# The tube the plant held at the fault is the last one before the kill; it arrived at most the
+# stale limit (plus a step) before t_stale.
+k_stale = max(i for i in range(len(t)) if t[i] <= t_stale)
+c_last, t_last = c[k_stale], t_stale - stale
+# The first tube after the restart: the first row after the fault whose centre differs from it.
+k_first = next(i for i in range(k_stale, len(t)) if dist(c[i], c_last) > 1e-9)
+c_first, t_first = c[k_first], t[k_first]
+print(f"kill: last tube t ~ {t_last:.3f} s, centre {c_last}; checkpoint t = {t_ck:.3f} s, "
+      f"centre {c_ck}; restart at t = {t_resume:.3f} s: first tube at t = {t_first:.3f} s, "
+      f"centre {c_first} (advanced checkpoint {c_adv}), robot x {x[k_first]}")
+# The checkpoint is a tube the plant received before the kill (printed to 6 decimals).
+assert any(abs(t[i] - t_ck) < 0.1 and dist(c[i], c_ck) < 2e-6 for i in range(k_stale + 1)), \
+    "the checkpoint's centre is no tube of the trace before the kill"
+assert t_ck <= t_stale and t_last - t_ck <= period + 0.05, \
+    f"checkpoint {t_last - t_ck:.3f} s older than the last tube (period {period} s + 0.05 s)"
+bound = v_c * (t_first - t_last) + 1e-3
+jump = dist(c_first, c_last)
+print(f"|c_first - c_last| = {jump:.4f} m <= v_c (t_first - t_last) + 1 mm = {bound:.4f} m "
+      f"(v_c = {v_c:.3f} m/s, r_max = {r_max} m)")
+assert jump <= bound, "the first tube after the restart does not continue the last one"
+# The first tube is the advanced checkpoint (it was evaluated at t_resume; the plant may apply it
+# a few steps later: the centre moves at most v_c per s).
+assert dist(c_first, c_adv) <= v_c * max(t_first - t_resume, 0.0) + 1e-5, "first tube is not the advanced checkpoint"
+off_x = dist(c_first, x[k_first])
+print(f"|c_first - x| = {off_x:.4f} m (a centre-on-x resume: ~0)")
+assert off_x >= 2e-3, "the first tube after the restart is centred on the robot"
+print("summary:", {k: s[k] for k in ("reached", "max_tau_ratio", "tube_exits", "collisions", "unmet")})
+assert s["max_tau_ratio"] <= 1.0, "input bound violated"
+assert s["reached"] and s["tube_exits"] == 0 and s["collisions"] == 0, "task not met"
+if plant_exit_code != 0:
+    assert s["unmet"] == ["certificate exceeded: funnel"], f"unmet beyond the funnel: {s['unmet']}"
+    assert s["certificate"]["funnel"]["t"] >= t_stale, "funnel exceeded before the outage"
+PY
+(( rc_gen == 0 )) || fail "restarted tube generator exited $rc_gen"
+echo "PASS tube checkpoint resume (plant exit $rc)"
