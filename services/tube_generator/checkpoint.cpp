@@ -123,10 +123,11 @@ void TubeCheckpoint::run_writer() {
   Slot taken;
   msg::Tube m;
   auto next = Clock::now();
-  for (;;) {
+  for (bool stopping = false; !stopping;) {
     {
+      // On stop, the newest sample not yet written is written before the thread ends.
       std::unique_lock<std::mutex> lock(stop_mutex_);
-      if (stop_cv_.wait_until(lock, next, [this] { return stop_; })) return;
+      stopping = stop_cv_.wait_until(lock, next, [this] { return stop_; });
     }
     next += period;
     bool have = false;

@@ -44,6 +44,14 @@ target_link_libraries(stt_dds_profiles_test PRIVATE stt_dds GTest::gtest GTest::
                                                     stt_warnings)
 target_compile_definitions(stt_dds_profiles_test PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME stt_dds_profiles COMMAND ${stt_guard} $<TARGET_FILE:stt_dds_profiles_test>)
+# The tube generator's persisted checkpoint across a restart (domain 191): run in the guard.
+add_executable(stt_dds_tube_checkpoint_test checkpoint_test.cpp
+                                            ${PROJECT_SOURCE_DIR}/services/tube_generator/checkpoint.cpp)
+target_include_directories(stt_dds_tube_checkpoint_test PRIVATE ${PROJECT_SOURCE_DIR}/services/tube_generator)
+target_link_libraries(stt_dds_tube_checkpoint_test PRIVATE stt_dds stt_stages GTest::gtest
+                                                           GTest::gtest_main stt_warnings)
+target_compile_definitions(stt_dds_tube_checkpoint_test PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME stt_dds_tube_checkpoint COMMAND ${stt_guard} $<TARGET_FILE:stt_dds_tube_checkpoint_test>)
 
 set(stt_dds_bins stt_plant_sim stt_obstacle_tracker stt_tube_generator stt_controller)
 set(stt_env STT_BIN_DIR=${PROJECT_BINARY_DIR}/bin STT_SOURCE_DIR=${PROJECT_SOURCE_DIR})

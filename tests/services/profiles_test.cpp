@@ -24,7 +24,8 @@ const char* kTopics[] = {kPlantStateTopic,
                          kTubeTopic,
                          kCommandTopic,
                          kSimEventsTopic,
-                         kHealthTopic};
+                         kHealthTopic,
+                         kTubeCheckpointTopic};
 
 std::string Profile(const std::string& name) {
   return std::string(STT_SOURCE_DIR) + "/deploy/profiles/" + name;
