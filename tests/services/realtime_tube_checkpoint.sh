@@ -10,9 +10,11 @@
 #    dc/dt = lambda k1 gamma + (1 - lambda)(k2 m + k3 m_perp), |gamma| < 1, m and m_perp orthonormal,
 #    lambda in [0, 1]); for tests/services/data/realtime_2d.yaml v_c = 0.06 m/s, so about 0.1 m for
 #    a 1.5 s outage, a quarter of r_max = 0.45 m;
-#  - and it is not the robot's x (a centre-on-x resume makes them equal up to the braked robot's
-#    motion in one step): |c_first - x| >= 2 mm, where the tube kept moving during the outage
-#    (>= v_c-scale 0.06 m/s x the outage) while the controller braked the robot;
+#  - and it is the checkpoint advanced by the tube law (the restart's log line), not a tube
+#    centred on the robot's x: |c_first - c_adv| <= v_c (t_first - t_resume) + 1e-5 m (the plant
+#    takes the new writer's tube only after kWriterSilence = 1 s without the old one, so the
+#    first tube it applies may be later than the resume). A centre-on-x resume fails here (tried:
+#    0.072 m off, bound 0.032 m) though it passes the continuity bound above;
 #  - the run meets its task as kill_restart.sh's does (reached, no tube exit, no collision,
 #    |tau| <= tau_max; the funnel may be exceeded after the outage, same reason).
 #   realtime_tube_checkpoint.sh DOMAIN [SCENARIO]
@@ -99,9 +101,7 @@ assert jump <= bound, "the first tube after the restart does not continue the la
 # The first tube is the advanced checkpoint (it was evaluated at t_resume; the plant may apply it
 # a few steps later: the centre moves at most v_c per s).
 assert dist(c_first, c_adv) <= v_c * max(t_first - t_resume, 0.0) + 1e-5, "first tube is not the advanced checkpoint"
-off_x = dist(c_first, x[k_first])
-print(f"|c_first - x| = {off_x:.4f} m (a centre-on-x resume: ~0)")
-assert off_x >= 2e-3, "the first tube after the restart is centred on the robot"
+print(f"|c_adv - x| at the resume: {dist(c_adv, x[next(i for i in range(len(t)) if t[i] >= t_resume)]):.4f} m")
 print("summary:", {k: s[k] for k in ("reached", "max_tau_ratio", "tube_exits", "collisions", "unmet")})
 assert s["max_tau_ratio"] <= 1.0, "input bound violated"
 assert s["reached"] and s["tube_exits"] == 0 and s["collisions"] == 0, "task not met"
