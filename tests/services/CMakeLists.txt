@@ -83,6 +83,12 @@ set_tests_properties(stt_dds_kill_restart PROPERTIES LABELS long)
 # checkpoint (rt/stt/tube_checkpoint), continuing the last tube before the kill.
 stt_add_stack_test(stt_dds_realtime_tube_checkpoint_resume 190 realtime_tube_checkpoint.sh 1000)
 set_tests_properties(stt_dds_realtime_tube_checkpoint_resume PROPERTIES LABELS long)
+# The same secured (DDS-Security; the permissions make-keys.sh grants).
+stt_add_stack_test(stt_dds_security_realtime_tube_checkpoint_resume 192 realtime_tube_checkpoint.sh
+                   1000)
+set_property(TEST stt_dds_security_realtime_tube_checkpoint_resume APPEND PROPERTY ENVIRONMENT
+             STT_CHECKPOINT_SECURE=1)
+set_tests_properties(stt_dds_security_realtime_tube_checkpoint_resume PROPERTIES LABELS long)
 # Realtime: a killed tube generator, then plant, noticed by the controller within the liveliness
 # lease; the controller brakes, then exits with a fault after --stale-fault.
 stt_add_stack_test(stt_dds_realtime_liveliness 120 realtime_liveliness.sh 300)

@@ -152,6 +152,8 @@ if victim == "tube":
     assert log_after("stt-controller", "inputs fresh again", killed_at), "controller never resumed"
     assert any("tube stale" in f for f in r["fault_log"]), "plant did not report the stale tube"
     assert log_has("stt-tube-generator", "resuming a run in progress"), "tube did not resume"
+    assert log_has("stt-tube-generator", "from the checkpoint of t ="), \
+        "the restarted tube generator did not resume from its checkpoint"
 elif victim == "controller":
     assert any("command stale" in f for f in r["fault_log"]), "plant did not report the stale command"
     assert r["stale_commands"] > 0, "the plant's bounded brake never acted"

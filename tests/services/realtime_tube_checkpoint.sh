@@ -17,6 +17,8 @@
 #    0.072 m off, bound 0.032 m) though it passes the continuity bound above;
 #  - the run meets its task as kill_restart.sh's does (reached, no tube exit, no collision,
 #    |tau| <= tau_max; the funnel may be exceeded after the outage, same reason).
+# STT_CHECKPOINT_SECURE=1: the same with DDS-Security (keys made here by make-keys.sh: the tube
+# generator's permissions grant it rt/stt/tube_checkpoint both ways).
 #   realtime_tube_checkpoint.sh DOMAIN [SCENARIO]
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
@@ -27,6 +29,11 @@ period=0.1
 mkdir -p "$out"
 args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$out" --realtime
       --stale "$stale" --rt-priority 20 --partition "stt-checkpoint-test-$$")
+if [[ ${STT_CHECKPOINT_SECURE:-0} == 1 ]]; then
+  "$STT_SOURCE_DIR/deploy/security/make-keys.sh" "$WORK/keys" >"$WORK/make-keys.log" 2>&1 ||
+    { cat "$WORK/make-keys.log" >&2; fail "make-keys.sh failed"; }
+  args+=(--secure "$WORK/keys")
+fi
 declare -A pid
 start() {
   spawn "$out/$1.console.log" "$STT_BIN_DIR/$1" "${args[@]}" "${@:2}"
