@@ -165,11 +165,12 @@
     </data_reader>
     <!-- rt/stt/tube_checkpoint: the realtime tube generator's checkpoint of its last tube, read
          back by a restarted generator (services/tube_generator/checkpoint.hpp, docs/FAULTS.md):
-         reliable, KEEP_LAST 1, durability TRANSIENT in Fast DDS's SQLite persistence under a
-         fixed persistence GUID (the process sets the file: one per run). About 10 Hz, written
-         off the tube loop's thread. -->
+         reliable, durability TRANSIENT in Fast DDS's SQLite persistence under a fixed persistence
+         GUID (the process sets the file: one per run). The writer keeps 2 (a SIGKILL between the
+         removal of the oldest row and the insertion of the new one leaves 1), the reader 1.
+         About 10 Hz, written off the tube loop's thread. -->
     <data_writer profile_name="stt.tube_checkpoint.writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability><durability><kind>TRANSIENT</kind></durability></qos>
       <propertiesPolicy><properties>
         <property><name>dds.persistence.plugin</name><value>builtin.SQLITE3</value></property>

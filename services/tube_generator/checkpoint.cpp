@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <utility>
@@ -15,6 +16,8 @@ namespace stt::dds {
 namespace fdds = eprosima::fastdds::dds;
 namespace msg = stt_msgs::msg;
 using Clock = std::chrono::steady_clock;
+// s the read-back waits for the second restored checkpoint once one is in.
+constexpr double kReadBackSettleS = 0.05;
 
 TubeCheckpoint::TubeCheckpoint(Participant& participant, const std::string& file, std::string run,
                                double period_s, spdlog::logger& log)
@@ -61,25 +64,34 @@ ReadBackCheckpoint TubeCheckpoint::read_back(double wait_s, int n) {
     out.note = "no checkpoint file " + file_;
     return out;
   }
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(wait_s));
+  const auto seconds = [](double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  };
+  auto deadline = Clock::now() + seconds(wait_s);
   std::optional<Received<stt::TubeSample>> last;
   std::string other_source;
   DropCounter drops;
   msg::Tube m;
-  // KEEP_LAST 1: the restored row is the only sample before this process writes one.
-  while (!last && other_source.empty()) {
+  // The writer keeps the last two checkpoints (KEEP_LAST 2: a kill between the removal of the
+  // oldest row and the insertion of the new one still leaves one). Once a sample is in, a short
+  // settle time lets the other arrive; the newest of this run wins.
+  bool settling = false;
+  for (;;) {
     while (reader_->take(m)) {
       auto v = FromMsg(m, n, drops);
       if (!v) continue;
-      if (v->meta.source == source_id_) {
-        last = std::move(v);
-      } else {
+      if (v->meta.source != source_id_) {
         other_source = v->meta.source;
+      } else if (!last || v->value.t > last->value.t) {
+        last = std::move(v);
       }
     }
+    if (!settling && (last || !other_source.empty())) {
+      settling = true;
+      deadline = std::min(deadline, Clock::now() + seconds(kReadBackSettleS));
+    }
     const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
-    if (last || !other_source.empty() || left <= 0.0) break;
+    if (left <= 0.0) break;
     static_cast<void>(reader_->wait(left));
   }
   if (last) {
@@ -90,7 +102,8 @@ ReadBackCheckpoint TubeCheckpoint::read_back(double wait_s, int n) {
   } else if (drops.total() > 0) {
     out.note = "checkpoint in " + file_ + " refused: " + drops.last_reason();
   } else {
-    out.note = "no checkpoint read back from " + file_ + " within " + std::to_string(wait_s) + " s";
+    out.note = fmt::format("no checkpoint read back from {} within {:.3f} s ({} writer matched)",
+                           file_, wait_s, reader_->matched());
   }
   return out;
 }
@@ -218,7 +231,16 @@ std::unique_ptr<TubeCheckpoint> StartTubeCheckpoint(Participant& participant, bo
     log.warn("no tube checkpoint: neither --out nor --checkpoint-file given");
     return nullptr;
   }
-  auto checkpoint = std::make_unique<TubeCheckpoint>(participant, file, run, options.period_s, log);
+  std::unique_ptr<TubeCheckpoint> checkpoint;
+  try {
+    checkpoint = std::make_unique<TubeCheckpoint>(participant, file, run, options.period_s, log);
+  } catch (const DdsError& e) {
+    // E.g. a file that cannot be created: the tube goes on without a checkpoint (a restart then
+    // centres it on x), which is better than no tube.
+    restored.note = std::string("checkpoint writer not created: ") + e.what();
+    log.error("no tube checkpoint: {}", e.what());
+    return nullptr;
+  }
   restored = checkpoint->read_back(options.wait_s, n);
   checkpoint->start();
   log.info("tube checkpoint every {:.3f} s to {} ({})", options.period_s, file,

@@ -1,8 +1,9 @@
 // The realtime tube generator's checkpoint of its last tube on kTubeCheckpointTopic (reliable,
-// KEEP_LAST 1, durability TRANSIENT with Fast DDS's SQLite persistence and a fixed persistence
-// GUID: XML profiles stt.tube_checkpoint.writer/reader). The file is per run: the writer's
-// profile is given "dds.persistence.sqlite3.filename" here. A restarted generator's writer
-// restores the last row from it, its own reliable TRANSIENT_LOCAL reader reads it back
+// durability TRANSIENT with Fast DDS's SQLite persistence and a fixed persistence GUID; the writer
+// keeps the last 2, see the profiles: XML profiles stt.tube_checkpoint.writer/reader). The file
+// is per run: the writer's profile is given "dds.persistence.sqlite3.filename" here. A restarted
+// generator's writer restores the rows from it, its own reliable TRANSIENT_LOCAL reader (KEEP_LAST
+// 1) reads the newest back
 // (read_back) and the tube resumes from it (stt::ResumeTube).
 //
 // The tube loop never blocks nor allocates for it: offer() hands the newest sample over with a
