@@ -83,8 +83,10 @@ c = [[float(r[f"c{i}"]) for i in range(n)] for r in rows]
 x = [[float(r[f"x{i}"]) for i in range(n)] for r in rows]
 dist = lambda a, b: math.sqrt(sum((p - q) ** 2 for p, q in zip(a, b)))
 r = json.load(open(d + "/stack_report.json")); s = json.load(open(d + "/summary.json"))
-fault = next(f for f in r["fault_log"] if "tube stale" in f)
-t_stale = float(re.match(r"t = ([0-9.]+) s", fault).group(1))
+# The kill's fault: the last "tube stale" before the restart's resume (a loaded machine may add
+# short stale episodes before it and after it).
+t_stale = max(float(re.match(r"t = ([0-9.]+) s", f).group(1)) for f in r["fault_log"]
+              if "tube stale" in f and float(re.match(r"t = ([0-9.]+) s", f).group(1)) <= t_resume)
 # The tube the plant held at the fault is the last one before the kill; it arrived at most the
 # stale limit (plus a step) before t_stale.
 k_stale = max(i for i in range(len(t)) if t[i] <= t_stale)
