@@ -36,7 +36,7 @@ identities=(
   "stt-plant-sim" "rt/stt/plant_state,rt/stt/sim_events,rt/stt/run_control,rt/stt/health" "rt/stt/command,rt/stt/tube,rt/stt/health"
   "stt-world" "rt/stt/obstacle_measurements,rt/stt/health" "rt/stt/plant_state,rt/stt/run_control"
   "stt-obstacle-tracker" "rt/stt/obstacle_estimates,rt/stt/health" "rt/stt/obstacle_measurements,rt/stt/run_control"
-  "stt-tube-generator" "rt/stt/tube,rt/stt/health" "rt/stt/plant_state,rt/stt/obstacle_estimates,rt/stt/run_control"
+  "stt-tube-generator" "rt/stt/tube,rt/stt/health,rt/stt/tube_checkpoint" "rt/stt/plant_state,rt/stt/obstacle_estimates,rt/stt/run_control,rt/stt/tube_checkpoint"
   "stt-controller" "rt/stt/command,rt/stt/health" "rt/stt/plant_state,rt/stt/tube,rt/stt/run_control"
   "stt-diffdrive-bridge" "rt/stt/plant_state,rt/stt/run_control,rt/stt/health,rt/cmd_vel" "rt/stt/command,rt/odom,rt/stt/tube"
   "stt-diffdrive-sim" "rt/odom,rt/stt/health" "rt/cmd_vel"

@@ -44,6 +44,14 @@ target_link_libraries(stt_dds_profiles_test PRIVATE stt_dds GTest::gtest GTest::
                                                     stt_warnings)
 target_compile_definitions(stt_dds_profiles_test PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME stt_dds_profiles COMMAND ${stt_guard} $<TARGET_FILE:stt_dds_profiles_test>)
+# The tube generator's persisted checkpoint across a restart (domain 191): run in the guard.
+add_executable(stt_dds_tube_checkpoint_test checkpoint_test.cpp
+                                            ${PROJECT_SOURCE_DIR}/services/tube_generator/checkpoint.cpp)
+target_include_directories(stt_dds_tube_checkpoint_test PRIVATE ${PROJECT_SOURCE_DIR}/services/tube_generator)
+target_link_libraries(stt_dds_tube_checkpoint_test PRIVATE stt_dds stt_stages GTest::gtest
+                                                           GTest::gtest_main stt_warnings)
+target_compile_definitions(stt_dds_tube_checkpoint_test PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME stt_dds_tube_checkpoint COMMAND ${stt_guard} $<TARGET_FILE:stt_dds_tube_checkpoint_test>)
 
 set(stt_dds_bins stt_plant_sim stt_obstacle_tracker stt_tube_generator stt_controller)
 set(stt_env STT_BIN_DIR=${PROJECT_BINARY_DIR}/bin STT_SOURCE_DIR=${PROJECT_SOURCE_DIR})
@@ -71,6 +79,16 @@ stt_add_stack_test(stt_dds_realtime_2d 63 realtime_run.sh 1000)
 set_tests_properties(stt_dds_realtime_2d PROPERTIES LABELS long)
 stt_add_stack_test(stt_dds_kill_restart 64 kill_restart.sh 1000)
 set_tests_properties(stt_dds_kill_restart PROPERTIES LABELS long)
+# Realtime: a tube generator killed at about 3 s and restarted resumes from its persisted
+# checkpoint (rt/stt/tube_checkpoint), continuing the last tube before the kill.
+stt_add_stack_test(stt_dds_realtime_tube_checkpoint_resume 190 realtime_tube_checkpoint.sh 1000)
+set_tests_properties(stt_dds_realtime_tube_checkpoint_resume PROPERTIES LABELS long)
+# The same secured (DDS-Security; the permissions make-keys.sh grants).
+stt_add_stack_test(stt_dds_security_realtime_tube_checkpoint_resume 192 realtime_tube_checkpoint.sh
+                   1000)
+set_property(TEST stt_dds_security_realtime_tube_checkpoint_resume APPEND PROPERTY ENVIRONMENT
+             STT_CHECKPOINT_SECURE=1)
+set_tests_properties(stt_dds_security_realtime_tube_checkpoint_resume PROPERTIES LABELS long)
 # Realtime: a killed tube generator, then plant, noticed by the controller within the liveliness
 # lease; the controller brakes, then exits with a fault after --stale-fault.
 stt_add_stack_test(stt_dds_realtime_liveliness 120 realtime_liveliness.sh 300)

@@ -27,7 +27,8 @@ const char* kTopics[] = {kPlantStateTopic,
                          kHealthTopic,
                          kRunControlTopic,
                          kCmdVelTopic,
-                         kOdomTopic};
+                         kOdomTopic,
+                         kTubeCheckpointTopic};
 
 std::string Profile(const std::string& name) {
   return std::string(STT_SOURCE_DIR) + "/deploy/profiles/" + name;

@@ -49,7 +49,7 @@ std::string QosProfileName(const std::string& topic, bool realtime, Endpoint end
   if (topic == kCmdVelTopic || topic == kOdomTopic) key = topic.substr(3);  // without "rt/"
   const char* end = endpoint == Endpoint::kWriter ? "writer" : "reader";
   if (topic == kSimEventsTopic || topic == kHealthTopic || topic == kRunControlTopic ||
-      topic == kCmdVelTopic || topic == kOdomTopic)
+      topic == kTubeCheckpointTopic || topic == kCmdVelTopic || topic == kOdomTopic)
     return "stt." + key + "." + end;
   return "stt." + key + (realtime ? ".realtime." : ".lockstep.") + end;
 }
@@ -250,6 +250,14 @@ fdds::DataReader* Participant::create_reader(fdds::Topic* topic, const std::stri
                    "' from profile '" + profile + "'");
   }
   return reader;
+}
+
+fdds::DataWriterQos Participant::writer_qos(const std::string& profile) const {
+  fdds::DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw ConfigError("writer profile '" + profile + "' is not defined");
+  }
+  return qos;
 }
 
 fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const fdds::DataWriterQos& qos) {

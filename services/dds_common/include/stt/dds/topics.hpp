@@ -17,6 +17,9 @@ inline constexpr const char kRunControlTopic[] = "rt/stt/run_control";
 // The standard ROS 2 topics of a differential-drive base (docs/BRIDGE.md).
 inline constexpr const char kCmdVelTopic[] = "rt/cmd_vel";
 inline constexpr const char kOdomTopic[] = "rt/odom";
+// The realtime tube generator's own checkpoint of its last tube (the Tube type), persisted so that
+// a restarted generator resumes from it (docs/FAULTS.md); written and read by that process only.
+inline constexpr const char kTubeCheckpointTopic[] = "rt/stt/tube_checkpoint";
 
 // header.frame_id of the messages (docs/MESSAGES.md). Every vector of the stack is expressed in
 // the world frame (inertial, fixed to the scenario's origin; axes as the scenario's coordinates);
@@ -33,8 +36,8 @@ inline constexpr const char kParticipantProfile[] = "stt_participant";
 enum class Endpoint { kWriter, kReader };
 
 // "stt.<key>.<lockstep|realtime>.<writer|reader>" for the per-step topics (key is the topic name
-// without "rt/stt/"), "stt.<key>.<writer|reader>" for sim_events, health, run_control and the ROS 2
-// topics cmd_vel and odom (key without "rt/").
+// without "rt/stt/"), "stt.<key>.<writer|reader>" for sim_events, health, run_control,
+// tube_checkpoint and the ROS 2 topics cmd_vel and odom (key without "rt/").
 std::string QosProfileName(const std::string& topic, bool realtime, Endpoint endpoint);
 
 // Process names (also the source_id of their messages and the stem of their log/ready files).
