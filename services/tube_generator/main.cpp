@@ -185,9 +185,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
           // Estimates are predicted to the time of the measurements they came from; at the
           // state's time every obstacle may have moved speed_bound * |age| since: each ball is
           // grown by speed_bound * --estimates-age (constant per batch, stt::EstimatesAt).
-          const stt::EstimatesAtTime at =
-              stt::EstimatesAt(e->value.output, e->value.t, t_plant, opt.estimates_age_s,
-                               speed_bound);
+          const stt::EstimatesAtTime at = stt::EstimatesAt(e->value.output, e->value.t, t_plant,
+                                                           opt.estimates_age_s, speed_bound);
           estimates_too_old = !at.fresh;
           if (estimates_too_old) {
             ++estimates_refused;
@@ -195,8 +194,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
           } else {
             if (!last_sample && t > opt.resume_after_s) {
               // A restart in the middle of a run (its start announced by run control earlier than
-              // the first state; t is the time since that start): the checkpoint advanced to the plant's time, or
-              // (none, refused) the centre on the plant's configuration (e1 = 0). Once per run.
+              // the first state; t is the time since that start): the checkpoint advanced to the
+              // plant's time, or (none, refused) the centre on the plant's configuration (e1 = 0).
+              // Once per run.
               const stt::TubeResume r = stt::ResumeTube(stage, restored.state, t, s->value.x,
                                                         at.estimates, dt, opt.checkpoint.max_age_s);
               tube_state = r.state;
