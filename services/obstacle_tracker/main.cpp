@@ -96,12 +96,15 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
       while (measurements.take(m)) process(m);
     }
     if (!rt && idle.expired()) {
-      log.error("fault: no measurements for {:.1f} s (plant simulator gone?)", idle.idle_s());
+      log.error("fault: no measurements for {:.1f} s (stt-world, the obstacle source, gone?)",
+                idle.idle_s());
       code = kExitFault;
       break;
     }
     if (!rt && measurements.writer_lost() && !TakeRunEnded(common.events, common.drops, log)) {
-      log.error("fault: the measurements' writer lost its liveliness (plant simulator gone)");
+      log.error(
+          "fault: the measurements' writer lost its liveliness (stt-world, the obstacle source, "
+          "gone)");
       code = kExitFault;
       break;
     }

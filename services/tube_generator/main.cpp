@@ -134,7 +134,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
         idle.fed();
       }
       if (idle.expired()) {
-        log.error("fault: no input for {:.1f} s (plant simulator or tracker gone?)", idle.idle_s());
+        log.error("fault: no input for {:.1f} s (plant or tracker gone?)", idle.idle_s());
         code = kExitFault;
         break;
       }
