@@ -100,8 +100,20 @@ print(f"kill: last tube t ~ {t_last:.3f} s, centre {c_last}; checkpoint t = {t_c
 # The checkpoint is a tube the plant received before the kill (printed to 6 decimals).
 assert any(abs(t[i] - t_ck) < 0.1 and dist(c[i], c_ck) < 2e-6 for i in range(k_stale + 1)), \
     "the checkpoint's centre is no tube of the trace before the kill"
-assert t_ck <= t_stale and t_last - t_ck <= period + 0.05, \
-    f"checkpoint {t_last - t_ck:.3f} s older than the last tube (period {period} s + 0.05 s)"
+# The writer thread writes every period, each write an SQLite commit to the out folder's disk:
+# the checkpoint at the kill is at most a period plus the write in progress and the one before
+# it older than the last tube. A write's cost is the machine's (tens of ms idle, 0.9 s seen in a
+# secured run with the suite running two tests on 2 cores), so the allowance is the slowest
+# write the restarted generator measured on the same machine (its exit line).
+stats = [l for l in open(f"{d}/stt-tube-generator.log") if "checkpoints written" in l]
+m_w = re.search(r"max ([0-9.]+) ms per write", stats[-1]) if stats else None
+slowest_write = float(m_w.group(1)) / 1e3 if m_w else 0.0
+allowed = period + 2.0 * slowest_write + 0.05
+assert t_ck <= t_stale and t_last - t_ck <= allowed, \
+    (f"checkpoint {t_last - t_ck:.3f} s older than the last tube (period {period} s + 2 x the "
+     f"slowest write {slowest_write:.3f} s + 0.05 s)")
+print(f"checkpoint {t_last - t_ck:.3f} s older than the last tube <= {allowed:.3f} s "
+      f"(period {period} s, slowest write {slowest_write:.3f} s)")
 bound = v_c * (t_first - t_last) + 1e-3
 jump = dist(c_first, c_last)
 print(f"|c_first - c_last| = {jump:.4f} m <= v_c (t_first - t_last) + 1 mm = {bound:.4f} m "
