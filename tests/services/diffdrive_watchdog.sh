@@ -17,14 +17,7 @@ start() {
 }
 names=(stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-diffdrive-sim stt-diffdrive-bridge)
 for n in "${names[@]}"; do start "$n"; done
-deadline=$((SECONDS + 60))
-for n in "${names[@]}"; do
-  until [[ -f $out/$n.ready ]]; do
-    (( SECONDS > deadline )) && fail "$n not ready"
-    kill -0 "${pid[$n]}" 2>/dev/null || { cat "$out/$n.console.log" >&2; fail "$n died before ready"; }
-    sleep 0.1
-  done
-done
+wait_ready "$out" 60 "${names[@]}"
 sleep 6
 kill -0 "${pid[stt-diffdrive-bridge]}" 2>/dev/null || fail "the run ended before the kill"
 kill -KILL "${pid[stt-controller]}"

@@ -33,10 +33,7 @@ kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "plant simulator stopped dur
 restarted_at=$(date +%s.%N)
 rm -f "$out/stt-tube-generator.ready"
 start stt-tube-generator
-until [[ -f $out/stt-tube-generator.ready ]]; do
-  kill -0 "${pid[stt-tube-generator]}" 2>/dev/null || fail "restarted tube generator died"
-  sleep 0.1
-done
+wait_ready "$out" 60 stt-tube-generator  # the restarted one
 rc=0; wait_pid "${pid[stt-plant-sim]}" 600 || rc=$?
 (( rc == 124 )) && fail "the run did not end after the restart"
 (( rc == EXIT_TASK_MET || rc == EXIT_TASK_NOT_MET )) || { tail -n 5 "$out"/*.log >&2; fail "plant simulator exited $rc ($(exit_name "$rc")), expected $EXIT_TASK_MET or $EXIT_TASK_NOT_MET"; }

@@ -49,10 +49,7 @@ wait "${pid[stt-tube-generator]}" 2>/dev/null
 [[ -f $out/stt-tube-generator.checkpoint.db ]] || fail "no checkpoint file in the out folder"
 rm -f "$out/stt-tube-generator.ready"
 start stt-tube-generator --checkpoint-period "$period"
-until [[ -f $out/stt-tube-generator.ready ]]; do
-  kill -0 "${pid[stt-tube-generator]}" 2>/dev/null || fail "restarted tube generator died"
-  sleep 0.1
-done
+wait_ready "$out" 60 stt-tube-generator  # the restarted one
 rc=0; wait_pid "${pid[stt-plant-sim]}" 600 || rc=$?
 (( rc == 124 )) && fail "the run did not end after the restart"
 rc_gen=0; wait_pid "${pid[stt-tube-generator]}" 30 || rc_gen=$?
