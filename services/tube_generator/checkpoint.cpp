@@ -96,6 +96,7 @@ ReadBackCheckpoint TubeCheckpoint::read_back(double wait_s, int n) {
   }
   if (last) {
     out.state = stt::TubeState{last->value.t, last->value.center};
+    out.origin_s = static_cast<double>(last->meta.stamp_ns) * 1e-9 - last->value.t;
   } else if (!other_source.empty()) {
     out.note = "checkpoint in " + file_ + " is of another run ('" + other_source +
                "', this run: '" + source_id_ + "')";

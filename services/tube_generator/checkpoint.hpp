@@ -33,7 +33,10 @@ namespace stt::dds {
 
 // A checkpoint read back: the tube state it holds, or why there is none.
 struct ReadBackCheckpoint {
-  std::optional<stt::TubeState> state;
+  std::optional<stt::TubeState> state;  // t: the tube law's time (s since the run's start)
+  // With a state: the plant time (s) of the run's start, the checkpoint's stamp (its plant
+  // state's time) minus its tube time. A restart that has not heard run control's start takes it.
+  std::optional<double> origin_s;
   std::string note;  // "" with a state; otherwise why none (no file, none in time, other run)
 };
 

@@ -168,6 +168,20 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
         why = tracker_lost ? "obstacle estimates: writer liveliness lost (tracker gone)"
                            : "obstacle estimates stale or missing (tracker silent)";
       }
+      // A restart that has not heard run control's start (it reaches a restarted reader from the
+      // writer's history late, and in about 1 kill in 3 not at all) takes the run's origin from
+      // this run's checkpoint, when the state is at most --checkpoint-max-age after it.
+      if (!time_base.has_origin() && restored.origin_s && *why == '\0') {
+        const double t_plant = state->msg.t();
+        const double t_checkpoint = *restored.origin_s + restored.state->t;  // plant time
+        if (t_plant >= t_checkpoint && t_plant - t_checkpoint <= opt.checkpoint.max_age_s) {
+          time_base.announce_start(*restored.origin_s);
+          log.info(
+              "run started at plant time {:.3f} s (from the checkpoint; run control's start "
+              "not heard)",
+              *restored.origin_s);
+        }
+      }
       const bool origin_pending = !time_base.has_origin() && common.events.matched() > 0 &&
                                   Seconds(now - started) < kRunStartWaitS;
       if (origin_pending && *why == '\0' && !origin_wait_logged) {
@@ -208,8 +222,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
             const stt::TubeSample sample = stage.Evaluate(tube_state, t, at.estimates);
             publish(sample, t_plant, s->meta.seq, s->meta.stamp_ns);
             // The checkpoint holds the tube law's time (since the run's start), as ResumeTube
-            // takes it: publish() stamps its own copy with the plant's time.
-            if (checkpoint) checkpoint->offer(sample, s->meta.seq, s->meta.stamp_ns);
+            // takes it (publish() stamps its own copy with the plant's time), and is stamped with
+            // the plant's time: the two give a restart the run's origin.
+            if (checkpoint) checkpoint->offer(sample, s->meta.seq, TimeToNs(t_plant));
             last_sample = sample;
             estimates_age_used = std::max(estimates_age_used, at.age_s);
           }

@@ -27,7 +27,9 @@ spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/
   "$scenario" --out "$WORK/run" --domain "$domain" --secure "$keys" --record "$WORK/bag"
 launch_pid=$SPAWNED_PID
 deadline=$((SECONDS + 120))
-until (( $(ls "$WORK"/run/*.ready 2>/dev/null | grep -vc stt-record) == 4 )); do
+# Five ready files besides the recorder's: stt-world (the obstacle source since issue 9), the
+# three stages, the plant (with "== 4" the wait passed only when it caught the fifth not yet there).
+until (( $(ls "$WORK"/run/*.ready 2>/dev/null | grep -vc stt-record) >= 5 )); do
   kill -0 "$launch_pid" 2>/dev/null || { cat "$WORK/launch.log" >&2; fail "the secured stack stopped before it was ready"; }
   (( SECONDS > deadline )) && fail "the secured stack was not ready after 120 s"
   sleep 0.05
