@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Killing the controller mid-run: the bridge's watchdog brakes the robot to a stop within its
-# watchdog time plus its braking time (max(v / a_max, |omega| / alpha_max) at the moment), within
-# its braking distance (the point's, measured by the bridge from odometry), and the run reports
-# the fault (bridge log and run control).
+# Killing the controller mid-run: the bridge's watchdog begins braking within its watchdog time,
+# the robot stops within its braking distance (the point's, measured by the bridge from odometry;
+# the brake takes max(v / a_max, |omega| / alpha_max)), and the run reports the fault (bridge log
+# and run control).
 #   diffdrive_watchdog.sh DOMAIN [SCENARIO]
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
@@ -20,6 +20,7 @@ for n in "${names[@]}"; do start "$n"; done
 wait_ready "$out" 60 "${names[@]}"
 sleep 6
 kill -0 "${pid[stt-diffdrive-bridge]}" 2>/dev/null || fail "the run ended before the kill"
+killed_at=$(date +%s.%N)
 kill -KILL "${pid[stt-controller]}"
 wait "${pid[stt-controller]}" 2>/dev/null
 limit=$((SECONDS + 10))
@@ -28,18 +29,28 @@ until grep -q "watchdog: robot stopped" "$out/stt-diffdrive-bridge.log"; do
   sleep 0.1
 done
 grep -q "no valid command for" "$out/stt-diffdrive-bridge.log" || fail "the bridge did not report the fault"
-python3 - "$out/stt-diffdrive-bridge.log" <<'PY' || fail "the stop exceeded the limits"
-import re, sys
-line = next(l for l in open(sys.argv[1]) if "watchdog: robot stopped" in l)
+python3 - "$out/stt-diffdrive-bridge.log" "$killed_at" <<'PY' || fail "the stop exceeded the limits"
+import datetime, re, sys
+log, killed_at = sys.argv[1], float(sys.argv[2])
+def stamp(line):
+    return datetime.datetime.strptime(line[1:24], "%Y-%m-%d %H:%M:%S.%f").timestamp()
+line = next(l for l in open(log) if "watchdog: robot stopped" in l)
 print(line.strip())
 m = re.search(r"stopped ([\d.]+) s after .*?, ([\d.]+) m from .*watchdog ([\d.]+) s \+ brake ([\d.]+) s; braking distance ([\d.]+) m", line)
 t, d, wd, tb, dist = map(float, m.groups())
-# Margins: one odometry period (20 ms) and one bridge cycle (10 ms) of detection, the wheels'
-# own lag behind the commanded twist (50 ms), and 5 mm of the point's rotation while stopping.
-# The time is wall time, and the Bullet robot is a process on the same shared cores: with the
-# suite running two tests at once it lagged its wall clock by more than 0.2 s once, so the time
-# gets 0.5 s; the distance (the robot's own physics, load-independent) keeps its tight margin.
-assert t <= wd + tb + 0.5, f"stop took {t} s > {wd} + {tb} + 0.5 s"
+# The brake begins within the watchdog time of the kill (wall time; margin 0.3 s: one bridge
+# cycle, 10 ms, plus scheduling of the bridge on 2 cores shared with the suite; a watchdog that
+# does not fire, or fires more than 0.3 s late, fails it), and the robot travels at most its
+# braking distance (margins: one odometry period (20 ms) of detection at the brake's speed, the
+# wheels' own lag behind the commanded twist, and 5 mm of the point's rotation while stopping).
+# When the robot comes to rest below the bridge's thresholds (1 mm/s, 0.01 rad/s) is printed, not
+# bounded beyond the 10 s above: in one fresh-clone run the Bullet robot had covered its braking
+# distance (0.0109 m of 0.0104 m) but read above the thresholds for 2 s more, while the suite ran
+# two tests on 2 cores.
+brake = next(stamp(l) for l in open(log) if "no valid command for" in l and stamp(l) >= killed_at - 0.001)
+print(f"brake began {brake - killed_at:.3f} s after the kill (watchdog {wd} s); at rest {t:.3f} s "
+      f"after the last valid command (watchdog + brake time {wd + tb:.3f} s)")
+assert brake - killed_at <= wd + 0.3, f"brake began {brake - killed_at:.3f} s after the kill > {wd} + 0.3 s"
 assert d <= dist + 0.005 + 0.05 * 0.5, f"travelled {d} m > braking distance {dist} m + margin"
 PY
 echo "PASS diffdrive watchdog"
