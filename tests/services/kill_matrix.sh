@@ -132,11 +132,16 @@ s = json.load(open(f"{out}/summary.json"))
 r = json.load(open(f"{out}/stack_report.json"))
 assert s["outcome"] == r["outcome"], "summary.json and stack_report.json disagree"
 if mode == "lockstep":
-    expected = {"tracker": "no tube", "tube": "no tube", "controller": "controller: no command"}[victim]
+    # A tube generator killed while it sends tube k may have reached the plant's reader and not
+    # the controller's: the plant then holds tube k and times out on the controller's command k
+    # (seen once in a fresh-clone run), so for it either stage may be named.
+    expected = {"tracker": ["no tube"], "tube": ["no tube", "controller: no command"],
+                "controller": ["controller: no command"]}[victim]
     assert rc == 4 and s["outcome"] == "fault" and r["exit_code"] == 4, \
         f"exit {rc}, outcome {s['outcome']}: expected 4 / fault"
-    assert r["faults"] >= 1 and any("stage timeout" in f and expected in f for f in r["fault_log"]), \
-        f"fault_log does not name '{expected}': {r['fault_log']}"
+    assert r["faults"] >= 1 and any("stage timeout" in f and any(e in f for e in expected)
+                                    for f in r["fault_log"]), \
+        f"fault_log does not name {expected}: {r['fault_log']}"
     assert log_has("stt-plant-sim", "FAULT stage timeout"), "plant log does not name the fault"
     print("named fault:", r["fault_log"])
     sys.exit(0)
