@@ -27,6 +27,9 @@
 #   (b) build/bin/stt_dds_pingpong on another domain, after the stack has stopped (never
 #       concurrently): PlantState ping from one process, Command pong from a second process,
 #       same profile file, the stack's realtime QoS profiles, 1 kHz.
+#   (c) the same ping-pong with --delivery datasharing right after (b): Fast DDS's data-sharing
+#       delivery (the types declared bounded, data-sharing ON), the evaluation of what it would
+#       buy the stack's same-host hops (docs/BENCHMARKS.md "Data-sharing delivery").
 #   The stack's sense-to-act path is two DDS hops (state, command) plus the controller's wake-up
 #   on the state's arrival and its computation, so the like-for-like raw figure is the
 #   ping-pong's round trip; rtt/2 and the one-way hop are printed beside it.
@@ -93,11 +96,23 @@ if [[ ${pp_rc} -ne 0 || ! -f "${out_root}/pingpong.json" ]]; then
   exit 1
 fi
 
+echo "== (c) stt_dds_pingpong --delivery datasharing, ${pp_samples} round trips at 1 kHz"
+"${pp_sched[@]}" "${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
+  --samples "${pp_samples}" --delivery datasharing --json "${out_root}/pingpong_datasharing.json" \
+  2>"${out_root}/pingpong_datasharing.err"
+ds_rc=$?
+if [[ ${ds_rc} -ne 0 || ! -f "${out_root}/pingpong_datasharing.json" ]]; then
+  echo "bench_latency.sh: stt_dds_pingpong --delivery datasharing failed (${ds_rc}):" >&2
+  sed 's/^/    /' "${out_root}/pingpong_datasharing.err" >&2
+  exit 1
+fi
+
 echo "== side by side (us)"
-"${py}" - "${report}" "${out_root}/pingpong.json" <<'EOF'
+"${py}" - "${report}" "${out_root}/pingpong.json" "${out_root}/pingpong_datasharing.json" <<'EOF'
 import json, sys
 r = json.load(open(sys.argv[1]))
 p = json.load(open(sys.argv[2]))
+d = json.load(open(sys.argv[3]))
 lat = r.get("latency_us", {})
 dm = r.get("deadline_missed", {})
 print("stack: %s samples of %s steps (unmatched %s), overflow %s; stale commands %s, dropped %s,"
@@ -115,5 +130,14 @@ for k in ("mean", "p50", "p99", "max"):
     s, rt, h, o = lat.get(k), p["rtt"][k], p["rtt/2"][k], p["one-way_ping"][k]
     ratio = "%.2f" % (s / rt) if s is not None and rt else "-"
     print("%-6s %14s %14.1f %10s %12.1f %14.1f" % (k, s, rt, ratio, h, o))
+print("data-sharing delivery vs the transport (SHM), same ping-pong, same run:")
+print("%-6s %16s %16s %10s %18s %18s %10s" % ("stat", "rtt transport", "rtt datasharing", "ratio",
+                                               "one-way transport", "one-way datasharing",
+                                               "ratio"))
+for k in ("mean", "p50", "p99", "max"):
+    a, b = p["rtt"][k], d["rtt"][k]
+    oa, ob = p["one-way_ping"][k], d["one-way_ping"][k]
+    print("%-6s %16.1f %16.1f %10.2f %18.1f %18.1f %10.2f" % (k, a, b, b / a if a else 0, oa, ob,
+                                                               ob / oa if oa else 0))
 EOF
 exit 0

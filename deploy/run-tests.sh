@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The test job on a fresh Debian machine: install the Debian packages, build with warnings as
-# errors, check the one clang-format style, run the whole ctest suite, then the unit suite under
-# ASan + UBSan and every fuzz target for a bounded time when asked for (STT_CI_SANITIZE=1,
-# STT_CI_FUZZ=1; docs/FUZZING.md). Where the loopback
+# errors, check the one clang-format style, run the whole ctest suite, then every fuzz target for
+# a bounded time and the unit suite under ASan + UBSan (docs/FUZZING.md, "CI"; STT_CI_FUZZ=0 and
+# STT_CI_SANITIZE=0 skip them on a developer's machine). Where the loopback
 # guard ../shared/tools/no-offhost-traffic exists (developer machines, CI) the suite runs inside
 # it, after the apt-get set-up (which needs the network): it fails if any packet leaves loopback.
 #
@@ -45,18 +45,18 @@ echo "== ctest ${guard:+inside ${guard[0]}}"
 cd "$build"
 "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 "$@"
 
-# Opt-in steps (docs/FUZZING.md, "CI": not yet measured green to the end on the 2-core machine):
-#   STT_CI_FUZZ=1      the clang build (ASan + UBSan + libFuzzer) of the fuzz targets only (and
+# The two sanitized steps (docs/FUZZING.md, "CI"), on by default:
+#   STT_CI_FUZZ        the clang build (ASan + UBSan + libFuzzer) of the fuzz targets only (and
 #                      what they link), then every target for STT_FUZZ_SECONDS (default 20) from
 #                      its committed seeds and regressions; new inputs go to a scratch corpus, a
 #                      crash leaves its input in $fuzz_build/artifacts (commit it under
 #                      tests/fuzz/regressions/<target>/ with the fix).
-#   STT_CI_SANITIZE=1  the whole non-DDS suite once more under ASan + UBSan (gcc, a second build;
+#   STT_CI_SANITIZE    the whole non-DDS suite once more under ASan + UBSan (gcc, a second build;
 #                      not clang: clang 14's ASan runtime aborts at start-up in closed_loop_tests).
-if [[ ${STT_CI_FUZZ:-0} == 1 ]]; then
+if [[ ${STT_CI_FUZZ:-1} == 1 ]]; then
   fuzz_seconds=${STT_FUZZ_SECONDS:-20}
   fuzz_names=(scenario plant_state tube command obstacle_measurements obstacle_estimates sim_events
-    health bag)
+    health run_control odometry bag)
   fuzz_build=${STT_FUZZ_BUILD_DIR:-$root/build-fuzz}
   echo "== fuzz targets (clang, ASan + UBSan + libFuzzer), ${fuzz_seconds} s each"
   cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
@@ -65,7 +65,8 @@ if [[ ${STT_CI_FUZZ:-0} == 1 ]]; then
   mkdir -p "$fuzz_build/artifacts"
   for name in "${fuzz_names[@]}"; do
     target=$fuzz_build/tests/fuzz/fuzz_$name
-    seeds=("$root/tests/fuzz/corpus/$name" "$root/tests/fuzz/regressions/$name")
+    seeds=("$root/tests/fuzz/corpus/$name")
+    [[ -d $root/tests/fuzz/regressions/$name ]] && seeds+=("$root/tests/fuzz/regressions/$name")
     [[ $name == scenario ]] && seeds+=("$root/deploy/scenarios" "$root/tests/data/scenarios")
     max_len=4096  # the stack's samples and scenarios are smaller; the bag seed is 5.5 KB
     [[ $name == bag ]] && max_len=16384
@@ -79,10 +80,10 @@ if [[ ${STT_CI_FUZZ:-0} == 1 ]]; then
     rm -rf "$scratch"
   done
 else
-  echo "== fuzzing: skipped (STT_CI_FUZZ=1 runs it)"
+  echo "== fuzzing: skipped (STT_CI_FUZZ=$STT_CI_FUZZ)"
 fi
 
-if [[ ${STT_CI_SANITIZE:-0} == 1 ]]; then
+if [[ ${STT_CI_SANITIZE:-1} == 1 ]]; then
   # Every test that starts no DDS process; a finding aborts the test.
   echo "== the whole non-DDS suite under ASan + UBSan"
   sanitize_build=${STT_SANITIZE_BUILD_DIR:-$root/build-sanitize}
@@ -93,5 +94,5 @@ if [[ ${STT_CI_SANITIZE:-0} == 1 ]]; then
     ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 -E '^stt_processes_lib$')
 else
-  echo "== whole non-DDS suite under ASan + UBSan: skipped (STT_CI_SANITIZE=1 runs it)"
+  echo "== whole non-DDS suite under ASan + UBSan: skipped (STT_CI_SANITIZE=$STT_CI_SANITIZE)"
 fi

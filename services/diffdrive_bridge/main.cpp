@@ -49,21 +49,6 @@ struct BridgeCounters {
   bool reached = false;
 };
 
-double Yaw(const geometry_msgs::msg::Quaternion& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
-                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-}
-
-stt::OdometrySample FromOdometry(const nav_msgs::msg::Odometry& m) {
-  stt::OdometrySample s;
-  s.t = static_cast<double>(m.header().stamp().sec()) +
-        static_cast<double>(m.header().stamp().nanosec()) * 1e-9;
-  s.pose = stt::UnicyclePose{m.pose().pose().position().x(), m.pose().pose().position().y(),
-                             Yaw(m.pose().pose().orientation())};
-  s.twist = stt::UnicycleTwist{m.twist().twist().linear().x(), m.twist().twist().angular().z()};
-  return s;
-}
-
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOptions& opt,
         spdlog::logger& log) {
   if (!scenario.bridge) {
@@ -155,7 +140,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
     // Read: the newest odometry -> the control point's state.
     if (const auto* latest = odom.latest(); latest && latest->count != odom_count) {
       odom_count = latest->count;
-      const stt::OdometrySample sample = FromOdometry(latest->msg);
+      const stt::OdometrySample sample = OdometryFromMsg(latest->msg);
       const stt::OdometryCheck check = stt::CheckOdometry(sample, last_odom, robot);
       if (check != stt::OdometryCheck::kOk) {
         ++n.odom_rejected;
@@ -292,9 +277,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
     braking = stale;
 
     // Write: cmd_vel.
-    geometry_msgs::msg::Twist m;
-    m.linear().x(twist.v);
-    m.angular().z(twist.omega);
+    geometry_msgs::msg::Twist m = ToMsg(twist);
     if (!cmd_vel.write(m)) log.warn("cmd_vel not written");
 
     report.state = stale ? HealthState::kDegraded : HealthState::kRunning;
@@ -327,9 +310,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
   // Stop the robot within its limits before leaving.
   for (int i = 0; i < 100000 && (twist.v != 0.0 || twist.omega != 0.0); ++i) {
     twist = stt::BrakeTwist(twist, dt, robot.limits);
-    geometry_msgs::msg::Twist m;
-    m.linear().x(twist.v);
-    m.angular().z(twist.omega);
+    geometry_msgs::msg::Twist m = ToMsg(twist);
     static_cast<void>(cmd_vel.write(m));
     std::this_thread::sleep_for(period);
   }

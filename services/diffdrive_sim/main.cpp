@@ -50,24 +50,6 @@ OdomFault InjectedFault(double t_run, double period_s, double odom_period_s) {
   return OdomFault::kNone;
 }
 
-nav_msgs::msg::Odometry ToOdometry(double t, const stt::UnicyclePose& pose,
-                                   const stt::UnicycleTwist& twist) {
-  nav_msgs::msg::Odometry m;
-  const double whole = std::floor(t);
-  m.header().stamp().sec(static_cast<std::int32_t>(whole));
-  m.header().stamp().nanosec(std::min<std::uint32_t>(
-      static_cast<std::uint32_t>(std::llround((t - whole) * 1e9)), 999999999u));
-  m.header().frame_id("odom");
-  m.child_frame_id("base_link");
-  m.pose().pose().position().x(pose.x);
-  m.pose().pose().position().y(pose.y);
-  m.pose().pose().orientation().z(std::sin(pose.theta / 2));
-  m.pose().pose().orientation().w(std::cos(pose.theta / 2));
-  m.twist().twist().linear().x(twist.v);
-  m.twist().twist().angular().z(twist.omega);
-  return m;
-}
-
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const SimOptions& opt,
         spdlog::logger& log) {
   if (!scenario.bridge || scenario.dimension != 2) {
@@ -120,7 +102,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const SimOptions
     stt::UnicycleTwist command;
     const auto* latest = cmd_vel.latest();
     if (latest && Seconds(Clock::now() - latest->arrival) <= opt.cmd_timeout_s) {
-      command = stt::UnicycleTwist{latest->msg.linear().x(), latest->msg.angular().z()};
+      command = TwistFromMsg(latest->msg);
       if (!std::isfinite(command.v) || !std::isfinite(command.omega)) command = {};
       if (latest->count != commands) commands = latest->count;
       timed_out = false;
@@ -146,7 +128,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const SimOptions
       }
       previous_fault = fault;
       if (fault != OdomFault::kDropout) {
-        nav_msgs::msg::Odometry m = ToOdometry(stamp_s, pose, robot.twist());
+        nav_msgs::msg::Odometry m = ToMsg(stt::OdometrySample{stamp_s, pose, robot.twist()});
         if (!odom.write(m)) log.warn("odometry not written");
         ++report.processed;
       }

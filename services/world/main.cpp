@@ -3,12 +3,13 @@
 // on rt/stt/obstacle_measurements on the plant's clock. A robot setup replaces it by motion
 // capture or perception on the same topic.
 // Lockstep: one batch per plant state, with the state's seq and stamp (the lockstep join of the
-// stack includes this step: the tracker, hence the tube of step k, waits for it). Realtime: one
-// batch for every new plant state the loop sees (polled at --rate-hz).
+// stack includes this step: the tracker, hence the tube of step k, waits for it). Realtime:
+// event-driven, one batch for each new plant state, on its arrival (the state reader's listener
+// wakes the loop; a state its adapter refuses never reaches the mailbox, so a writer of garbage
+// on rt/stt/plant_state neither displaces the plant's newest state nor wakes the loop).
 // The obstacles move from the run's time origin (stt::RunTimeBase: any epoch of the plant's
 // clock); the noise of a batch is keyed by its seq, as stt-sim keys it by the step k.
 #include <chrono>
-#include <thread>
 
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
@@ -20,7 +21,6 @@ namespace {
 
 using namespace stt::dds;
 namespace msg = stt_msgs::msg;
-using Clock = std::chrono::steady_clock;
 
 using WorldOptions = StageOptions;
 
@@ -30,9 +30,11 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptio
   const int n = scenario.dimension;
   using StateReader = Reader<msg::PlantState, msg::PlantStatePubSubType>;
   Participant participant(kWorldNode, o.domain);
+  InputSignal wake;  // realtime: each new plant state wakes the loop
   StateReader states(participant, kPlantStateTopic,
                      QosProfileName(kPlantStateTopic, rt, Endpoint::kReader),
-                     rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue);
+                     rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue, &wake,
+                     AcceptedByAdapter<msg::PlantState>(n));
   Writer<msg::ObstacleMeasurements, msg::ObstacleMeasurementsPubSubType> measurements(
       participant, kObstacleMeasurementsTopic,
       QosProfileName(kObstacleMeasurementsTopic, rt, Endpoint::kWriter));
@@ -45,11 +47,10 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptio
   const std::uint64_t seed = scenario.obstacles.measurement_seed;
   stt::RunTimeBase time_base;
   IdleWatchdog idle(opt.idle_timeout_s);
-  std::uint64_t last_count = 0;
+  std::uint64_t last_count = 0, seen_wake = 0;
   std::int64_t stamp = 0, seq = 0;
-  const auto period =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.rate_hz));
-  auto next_tick = Clock::now();
+  // Without states the loop still wakes this often to see the run's end and a stop request.
+  constexpr auto kIdleWake = std::chrono::milliseconds(50);
 
   // Step: the true obstacles at the state's run time, measured; write with the state's header.
   auto process = [&](const msg::PlantState& m) {
@@ -77,8 +78,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptio
   while (!StopRequested()) {
     if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
     if (rt) {
-      std::this_thread::sleep_until(next_tick);
-      next_tick += period;
+      seen_wake = wake.wait(seen_wake, kIdleWake);
       const Latest<msg::PlantState>* latest = states.latest();
       if (latest && latest->count != last_count) {
         last_count = latest->count;
@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
       ServiceEndpoints{{kObstacleMeasurementsTopic, kHealthTopic},
                        {kPlantStateTopic, kRunControlTopic}},
       [](CLI::App& app, WorldOptions& o) {
-        AddStageOptions(app, o, "realtime: polling rate of the plant state");
+        AddStageOptions(app, o,
+                        "unused: the realtime world measures on each plant state's arrival");
       },
       Run);
 }

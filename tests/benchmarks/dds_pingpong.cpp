@@ -17,6 +17,18 @@
 //   one-way pong  pong reception - ponger reception (includes the ponger's write)
 // Output: a table in us (mean, exact nearest-rank p50/p99, max) and, with --json FILE, the same
 // figures as JSON. Not a ctest test.
+//
+// --delivery chooses how Fast DDS moves the samples between the two processes:
+//   transport    (default) data-sharing off: the profile's transports (SHM first), as the stack's
+//                messages go today (their types are unbounded, so Fast DDS's AUTO data-sharing
+//                never applies to them);
+//   datasharing  data-sharing ON (Fast DDS's same-host delivery through the writer's history in
+//                shared memory, skipping the transport). It needs a bounded type, so the same
+//                generated types are registered with is_bounded() = true: each sample then
+//                occupies a fixed slot of the type's maximum serialized size (the generator's
+//                bound, 100 elements per unbounded sequence); the bytes on the wire are the same.
+//                Entity creation fails if Fast DDS cannot use data-sharing (e.g. with security).
+// This is the evaluation of docs/BENCHMARKS.md "Data-sharing delivery": both figures in one run.
 #include <signal.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -58,6 +70,53 @@ constexpr const char kPingReader[] = "stt.plant_state.realtime.reader";
 constexpr const char kPongWriter[] = "stt.command.realtime.writer";
 constexpr const char kPongReader[] = "stt.command.realtime.reader";
 
+// The generated type, declared bounded so that data-sharing can carry it (see --delivery).
+template <class PubSubType>
+class DeclaredBounded final : public PubSubType {
+ public:
+  bool is_bounded() const override { return true; }
+};
+
+// The QoS of `profile` with data-sharing as --delivery asks.
+template <class Qos>
+Qos WithDelivery(Qos qos, const std::string& delivery) {
+  if (delivery == "datasharing") {
+    qos.data_sharing().on("");
+  } else {
+    qos.data_sharing().off();
+  }
+  return qos;
+}
+
+template <class PubSubType>
+fdds::Topic* DeliveryTopic(Participant& p, const std::string& name, const std::string& delivery) {
+  if (delivery == "datasharing")
+    return p.topic(name, [] { return new DeclaredBounded<PubSubType>(); });
+  return p.topic(name, [] { return new PubSubType(); });
+}
+
+// A writer with the profile's QoS and the delivery's data-sharing setting.
+class DeliveryWriter final : public stt::dds::Matchable {
+ public:
+  DeliveryWriter(Participant& p, fdds::Topic* topic, const std::string& profile,
+                 const std::string& delivery)
+      : description_("writer of " + topic->get_name() + " (profile " + profile + ", " + delivery +
+                     ")"),
+        writer_(p.create_writer(topic, WithDelivery(p.writer_qos(profile), delivery))) {}
+  [[nodiscard]] bool write(void* sample) { return writer_->write(sample); }
+  int matched() const override {
+    fdds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+  const std::string& description() const override { return description_; }
+  bool is_writer() const override { return true; }
+
+ private:
+  std::string description_;
+  fdds::DataWriter* writer_ = nullptr;
+};
+
 std::int64_t NowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
       .count();
@@ -72,6 +131,7 @@ struct Options {
   double rate_hz = 1000.0;
   int dim = 2;
   double match_timeout = 30.0;
+  std::string delivery = "transport";
   std::string json;
 };
 
@@ -80,9 +140,10 @@ struct Options {
 class ListenedReader final : public stt::dds::Matchable {
  public:
   ListenedReader(Participant& p, fdds::Topic* topic, const std::string& profile,
-                 fdds::DataReaderListener* listener)
-      : description_("reader of " + topic->get_name() + " (profile " + profile + ")") {
-    reader_ = p.create_reader(topic, profile, listener);
+                 const std::string& delivery, fdds::DataReaderListener* listener)
+      : description_("reader of " + topic->get_name() + " (profile " + profile + ", " + delivery +
+                     ")") {
+    reader_ = p.create_reader(topic, WithDelivery(p.reader_qos(profile), delivery), listener);
   }
   ~ListenedReader() override { reader_->set_listener(nullptr); }
   ListenedReader(const ListenedReader&) = delete;
@@ -125,11 +186,12 @@ msg::Command MakePong(int dim) {
 
 class Ponger final : public fdds::DataReaderListener {
  public:
-  Ponger(Participant& p, int dim)
-      : writer_(p, kPongTopic, kPongWriter),
+  Ponger(Participant& p, int dim, const std::string& delivery)
+      : writer_(p, DeliveryTopic<msg::CommandPubSubType>(p, kPongTopic, delivery), kPongWriter,
+                delivery),
         pong_(MakePong(dim)),
-        reader_(p, p.topic(kPingTopic, [] { return new msg::PlantStatePubSubType(); }), kPingReader,
-                this) {}
+        reader_(p, DeliveryTopic<msg::PlantStatePubSubType>(p, kPingTopic, delivery), kPingReader,
+                delivery, this) {}
   std::uint64_t answered() const { return answered_.load(); }
 
  private:
@@ -141,11 +203,11 @@ class Ponger final : public fdds::DataReaderListener {
       pong_.seq(ping_.seq());
       pong_.header().stamp(stt::dds::StampFromNs(now));
       pong_.t(ping_.t());
-      if (writer_.write(pong_)) ++answered_;  // a refused pong shows as a lost sample
+      if (writer_.write(&pong_)) ++answered_;  // a refused pong shows as a lost sample
     }
   }
 
-  stt::dds::Writer<msg::Command, msg::CommandPubSubType> writer_;
+  DeliveryWriter writer_;
   msg::PlantState ping_;
   msg::Command pong_;
   std::atomic<std::uint64_t> answered_{0};
@@ -155,7 +217,7 @@ class Ponger final : public fdds::DataReaderListener {
 int RunPong(const Options& o) {
   const pid_t parent = ::getppid();
   Participant p("stt-bench-pong", o.domain);
-  Ponger ponger(p, o.dim);
+  Ponger ponger(p, o.dim, o.delivery);
   while (!stt::dds::StopRequested() && ::getppid() == parent) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -168,11 +230,12 @@ int RunPong(const Options& o) {
 
 class Pinger final : public fdds::DataReaderListener {
  public:
-  Pinger(Participant& p, std::size_t n)
+  Pinger(Participant& p, std::size_t n, const std::string& delivery)
       : sent_(n), rtt_(n, -1), ping_way_(n, -1), pong_way_(n, -1) {
     for (auto& s : sent_) s.store(-1);
     reader_ = std::make_unique<ListenedReader>(
-        p, p.topic(kPongTopic, [] { return new msg::CommandPubSubType(); }), kPongReader, this);
+        p, DeliveryTopic<msg::CommandPubSubType>(p, kPongTopic, delivery), kPongReader, delivery,
+        this);
   }
   ~Pinger() override { reader_.reset(); }
   Pinger(const Pinger&) = delete;
@@ -249,7 +312,9 @@ pid_t SpawnPonger(const Options& o) {
                                    "--domain",
                                    std::to_string(o.domain),
                                    "--dim",
-                                   std::to_string(o.dim)};
+                                   std::to_string(o.dim),
+                                   "--delivery",
+                                   o.delivery};
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::vector<char*> argv;
@@ -272,8 +337,9 @@ int RunPing(const Options& o) {
   int code = 0;
   {
     Participant p("stt-bench-ping", o.domain);
-    stt::dds::Writer<msg::PlantState, msg::PlantStatePubSubType> writer(p, kPingTopic, kPingWriter);
-    Pinger pinger(p, n);
+    DeliveryWriter writer(p, DeliveryTopic<msg::PlantStatePubSubType>(p, kPingTopic, o.delivery),
+                          kPingWriter, o.delivery);
+    Pinger pinger(p, n, o.delivery);
     const std::string unmatched = stt::dds::WaitForMatches({{&writer, 1}, {&pinger.reader(), 1}},
                                                            o.match_timeout, stt::dds::StopFlag());
     if (!unmatched.empty()) {
@@ -293,7 +359,7 @@ int RunPing(const Options& o) {
         ping.t(static_cast<double>(i) * 1e-3);
         const std::int64_t now = NowNs();
         pinger.mark_sent(i, now);
-        static_cast<void>(writer.write(ping));  // best effort: a refused ping shows as lost
+        static_cast<void>(writer.write(&ping));  // best effort: a refused ping shows as lost
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       pinger.detach();
@@ -305,11 +371,11 @@ int RunPing(const Options& o) {
       const std::size_t ping_bytes = msg::PlantState::getCdrSerializedSize(ping) + 4;
       const std::size_t pong_bytes = msg::Command::getCdrSerializedSize(MakePong(o.dim)) + 4;
       std::printf(
-          "stt_dds_pingpong: domain %d, profile %s, ping %s (%s) / pong %s (%s), n = %d: "
-          "PlantState %zu B, Command %zu B (CDR incl. encapsulation); %lld samples at %.0f Hz "
-          "after %lld warm-up, %zu answered, %zu lost\n",
-          o.domain, o.profile.c_str(), kPingWriter, kPingReader, kPongWriter, kPongReader, o.dim,
-          ping_bytes, pong_bytes, static_cast<long long>(o.samples), o.rate_hz,
+          "stt_dds_pingpong: domain %d, profile %s, delivery %s, ping %s (%s) / pong %s (%s), "
+          "n = %d: PlantState %zu B, Command %zu B (CDR incl. encapsulation); %lld samples at "
+          "%.0f Hz after %lld warm-up, %zu answered, %zu lost\n",
+          o.domain, o.profile.c_str(), o.delivery.c_str(), kPingWriter, kPingReader, kPongWriter,
+          kPongReader, o.dim, ping_bytes, pong_bytes, static_cast<long long>(o.samples), o.rate_hz,
           static_cast<long long>(o.warmup), rtt.count,
           static_cast<std::size_t>(o.samples) - rtt.count);
       std::printf("%-14s %8s %9s %9s %9s %9s\n", "metric", "count", "mean_us", "p50_us", "p99_us",
@@ -323,6 +389,7 @@ int RunPing(const Options& o) {
       if (!o.json.empty()) {
         nlohmann::ordered_json j;
         j["domain"] = o.domain;
+        j["delivery"] = o.delivery;
         j["samples"] = o.samples;
         j["rate_hz"] = o.rate_hz;
         j["ping_bytes"] = ping_bytes;
@@ -370,6 +437,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 3))
       ->capture_default_str();
   app.add_option("--match-timeout", o.match_timeout, "s to wait for the ponger")
+      ->capture_default_str();
+  app.add_option("--delivery", o.delivery,
+                 "transport (data-sharing off, the stack's case) or datasharing (data-sharing on, "
+                 "the types declared bounded)")
+      ->check(CLI::IsMember({"transport", "datasharing"}))
       ->capture_default_str();
   app.add_option("--json", o.json, "also write the figures to this JSON file");
   CLI11_PARSE(app, argc, argv);

@@ -19,6 +19,7 @@
 
 #include "stt/bag/bag.hpp"
 
+#include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "stt/dds/adapters.hpp"
 #include "stt/dds/topics.hpp"
 #include "stt_msgs/msg/CommandPubSubTypes.h"
@@ -26,6 +27,7 @@
 #include "stt_msgs/msg/ObstacleEstimatesPubSubTypes.h"
 #include "stt_msgs/msg/ObstacleMeasurementsPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
+#include "stt_msgs/msg/RunControlPubSubTypes.h"
 #include "stt_msgs/msg/SimEventPubSubTypes.h"
 #include "stt_msgs/msg/TubePubSubTypes.h"
 
@@ -259,6 +261,25 @@ int main(int argc, char** argv) {
   h.input_age = 0.001;
   h.detail.clear();
   Write<msg::HealthPubSubType>("health", "running", ToMsg(h, meta));
+  // The plant contract's run control: every kind, and the two the adapter must refuse.
+  for (RunControlKind kind : {RunControlKind::kStarted, RunControlKind::kFinished,
+                              RunControlKind::kFault, RunControlKind::kAborted}) {
+    Write<msg::RunControlPubSubType>("run_control",
+                                     "kind_" + std::to_string(static_cast<int>(kind)),
+                                     ToMsg(RunControlEvent{12.5, kind, "detail"}, meta));
+  }
+  Write<msg::RunControlPubSubType>(
+      "run_control", "unknown_kind",
+      ToMsg(RunControlEvent{0.5, static_cast<RunControlKind>(200), ""}, meta));
+  Write<msg::RunControlPubSubType>(
+      "run_control", "nan_t", ToMsg(RunControlEvent{kNaN, RunControlKind::kStarted, ""}, meta));
+  // The robot's odometry (rt/odom): moving, at rest, and one the bridge must refuse.
+  Write<nav_msgs::msg::OdometryPubSubType>(
+      "odometry", "moving", ToMsg(stt::OdometrySample{1.25, {0.5, -0.2, 0.3}, {0.2, 0.1}}));
+  Write<nav_msgs::msg::OdometryPubSubType>(
+      "odometry", "at_rest", ToMsg(stt::OdometrySample{100.0, {0.0, 0.0, 0.0}, {0.0, 0.0}}));
+  Write<nav_msgs::msg::OdometryPubSubType>(
+      "odometry", "nan_twist", ToMsg(stt::OdometrySample{2.0, {0.5, -0.2, 0.3}, {kNaN, 0.1}}));
   WriteBagSeeds(meta);
   if (argc == 3) WriteRegressions(argv[2], meta);
   return 0;

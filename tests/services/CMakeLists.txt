@@ -185,8 +185,4 @@ add_subdirectory(bag)
 add_executable(stt_flood_plant_state flood_plant_state.cpp)
 target_link_libraries(stt_flood_plant_state PRIVATE stt_dds stt_warnings)
 stt_add_stack_test(stt_dds_flood_plant_state 160 flood.sh 1000 $<TARGET_FILE:stt_flood_plant_state>)
-# DISABLED in the default suite: on 2 cores the flood publisher takes one core and the controller
-# kept 646 commands/s of 1000 (fresh-clone .ci/run, 13:40 2026-12-15; it needs >= 800). A real
-# gap of issue 11, not a flaky test (docs/FUZZING.md): run it with ctest -R flood
-# --no-tests=error after removing this property, or on a machine with more cores.
-set_tests_properties(stt_dds_flood_plant_state PROPERTIES LABELS long DISABLED TRUE)
+set_tests_properties(stt_dds_flood_plant_state PROPERTIES LABELS long)

@@ -6,6 +6,12 @@
 # of rate x wall time: a displaced plant state leaves it without input, and it publishes nothing
 # that cycle), count the garbage it received as dropped, and never apply it (the plant drops no
 # malformed command or tube).
+# The stack runs as a realtime stack is deployed, with --rt-priority 20 (SCHED_FIFO, as
+# realtime_run.sh); the flooder runs at normal priority, as a process that is not the stack's. On
+# a lab network the flooding laptop has its own CPU; here it shares the stack's two cores, and at
+# the stack's priority it took one of them (the controller kept 646 of its 1000 commands/s,
+# docs/FUZZING.md). What the flood costs the stack itself, receiving, decoding and refusing every
+# garbage sample, runs on the stack's own (SCHED_FIFO) threads and is what this test measures.
 #   flood.sh DOMAIN FLOOD_BINARY [SCENARIO]
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
@@ -15,7 +21,8 @@ rate_hz=1000  # the controller's default --rate-hz
 
 partition=stt-flood-$$  # the run's partition, which the flooder joins
 spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
-  "$scenario" --realtime --out "$WORK/rt" --domain "$domain" --partition "$partition"
+  "$scenario" --realtime --out "$WORK/rt" --domain "$domain" --partition "$partition" \
+  -- --rt-priority 20
 launch_pid=$SPAWNED_PID
 spawn "$WORK/flood.log" "$flood" "$domain" "$PROFILE" 900 "$partition"
 flood_pid=$SPAWNED_PID

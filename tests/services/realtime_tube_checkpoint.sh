@@ -11,10 +11,12 @@
 #    lambda in [0, 1]); for tests/services/data/realtime_2d.yaml v_c = 0.06 m/s, so about 0.1 m for
 #    a 1.5 s outage, a quarter of r_max = 0.45 m;
 #  - and it is the checkpoint advanced by the tube law (the restart's log line), not a tube
-#    centred on the robot's x: |c_first - c_adv| <= v_c (t_first - t_resume) + 1e-5 m (the plant
-#    takes the new writer's tube only after kWriterSilence = 1 s without the old one, so the
-#    first tube it applies may be later than the resume). A centre-on-x resume fails here (tried:
-#    0.072 m off, bound 0.032 m) though it passes the continuity bound above;
+#    centred on the robot's x: |c_first - c_adv| <= v_c (t_first - t_resume) + 1e-5 m. A
+#    centre-on-x resume fails here (tried: 0.072 m off, bound 0.032 m) though it passes the
+#    continuity bound above;
+#  - the plant takes the new writer's tube at once: t_first - t_resume <= --stale + 0.2 s (its
+#    tube reader follows another writer once the one it followed has been silent for --stale, the
+#    writer silence of a realtime service; with the lockstep's 1 s the gap was about 0.7 s);
 #  - the run meets its task as kill_restart.sh's does (reached, no tube exit, no collision,
 #    |tau| <= tau_max; the funnel may be exceeded after the outage, same reason).
 # STT_CHECKPOINT_SECURE=1: the same with DDS-Security (keys made here by make-keys.sh: the tube
@@ -119,6 +121,9 @@ assert jump <= bound, "the first tube after the restart does not continue the la
 # The first tube is the advanced checkpoint (it was evaluated at t_resume; the plant may apply it
 # a few steps later: the centre moves at most v_c per s).
 assert dist(c_first, c_adv) <= v_c * max(t_first - t_resume, 0.0) + 1e-5, "first tube is not the advanced checkpoint"
+print(f"the plant applied the restarted generator's first tube {t_first - t_resume:.3f} s after "
+      f"the resume (<= --stale + 0.2 s = {stale + 0.2:.3f} s)")
+assert t_first - t_resume <= stale + 0.2, "the plant did not take the restarted generator's tube at once"
 print(f"|c_adv - x| at the resume: {dist(c_adv, x[next(i for i in range(len(t)) if t[i] >= t_resume)]):.4f} m")
 print("summary:", {k: s[k] for k in ("reached", "max_tau_ratio", "tube_exits", "collisions", "unmet")})
 assert s["max_tau_ratio"] <= 1.0, "input bound violated"

@@ -266,6 +266,30 @@ msg::RunControl ToMsg(const RunControlEvent& e, const Meta& meta) {
   return m;
 }
 
+nav_msgs::msg::Odometry ToMsg(const OdometrySample& s) {
+  nav_msgs::msg::Odometry m;
+  const double whole = std::floor(s.t);
+  m.header().stamp().sec(static_cast<std::int32_t>(whole));
+  m.header().stamp().nanosec(std::min<std::uint32_t>(
+      static_cast<std::uint32_t>(std::llround((s.t - whole) * 1e9)), 999999999u));
+  m.header().frame_id("odom");
+  m.child_frame_id("base_link");
+  m.pose().pose().position().x(s.pose.x);
+  m.pose().pose().position().y(s.pose.y);
+  m.pose().pose().orientation().z(std::sin(s.pose.theta / 2));
+  m.pose().pose().orientation().w(std::cos(s.pose.theta / 2));
+  m.twist().twist().linear().x(s.twist.v);
+  m.twist().twist().angular().z(s.twist.omega);
+  return m;
+}
+
+geometry_msgs::msg::Twist ToMsg(const UnicycleTwist& t) {
+  geometry_msgs::msg::Twist m;
+  m.linear().x(t.v);
+  m.angular().z(t.omega);
+  return m;
+}
+
 msg::Health ToMsg(const HealthReport& h, const Meta& meta) {
   msg::Health m;
   SetHeader(m, meta, kNoFrame);
@@ -432,6 +456,22 @@ std::optional<Received<HealthReport>> FromMsg(const msg::Health& m, DropCounter&
   h.detail = m.detail();
   if (!c.done(drops)) return std::nullopt;
   return r;
+}
+
+OdometrySample OdometryFromMsg(const nav_msgs::msg::Odometry& m) {
+  const auto& q = m.pose().pose().orientation();
+  OdometrySample s;
+  s.t = static_cast<double>(m.header().stamp().sec()) +
+        static_cast<double>(m.header().stamp().nanosec()) * 1e-9;
+  s.pose = UnicyclePose{m.pose().pose().position().x(), m.pose().pose().position().y(),
+                        std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                                   1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()))};
+  s.twist = UnicycleTwist{m.twist().twist().linear().x(), m.twist().twist().angular().z()};
+  return s;
+}
+
+UnicycleTwist TwistFromMsg(const geometry_msgs::msg::Twist& m) {
+  return UnicycleTwist{m.linear().x(), m.angular().z()};
 }
 
 }  // namespace stt::dds

@@ -101,6 +101,10 @@ void CheckParticipantSetup(const ParticipantSetup& setup) {
                       "' holds a DDS wildcard character (* ? [ ] \\), it would match other "
                       "runs' partitions");
   }
+  if (!(setup.writer_silence_s > 0.0 && setup.writer_silence_s <= 3600.0)) {
+    throw ConfigError("writer silence " + std::to_string(setup.writer_silence_s) +
+                      " s (--stale in realtime) is outside (0, 3600]");
+  }
   if (setup.lossy_udp_drop_percent < -1 || setup.lossy_udp_drop_percent > 100) {
     throw ConfigError("lossy UDP drop percentage " + std::to_string(setup.lossy_udp_drop_percent) +
                       " is outside 0..100");
@@ -256,6 +260,14 @@ fdds::DataWriterQos Participant::writer_qos(const std::string& profile) const {
   fdds::DataWriterQos qos;
   if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw ConfigError("writer profile '" + profile + "' is not defined");
+  }
+  return qos;
+}
+
+fdds::DataReaderQos Participant::reader_qos(const std::string& profile) const {
+  fdds::DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw ConfigError("reader profile '" + profile + "' is not defined");
   }
   return qos;
 }

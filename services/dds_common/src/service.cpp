@@ -178,6 +178,11 @@ Scenario PrepareService(ServiceOptions& options, const std::string& node,
     readers.push_back(QosProfileName(t, options.realtime, Endpoint::kReader));
   }
   PrepareParticipant(options, node, writers, readers);
+  if (options.realtime) {
+    ParticipantSetup setup = GetParticipantSetup();
+    setup.writer_silence_s = options.stale;
+    SetParticipantSetup(setup);
+  }
   return scenario;
 }
 

@@ -11,7 +11,10 @@
 #include <vector>
 
 #include "builtin_interfaces/msg/Time.h"
+#include "geometry_msgs/msg/Twist.h"
+#include "nav_msgs/msg/Odometry.h"
 #include "stt/controller.hpp"
+#include "stt/diff_drive.hpp"
 #include "stt/obstacle_tracker.hpp"
 #include "stt/tube.hpp"
 #include "stt/types.hpp"
@@ -163,5 +166,15 @@ std::optional<Received<SimEvent>> FromMsg(const stt_msgs::msg::SimEvent& m, Drop
 std::optional<Received<RunControlEvent>> FromMsg(const stt_msgs::msg::RunControl& m,
                                                  DropCounter& drops);
 std::optional<Received<HealthReport>> FromMsg(const stt_msgs::msg::Health& m, DropCounter& drops);
+
+// --- the ROS 2 standard types of a differential-drive robot (docs/BRIDGE.md) ---
+// rt/odom: nav_msgs/Odometry, frame "odom", child "base_link"; header.stamp is the robot's time
+// (s), the pose's yaw is the quaternion's (any norm), the twist is (linear.x, angular.z). Plain
+// copies: the bridge judges a sample with stt::CheckOdometry (finite, time increasing, no jump).
+nav_msgs::msg::Odometry ToMsg(const OdometrySample& s);
+OdometrySample OdometryFromMsg(const nav_msgs::msg::Odometry& m);
+// rt/cmd_vel: geometry_msgs/Twist (linear.x m/s, angular.z rad/s); the receiver checks finiteness.
+geometry_msgs::msg::Twist ToMsg(const UnicycleTwist& t);
+UnicycleTwist TwistFromMsg(const geometry_msgs::msg::Twist& m);
 
 }  // namespace stt::dds

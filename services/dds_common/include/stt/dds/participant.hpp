@@ -82,6 +82,11 @@ struct ParticipantSetup {
   // only, 127.0.0.1 whitelisted) dropping this percentage of the DATA submessages it sends
   // (environment STT_DDS_LOSSY_UDP_DROP_PERCENT, 0..100). -1: the profile's transports.
   int lossy_udp_drop_percent = -1;
+  // How long (s) a single-writer topic's reader waits without a sample of the writer it follows
+  // before it follows the next one (the Reader's writer check): 1 s in lockstep; a realtime
+  // service sets its --stale, the input age at which it already holds its safe behaviour, so a
+  // restarted stage takes over as soon as the old one is stale (PrepareService).
+  double writer_silence_s = 1.0;
 };
 // UDP receive buffer per message of ParticipantSetup::receive_queue_messages (the stack's samples
 // are below 1 KiB; a larger one takes several).
@@ -102,9 +107,8 @@ int LossyDropPercentFromEnvironment();
 
 // A single-writer topic's reader follows one writer: the first it hears from. A sample of
 // another writer is rejected (counted, the first one logged) while the followed writer is
-// alive; after kWriterSilence without a sample from it, the next writer is followed instead
-// (a restarted stage takes over). Health has several writers and is not checked.
-inline constexpr std::chrono::milliseconds kWriterSilence{1000};
+// alive; after ParticipantSetup::writer_silence_s without a sample from it, the next writer is
+// followed instead (a restarted stage takes over). Health has several writers and is not checked.
 
 class Participant {
  public:
@@ -142,6 +146,8 @@ class Participant {
   // The QoS of writer profile `profile` (to adjust before create_writer(topic, qos), e.g. a
   // persistence file per run). Throws ConfigError for an unknown profile.
   eprosima::fastdds::dds::DataWriterQos writer_qos(const std::string& profile) const;
+  // The same for reader profile `profile`.
+  eprosima::fastdds::dds::DataReaderQos reader_qos(const std::string& profile) const;
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   const std::string& name() const { return name_; }
 
@@ -259,7 +265,9 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
         mode_(mode),
         wake_(wake),
         accept_(std::move(accept)),
-        single_writer_(topic != kHealthTopic) {
+        single_writer_(topic != kHealthTopic),
+        writer_silence_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(GetParticipantSetup().writer_silence_s))) {
     eprosima::fastdds::dds::Topic* t =
         participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
     reader_ = participant.create_reader(t, profile, mode == Mode::kMailbox ? this : nullptr);
@@ -348,12 +356,12 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
     rejected_by_accept_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
-  // The writer check (kWriterSilence); called by the one thread that takes from this reader.
+  // The writer check (writer_silence_); called by the one thread that takes from this reader.
   bool from_followed_writer(const eprosima::fastdds::dds::SampleInfo& info) {
     if (!single_writer_) return true;
     const auto now = std::chrono::steady_clock::now();
     const eprosima::fastrtps::rtps::GUID_t& writer = info.sample_identity.writer_guid();
-    if (!following_ || writer == followed_ || now - last_sample_ > kWriterSilence) {
+    if (!following_ || writer == followed_ || now - last_sample_ > writer_silence_) {
       if (following_ && writer != followed_) {
         spdlog::info(
             "{}: following writer {} (the previous one was silent for {} ms)", description_,
@@ -405,6 +413,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   RealtimeBuffer<Latest<Msg>> mailbox_;
   // Writer check state: the thread that takes only; the count is read by any.
   bool single_writer_;
+  std::chrono::steady_clock::duration writer_silence_;
   bool following_ = false;
   eprosima::fastrtps::rtps::GUID_t followed_;
   std::chrono::steady_clock::time_point last_sample_;
