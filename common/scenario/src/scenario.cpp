@@ -12,6 +12,7 @@
 // "<file>" (unreadable file), "<yaml>" (syntax error, several documents) and "<root>" (the
 // document is empty or not a map).
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -658,27 +659,71 @@ Scenario Parser::Parse(const YAML::Node& root) {
   return s;
 }
 
+// Where each document of a YAML text starts; every other event is ignored.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+std::string MarkText(const YAML::Mark& mark, const std::string& source_name) {
+  if (mark.is_null()) return source_name;
+  return "line " + std::to_string(mark.line + 1) + ", column " + std::to_string(mark.column + 1) +
+         " of " + source_name;
+}
+
+// The scenario's one YAML document (a Null node for an empty text). Not YAML::LoadAll: yaml-cpp
+// 0.7 (Debian 12) loops there without end, allocating until the process is killed, on a text its
+// parser cannot continue (a ',' outside [ ] or { }, found by fuzz_scenario; yaml-cpp issue #1040,
+// fixed upstream in 2024): each call returns another empty document without consuming the token.
+// So the documents are counted here, at most two, and a second one that starts where the first
+// did is that error, not a document.
+YAML::Node LoadOneDocument(const std::string& yaml_text, const std::string& source_name) {
+  try {
+    std::istringstream in(yaml_text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+    }
+    if (starts.marks.size() == 2) {
+      const YAML::Mark& first = starts.marks[0];
+      const YAML::Mark& second = starts.marks[1];
+      if (first.pos == second.pos) {
+        const std::size_t at = static_cast<std::size_t>(std::max(first.pos, 0));
+        const std::string found = at < yaml_text.size() ? yaml_text.substr(at, 1) : "end of text";
+        throw ScenarioError("<yaml>", "YAML syntax error at " + MarkText(first, source_name) +
+                                          ": the parser cannot continue at '" + found +
+                                          "' (a ',' outside [ ] or { }?)");
+      }
+      throw ScenarioError("<yaml>", "at least 2 YAML documents in " + source_name +
+                                        " (the second at " + MarkText(second, source_name) +
+                                        "), expected 1");
+    }
+    if (starts.marks.empty()) return YAML::Node(YAML::NodeType::Null);
+    return YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("<yaml>",
+                        "YAML syntax error at " + MarkText(e.mark, source_name) + ": " + e.msg);
+  }
+}
+
 }  // namespace
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(yaml_text);
-  } catch (const YAML::Exception& e) {
-    std::string where = source_name;
-    if (!e.mark.is_null()) {
-      where = "line " + std::to_string(e.mark.line + 1) + ", column " +
-              std::to_string(e.mark.column + 1) + " of " + source_name;
-    }
-    throw ScenarioError("<yaml>", "YAML syntax error at " + where + ": " + e.msg);
-  }
-  if (documents.size() > 1) {
-    throw ScenarioError("<yaml>", std::to_string(documents.size()) + " YAML documents in " +
-                                      source_name + ", expected 1");
-  }
+  // An empty file has no document at all; the root check reports it as an empty value.
+  const YAML::Node root = LoadOneDocument(yaml_text, source_name);
   Parser parser(source_name);
-  // An empty file has no document at all; let the root check report it as an empty value.
-  const YAML::Node root = documents.empty() ? YAML::Node(YAML::NodeType::Null) : documents[0];
   return parser.Parse(root);
 }
 

@@ -66,6 +66,7 @@ const FixtureCase kFixtures[] = {
     {"bad_random_radius", "obstacles.random.radius[1]",
      "0.1 is out of range: must be >= obstacles.random.radius[0] = 0.25"},
     {"multiple_documents", "<yaml>", "2 YAML documents"},
+    {"comma_outside_flow", "<yaml>", "line 2, column 1 of"},
     {"empty", "<root>", "got an empty value"},
 };
 
