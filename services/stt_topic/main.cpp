@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -159,9 +160,25 @@ class Session {
     }
   }
 
+  // The reader of subscribe() with its listener, detached when this goes out of scope: declared
+  // after the listener, it is destroyed first, so the participant (which outlives both) never
+  // calls a destroyed listener.
+  class Subscription {
+   public:
+    explicit Subscription(fdds::DataReader* reader) : reader_(reader) {}
+    ~Subscription() { reader_->set_listener(nullptr); }
+    Subscription(const Subscription&) = delete;
+    Subscription& operator=(const Subscription&) = delete;
+
+   private:
+    fdds::DataReader* reader_;
+  };
+
   // A best-effort, volatile reader: it matches every writer (reliable or not) and never slows a
   // reliable writer down with acknowledgements.
-  void subscribe(const std::string& dds_name, const std::string& type_name, RawListener* listener) {
+  [[nodiscard]] std::unique_ptr<Subscription> subscribe(const std::string& dds_name,
+                                                        const std::string& type_name,
+                                                        RawListener* listener) {
     fdds::Topic* topic = participant_.topic(
         dds_name, [&type_name] { return new stt::bag::RawPayloadType(type_name); });
     fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
@@ -169,7 +186,7 @@ class Session {
     qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     qos.history().depth = 1000;
-    participant_.create_reader(topic, qos, listener);
+    return std::make_unique<Subscription>(participant_.create_reader(topic, qos, listener));
   }
 
  private:
@@ -266,7 +283,7 @@ int Echo(const Options& o) {
     std::cout.flush();
     ++printed;
   });
-  session.subscribe(name, type, &listener);
+  const auto subscription = session.subscribe(name, type, &listener);
   for (;;) {
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -293,7 +310,7 @@ int Hz(const Options& o) {
       arrivals.erase(arrivals.begin(), arrivals.end() - static_cast<std::ptrdiff_t>(o.window));
     }
   });
-  session.subscribe(name, *t->types.begin(), &listener);
+  const auto subscription = session.subscribe(name, *t->types.begin(), &listener);
   std::size_t reported = 0;
   const auto end = start + std::chrono::duration_cast<Clock::duration>(
                                std::chrono::duration<double>(o.duration));
