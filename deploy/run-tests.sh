@@ -48,13 +48,17 @@ cd "$build"
 # The two sanitized steps (docs/FUZZING.md, "CI"), on by default:
 #   STT_CI_FUZZ        the clang build (ASan + UBSan + libFuzzer) of the fuzz targets only (and
 #                      what they link), then every target for STT_FUZZ_SECONDS (default 20) from
-#                      its committed seeds and regressions; new inputs go to a scratch corpus, a
+#                      its committed seeds and regressions (libFuzzer seed STT_FUZZ_SEED, default
+#                      1); new inputs go to a scratch corpus, a
 #                      crash leaves its input in $fuzz_build/artifacts (commit it under
 #                      tests/fuzz/regressions/<target>/ with the fix).
 #   STT_CI_SANITIZE    the whole non-DDS suite once more under ASan + UBSan (gcc, a second build;
 #                      not clang: clang 14's ASan runtime aborts at start-up in closed_loop_tests).
 if [[ ${STT_CI_FUZZ:-1} == 1 ]]; then
   fuzz_seconds=${STT_FUZZ_SECONDS:-20}
+  # A fixed seed: CI explores the same inputs each run (a faster machine: more of them), so a
+  # finding there is reproducible here; STT_FUZZ_SEED=0 lets libFuzzer pick one (deeper runs).
+  fuzz_seed=${STT_FUZZ_SEED:-1}
   fuzz_names=(scenario plant_state tube command obstacle_measurements obstacle_estimates sim_events
     health run_control odometry bag)
   fuzz_build=${STT_FUZZ_BUILD_DIR:-$root/build-fuzz}
@@ -75,7 +79,7 @@ if [[ ${STT_CI_FUZZ:-1} == 1 ]]; then
     # -max_total_time bounds the run; -timeout (s per input) and -rss_limit_mb bound one input.
     ASAN_OPTIONS=halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       timeout $((fuzz_seconds + 120)) "$target" -max_total_time="$fuzz_seconds" -max_len=$max_len \
-      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -seed="$fuzz_seed" \
       -artifact_prefix="$fuzz_build/artifacts/$name-" "$scratch" "${seeds[@]}"
     rm -rf "$scratch"
   done
