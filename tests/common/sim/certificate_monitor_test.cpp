@@ -15,17 +15,42 @@
 
 // Counts the heap allocations made while `g_count_allocations` is set, for the test that the
 // monitor does not allocate per step: every allocation in this binary goes through malloc
-// (operator new included; stt::Vec has a fixed capacity and never allocates), here forwarded
-// to glibc's own.
-extern "C" void* __libc_malloc(std::size_t size);
+// (operator new included; stt::Vec has a fixed capacity and never allocates).
+#if defined(__SANITIZE_ADDRESS__)
+#define STT_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define STT_TEST_ASAN 1
+#endif
+#endif
 namespace {
 bool g_count_allocations = false;
 std::size_t g_allocations = 0;
 }  // namespace
+#ifdef STT_TEST_ASAN
+// Under AddressSanitizer its allocator owns malloc: a malloc of our own would hand glibc
+// memory ASan did not allocate (the runtime aborted at start-up, "CHECK failed: asan_posix.cpp:124
+// tsd_key_inited", freeing dlerror's string), so the count uses the sanitizer's allocation hook.
+// Declared here: gcc ships no sanitizer headers; the runtime (gcc's and clang's) has it.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void OnMalloc(const volatile void* /*ptr*/, std::size_t /*size*/) {
+  if (g_count_allocations) ++g_allocations;
+}
+void OnFree(const volatile void* /*ptr*/) {}
+[[maybe_unused]] const int kAllocationHooks =
+    __sanitizer_install_malloc_and_free_hooks(&OnMalloc, &OnFree);
+}  // namespace
+#else
+// Here forwarded to glibc's own.
+extern "C" void* __libc_malloc(std::size_t size);
 extern "C" void* malloc(std::size_t size) noexcept {
   if (g_count_allocations) ++g_allocations;
   return __libc_malloc(size);
 }
+#endif
 
 namespace stt {
 namespace {
