@@ -52,8 +52,9 @@ cd "$build"
 #                      1); new inputs go to a scratch corpus, a
 #                      crash leaves its input in $fuzz_build/artifacts (commit it under
 #                      tests/fuzz/regressions/<target>/ with the fix).
-#   STT_CI_SANITIZE    the whole non-DDS suite once more under ASan + UBSan (gcc, a second build;
-#                      not clang: clang 14's ASan runtime aborts at start-up in closed_loop_tests).
+#   STT_CI_SANITIZE    the non-DDS suite once more under ASan + UBSan (gcc, a second build), all
+#                      but the label `long` (the 300-run campaigns, minutes each under ASan; the
+#                      main suite runs them).
 if [[ ${STT_CI_FUZZ:-1} == 1 ]]; then
   fuzz_seconds=${STT_FUZZ_SECONDS:-20}
   # A fixed seed: CI explores the same inputs each run (a faster machine: more of them), so a
@@ -88,15 +89,15 @@ else
 fi
 
 if [[ ${STT_CI_SANITIZE:-1} == 1 ]]; then
-  # Every test that starts no DDS process; a finding aborts the test.
-  echo "== the whole non-DDS suite under ASan + UBSan"
+  # Every test that starts no DDS process, but the long campaigns; a finding aborts the test.
+  echo "== the non-DDS suite under ASan + UBSan (without the label long)"
   sanitize_build=${STT_SANITIZE_BUILD_DIR:-$root/build-sanitize}
   cmake -S "$root" -B "$sanitize_build" -DCMAKE_BUILD_TYPE=Release -DSTT_SANITIZE=ON \
     -DSTT_BUILD_DDS=OFF -DSTT_BUILD_BENCHMARKS=OFF
   cmake --build "$sanitize_build" -j"$(nproc)"
   (cd "$sanitize_build" &&
     ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 -E '^stt_processes_lib$')
+    "${guard[@]}" ctest --output-on-failure -j2 --timeout 1800 -LE long -E '^stt_processes_lib$')
 else
   echo "== whole non-DDS suite under ASan + UBSan: skipped (STT_CI_SANITIZE=$STT_CI_SANITIZE)"
 fi
