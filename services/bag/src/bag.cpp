@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -702,20 +703,19 @@ void BagReader::for_each(std::int64_t start_ns, std::int64_t end_ns,
   sqlite3_bind_int64(s.stmt, 2, end_ns);
   BagMessage m;
   int rc;
-  bool first = true;
+  std::int64_t previous_ns = std::numeric_limits<std::int64_t>::min();
   while ((rc = sqlite3_step(s.stmt)) == SQLITE_ROW) {
-    const std::int64_t previous_ns = m.timestamp_ns;
     m.topic_id = sqlite3_column_int64(s.stmt, 0);
     m.timestamp_ns = sqlite3_column_int64(s.stmt, 1);
     // SQLite walks the timestamp index for this query; in a damaged file the index misses rows
     // and the order breaks (found by fuzz_bag). The replayer must not publish out of order.
-    if (!first && m.timestamp_ns < previous_ns) {
+    if (m.timestamp_ns < previous_ns) {
       throw BagError(where + ": a message at " + std::to_string(m.timestamp_ns) +
                      " ns follows one at " + std::to_string(previous_ns) +
                      " ns: the messages are out of timestamp order (a damaged file? sqlite3's "
                      "PRAGMA integrity_check names the damage)");
     }
-    first = false;
+    previous_ns = m.timestamp_ns;
     const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(s.stmt, 2));
     const int n = sqlite3_column_bytes(s.stmt, 2);
     m.data.assign(p, p + n);

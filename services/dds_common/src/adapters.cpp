@@ -268,10 +268,7 @@ msg::RunControl ToMsg(const RunControlEvent& e, const Meta& meta) {
 
 nav_msgs::msg::Odometry ToMsg(const OdometrySample& s) {
   nav_msgs::msg::Odometry m;
-  const double whole = std::floor(s.t);
-  m.header().stamp().sec(static_cast<std::int32_t>(whole));
-  m.header().stamp().nanosec(std::min<std::uint32_t>(
-      static_cast<std::uint32_t>(std::llround((s.t - whole) * 1e9)), 999999999u));
+  m.header().stamp(StampFromNs(TimeToNs(s.t)));
   m.header().frame_id("odom");
   m.child_frame_id("base_link");
   m.pose().pose().position().x(s.pose.x);
