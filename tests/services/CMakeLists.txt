@@ -186,3 +186,11 @@ add_executable(stt_flood_plant_state flood_plant_state.cpp)
 target_link_libraries(stt_flood_plant_state PRIVATE stt_dds stt_warnings)
 stt_add_stack_test(stt_dds_flood_plant_state 160 flood.sh 1000 $<TARGET_FILE:stt_flood_plant_state>)
 set_tests_properties(stt_dds_flood_plant_state PROPERTIES LABELS long)
+
+# The realtime runs held to the un-degraded guarantee (the funnel, the lockstep run's bounds, the
+# controller's full rate) run alone: beside a CPU-bound test of the other ctest slot (a long
+# campaign) the 2-core machine has no core left for the stack's five 1 kHz processes, and the
+# run degrades by braking, as stt_dds_realtime_under_cpu_load_only_brakes checks it may.
+set_tests_properties(stt_dds_realtime_2d stt_dds_realtime_tube_checkpoint_resume
+                     stt_dds_security_realtime_tube_checkpoint_resume stt_dds_flood_plant_state
+                     PROPERTIES RUN_SERIAL TRUE)

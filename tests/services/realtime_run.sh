@@ -17,6 +17,7 @@ spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/
   "$scenario" --realtime --out "$WORK/rt" --domain "$domain" -- --rt-priority 20
 rc=0; wait_pid "$SPAWNED_PID" 900 || rc=$?
 cat "$WORK/launch.log"
+grep -h "scheduling" "$WORK"/rt/*.log | sed "s/^\[[^]]*\] //" | sort | uniq -c  # SCHED_FIFO or not
 (( rc == 124 )) && fail "realtime run timed out"
 python3 - "$WORK/lockstep/summary.json" "$WORK/rt/summary.json" "$WORK/rt/stack_report.json" \
   "$factor" <<'PY' || fail "realtime run not within the lockstep run's bounds"
@@ -38,6 +39,8 @@ print("certificate exceedances (judged):", exceeded or "none")
 print("stack report: stale commands", report.get("stale_commands"), "faults", report.get("faults"),
       "latency_us", {k: report.get("latency_us", {}).get(k) for k in ("count", "p50", "p99")})
 ok &= not exceeded and rt["task_met"] and rt["tube_exits"] == 0 and rt["collisions"] == 0
+if not ok:  # what the stages saw: the stale episodes and faults they reported
+    for entry in report.get("fault_log", [])[:20]: print("  fault log:", entry)
 sys.exit(0 if ok else 1)
 PY
 (( rc == EXIT_TASK_MET )) || { tail -n 5 "$WORK"/rt/*.log >&2; fail "realtime run exited $rc ($(exit_name "$rc"))"; }

@@ -3,7 +3,8 @@
 # persisted checkpoint (rt/stt/tube_checkpoint, services/tube_generator/checkpoint.hpp), not from
 # the robot's position:
 #  - its log says "resuming a run in progress at t = T s from the checkpoint of t = T_ck s";
-#  - the checkpoint is a tube published before the kill (its centre is in trace.csv) and at most
+#  - the checkpoint is a tube published before the kill (trace.csv has a centre within v_c --stale
+#    of it in the --stale after its time) and at most
 #    one checkpoint period (+ slack) older than the last tube before the kill;
 #  - the first tube after the restart continues the last one before it: |c_first - c_last| <=
 #    v_c (t_first - t_last) + 1 mm, v_c = max(k1, hypot(k2, k3)) the bound of |dc/dt| (eqn:cen_dyn:
@@ -96,9 +97,21 @@ c_first, t_first = c[k_first], t[k_first]
 print(f"kill: last tube t ~ {t_last:.3f} s, centre {c_last}; checkpoint t = {t_ck:.3f} s, "
       f"centre {c_ck}; restart at t = {t_resume:.3f} s: first tube at t = {t_first:.3f} s, "
       f"centre {c_first} (advanced checkpoint {c_adv}), robot x {x[k_first]}")
-# The checkpoint is a tube the plant received before the kill (printed to 6 decimals).
-assert any(abs(t[i] - t_ck) < 0.1 and dist(c[i], c_ck) < 2e-6 for i in range(k_stale + 1)), \
-    "the checkpoint's centre is no tube of the trace before the kill"
+# The checkpoint is a tube published before the kill: its centre lies on the centre trajectory
+# the plant recorded. The trace holds only the tubes the plant applied (its one-sample mailbox
+# drops a tube that a newer one overwrites before a step reads it, as in bursts on a loaded
+# machine), so the rows after t_ck may carry the next tubes instead. A fresh row's tube is at most
+# --stale older than the row, so every fresh row within [t_ck, t_ck + stale] carries a tube of
+# time within stale of t_ck, whose centre is within v_c stale (3 mm here) of the checkpoint's
+# (+ 1 ms for the log's 3 decimals of t_ck, + 2e-6 m for its 6 decimals of the centre). A
+# checkpoint that is not a published tube (a centre on the robot: 0.16 m off) fails this.
+window = [i for i in range(k_stale + 1) if t_ck - 1e-3 <= t[i] <= t_ck + stale + 1e-3]
+assert window, f"no trace row within [t_ck, t_ck + stale] = [{t_ck:.3f}, {t_ck + stale:.3f}] s"
+near = min(window, key=lambda i: dist(c[i], c_ck))
+bound = v_c * (stale + 1e-3) + 2e-6
+print(f"checkpoint centre on the recorded centre trajectory: row t = {t[near]:.3f} s is "
+      f"{dist(c[near], c_ck):.2e} m off (<= v_c (stale + 1 ms) + 2e-6 m = {bound:.2e} m)")
+assert dist(c[near], c_ck) <= bound, "the checkpoint's centre is no tube of the trace before the kill"
 # The writer thread writes every period, each write an SQLite commit to the out folder's disk:
 # the checkpoint at the kill is at most a period plus the write in progress and the one before
 # it older than the last tube. A write's cost is the machine's (tens of ms idle, 0.9 s seen in a
@@ -132,5 +145,5 @@ if plant_exit_code != 0:
     assert s["unmet"] == ["certificate exceeded: funnel"], f"unmet beyond the funnel: {s['unmet']}"
     assert s["certificate"]["funnel"]["t"] >= t_stale, "funnel exceeded before the outage"
 PY
-(( rc_gen == 0 )) || fail "restarted tube generator exited $rc_gen"
+(( rc_gen == 0 )) || { tail -n 20 "$out/stt-tube-generator.log" >&2; fail "restarted tube generator exited $rc_gen ($(exit_name "$rc_gen"))"; }
 echo "PASS tube checkpoint resume (plant exit $rc)"

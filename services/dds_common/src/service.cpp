@@ -233,6 +233,19 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
     param.sched_priority = options.rt_priority;
     if (sched_setscheduler(0, SCHED_FIFO, &param) == 0) {
       log->info("scheduling: SCHED_FIFO priority {}", options.rt_priority);
+      // The kernel's RT throttling stops every SCHED_FIFO thread of a CPU for the rest of the
+      // period once they have run sched_rt_runtime_us of it: measured here (2 cores, two
+      // normal-priority CPU hogs), stalls of 50 to 100 ms, beyond --stale, none with it off
+      // (docs/FAULTS.md "CPU load").
+      long runtime_us = 0, period_us = 0;
+      std::ifstream("/proc/sys/kernel/sched_rt_runtime_us") >> runtime_us;
+      std::ifstream("/proc/sys/kernel/sched_rt_period_us") >> period_us;
+      if (runtime_us >= 0 && period_us > 0) {
+        log->info(
+            "scheduling: kernel RT throttling on (sched_rt_runtime_us {} of sched_rt_period_us "
+            "{}): beside other CPU load the SCHED_FIFO threads may stall up to {} ms",
+            runtime_us, period_us, (period_us - runtime_us) / 1000);
+      }
     } else {
       log->warn("--rt-priority {}: SCHED_FIFO not permitted ({}); normal scheduling",
                 options.rt_priority, std::strerror(errno));
