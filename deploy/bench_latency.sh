@@ -10,7 +10,8 @@
 #       STT_BENCH_STACK_DOMAIN     DDS domain of the stack run (default 93)
 #       STT_BENCH_PINGPONG_DOMAIN  DDS domain of the ping-pong (default 94)
 #       STT_BENCH_PINGPONG_SAMPLES measured round trips at 1 kHz (default 20000)
-#       STT_BENCH_RT_PRIORITY      SCHED_FIFO priority of the stack's processes (--rt-priority)
+#       STT_BENCH_RT_PRIORITY      SCHED_FIFO base priority of the stack (launch.sh --rt-priority:
+#                                  the plant and the controller one above)
 #                                  and of the ping-pong (chrt -f), default 20; 0: normal
 #                                  scheduling for both
 #
@@ -73,7 +74,7 @@ echo "== (a) stack, realtime, ${duration} s, domain ${stack_domain}"
 rm -rf "${out_root}/stack"
 t0=$(date +%s%N)
 STT_BIN_DIR="${build}/bin" "${here}/launch.sh" "${scenario}" --realtime --domain "${stack_domain}" \
-  --profile "${profile}" --out "${out_root}/stack" -- --rt-priority "${rt_priority}" \
+  --profile "${profile}" --out "${out_root}/stack" --rt-priority "${rt_priority}" \
   >"${out_root}/launch.log" 2>&1
 stack_rc=$?
 t1=$(date +%s%N)

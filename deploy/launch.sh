@@ -3,9 +3,10 @@
 # stt-controller, the obstacle source stt-world, and a plant (docs/BRIDGE.md), over Fast DDS with
 # the loopback profile by default.
 #
-#   deploy/launch.sh SCENARIO [--plant PLANT] [--realtime] [--out DIR] [--profile XML]
-#                    [--domain ID] [--timeout S] [--secure DIR] [--partition NAME]
-#                    [--restart-stages N] [--record BAG] [-- EXTRA ARGS FOR EVERY PROCESS]
+#   deploy/launch.sh SCENARIO [--plant PLANT] [--realtime] [--rt-priority P] [--out DIR]
+#                    [--profile XML] [--domain ID] [--timeout S] [--secure DIR]
+#                    [--partition NAME] [--restart-stages N] [--record BAG]
+#                    [-- EXTRA ARGS FOR EVERY PROCESS]
 #
 # --plant: sim (default) the Bullet simulator stt-plant-sim, which ends the run and writes its
 # outputs; none: only the stages and the world, for a plant started elsewhere (runs until
@@ -14,10 +15,13 @@
 # other value is a command line run as the plant (with --scenario, --profile, --domain,
 # --partition, --out appended; its exit code is the run's). Without the simulator the run ends
 # when the plant process exits (Ctrl-C to stop it).
-#   deploy/launch.sh SCENARIO [--realtime] [--out DIR] [--profile XML] [--domain ID]
-#                    [--timeout S] [--secure DIR] [--partition NAME] [--restart-stages N]
-#                    [--record BAG] [-- EXTRA ARGS FOR EVERY PROCESS]
 #
+# --rt-priority P (realtime): every process under SCHED_FIFO, the sense-to-act loop above the
+# tube chain: the plant (simulator, diff-drive bridge and robot) and stt-controller at P + 1,
+# stt-world, stt-obstacle-tracker and stt-tube-generator at P. A state reaches the controller,
+# the tube generator and the world at once; on 2 cores the controller then waited for them
+# (sense-to-act p50 234 us, p99 486 us; with the loop above them 150 us and 296 us, the raw
+# round trip 100 and 200 us: docs/BENCHMARKS.md). A foreign plant command sets its own.
 # --secure DIR: DDS-Security (authenticated, encrypted, access-controlled; docs/SECURITY.md) with
 # the files of deploy/security/make-keys.sh DIR; every process loads its own identity from it.
 # Every process joins the run's own DDS partition (default: stt-<host>-<pid of this script>), so
@@ -58,6 +62,7 @@ secure=()
 timeout=5
 partition=""
 restarts=0
+rt_priority=0
 extra=()
 plant=sim
 record=""
@@ -76,6 +81,7 @@ while (( $# )); do
     --secure) secure=(--secure "${2:?--secure needs the folder of make-keys.sh}"); shift 2 ;;
     --partition) partition=${2:?--partition needs a name}; shift 2 ;;
     --restart-stages) restarts=${2:?--restart-stages needs a count}; shift 2 ;;
+    --rt-priority) rt_priority=${2:?--rt-priority needs a SCHED_FIFO priority}; shift 2 ;;
     --record) record=${2:?--record needs a bag folder}; shift 2 ;;
     --) shift; extra=("$@"); break ;;
     -h|--help) usage ;;
@@ -84,6 +90,14 @@ while (( $# )); do
   esac
 done
 [[ -n $scenario ]] || usage
+if [[ $rt_priority != 0 ]]; then
+  [[ $rt_priority =~ ^[0-9]+$ ]] && (( rt_priority >= 1 && rt_priority <= 98 )) ||
+    { echo "launch.sh: --rt-priority $rt_priority is outside 1..98 (the loop runs at P + 1 <= 99)" >&2; exit "$EXIT_CONFIG"; }
+  (( ${#realtime[@]} )) || { echo "launch.sh: --rt-priority needs --realtime" >&2; exit "$EXIT_CONFIG"; }
+  for a in "${extra[@]}"; do
+    [[ $a == --rt-priority* ]] && { echo "launch.sh: --rt-priority given both to launch.sh and after --" >&2; exit "$EXIT_CONFIG"; }
+  done
+fi
 [[ -f $scenario ]] || { echo "launch.sh: scenario '$scenario' not found" >&2; exit "$EXIT_CONFIG"; }
 [[ -f $profile ]] || { echo "launch.sh: DDS profile '$profile' not found" >&2; exit "$EXIT_CONFIG"; }
 if (( ${#secure[@]} )); then
@@ -121,9 +135,11 @@ shm_snapshot "$shm_before"
 declare -A pid_of=()
 start() {
   local name=$1; shift
+  local priority=()
+  (( rt_priority > 0 )) && priority=(--rt-priority "$(rt_priority_of "$name" "$rt_priority")")
   spawn "$out/$name.console.log" "$bin_dir/$name" --scenario "$scenario" --profile "$profile" \
     --domain "$domain" --partition "$partition" --out "$out" --timeout "$timeout" "${realtime[@]}" \
-    "${secure[@]}" "${wait_longer[@]}" "${extra[@]}" "$@"
+    "${priority[@]}" "${secure[@]}" "${wait_longer[@]}" "${extra[@]}" "$@"
   pid_of[$name]=$SPAWNED_PID
 }
 

@@ -13,6 +13,18 @@ EXIT_TASK_NOT_MET=3    # the run finished without meeting the task
 EXIT_FAULT=4           # stage timeout, DDS error, I/O error, stopped by a signal
 EXIT_INTERRUPTED=130   # deploy/launch.sh stopped by SIGINT/SIGTERM (128 + SIGINT)
 
+# --- SCHED_FIFO priorities of a realtime stack (launch.sh --rt-priority P) --------------------
+# rt_priority_of NAME P: the priority of process NAME in a stack whose base priority is P. The
+# sense-to-act loop (the plant: simulator, diff-drive bridge and robot; the controller) runs one
+# above the tube chain (world, tracker, tube generator), so that a state's arrival at the
+# controller preempts the stages it reaches at the same time (docs/BENCHMARKS.md).
+rt_priority_of() {
+  case $1 in
+    stt-controller|stt-plant-sim|stt-diffdrive-bridge|stt-diffdrive-sim) echo $(( $2 + 1 )) ;;
+    *) echo "$2" ;;
+  esac
+}
+
 # What reap_all prints before a SIGKILL ("<prefix>: pid N did not stop within 5 s, killing").
 PROCESSES_LOG_PREFIX=${PROCESSES_LOG_PREFIX:-processes}
 SPAWNED_PIDS=()

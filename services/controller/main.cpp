@@ -1,9 +1,11 @@
 // stt-controller: tube + plant state -> stt::ControllerStage -> command (tau and diagnostics).
 // Lockstep: for each step k (state k and tube k both in), compute and publish with seq k.
-// Realtime: event-driven. The state reader's listener wakes the loop on each new plant state
-// (stt::dds::InputSignal, no polling); the loop evaluates the newest tube sample at that state's
-// time (stt::ExtrapolateTube: c + (t_x - t_s) dc/dt, r likewise, within --tube-age) and publishes
-// the command of that state. An input that is not fresh (state or tube arrival older than
+// Realtime: event-driven. The input readers' listener threads run the realtime step themselves
+// on each new plant state or tube (stt::dds::StepOnArrival: no hand-off to another thread on the
+// sense-to-act path); when another thread holds the step, the listener wakes the loop instead
+// (stt::dds::InputSignal), which runs it. The step evaluates the newest tube sample at that
+// state's time (stt::ExtrapolateTube: c + (t_x - t_s) dc/dt, r likewise, within --tube-age) and
+// publishes the command of that state. An input that is not fresh (state or tube arrival older than
 // --stale, tube sample older than --tube-age in the state's time, or its writer's liveliness
 // lost) is replaced by the bounded brake (|tau_i| <= tau_max_i), flagged kControlStaleInput,
 // counted and reported as health DEGRADED; inputs stale continuously for --stale-fault end the
@@ -47,12 +49,13 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   // samples the adapters accept reach the mailboxes (a writer flooding garbage on a topic cannot
   // displace the newest valid sample); the refused ones count as dropped.
   InputSignal wake;
+  StepOnArrival on_state;  // realtime: the inputs' listeners run the step (set below)
   StateReader states(participant, kPlantStateTopic,
                      QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake,
-                     AcceptedByAdapter<msg::PlantState>(n));
+                     AcceptedByAdapter<msg::PlantState>(n), rt ? &on_state : nullptr);
   TubeReader tubes(participant, kTubeTopic, QosProfileName(kTubeTopic, rt, Endpoint::kReader),
                    rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue, &wake,
-                   AcceptedByAdapter<msg::Tube>(n));
+                   AcceptedByAdapter<msg::Tube>(n), rt ? &on_state : nullptr);
   Writer<msg::Command, msg::CommandPubSubType> commands(
       participant, kCommandTopic, QosProfileName(kCommandTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kControllerNode, o);
@@ -74,7 +77,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   // Realtime supervision: the fault limit counts from here until the first fresh inputs.
   const auto started = Clock::now();  // realtime: inputs missing since then have no age yet
   StaleGuard guard({opt.stale_fault_s}, Seconds(started.time_since_epoch()));
-  std::uint64_t seen_wake = 0, last_state_count = 0;
+  std::uint64_t last_state_count = 0;
   const auto supervise_period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.stale / 2.0));
   // The radius floor of the extrapolation: the guaranteed radius r_lo (Theorem 1 (iii)) when the
@@ -92,110 +95,123 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   };
 
   int code = kExitOk;
-  while (!StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
-    if (!rt) {
-      // Read -> step -> write, one step at a time, in order.
-      while (auto in = lockstep.next(next_k, 0.05)) {
-        const stt::PlantState& s = in->first.value;
-        publish(stage.Step(relative(s), in->second.value), s.t, next_k, TimeToNs(s.t));
-        ++next_k;
-        idle.fed();
-      }
-      if (idle.expired()) {
-        log.error("fault: no input for {:.1f} s (plant simulator or tube generator gone?)",
-                  idle.idle_s());
-        code = kExitFault;
-        break;
-      }
-      // A writer gone after the run's end event is the normal end, not a fault.
-      if (states.writer_lost() || tubes.writer_lost()) {
-        if (TakeRunEnded(common.events, common.drops, log)) break;
-        log.error("fault: {} lost its liveliness (process gone)",
-                  states.writer_lost() ? "the plant state's writer" : "the tube's writer");
-        code = kExitFault;
-        break;
-      }
-      common.report.input_age = idle.idle_s();
-      common.report.state = HealthState::kRunning;
-    } else {
-      // Wait for the next plant state (or a liveliness change), at most supervise_period.
-      seen_wake = wake.wait(seen_wake, supervise_period);
-      const auto now = Clock::now();
-      const Latest<msg::PlantState>* state = states.latest();
-      const Latest<msg::Tube>* tube = tubes.latest();
-      const bool new_state = state != nullptr && state->count != last_state_count;
-      if (new_state) last_state_count = state->count;
-      const InputAge state_age = AgeOf(state, now, started);
-      const InputAge tube_arrival_age = AgeOf(tube, now, started);
-      const bool plant_lost = states.writer_lost(), tube_lost = tubes.writer_lost();
-      const char* why = "";
-      if (!state_age.fresh(o.stale) || plant_lost) {
-        why = plant_lost ? "plant state: writer liveliness lost" : "plant state stale or missing";
-      } else if (!tube_arrival_age.fresh(o.stale) || tube_lost) {
-        why = tube_lost ? "tube: writer liveliness lost" : "tube stale or missing";
-      }
-      bool fresh = *why == '\0';
-      common.report.input_age = OldestHealthAge(state_age, tube_arrival_age);
-      if (new_state) {
-        const auto s = FromMsg(state->msg, n, common.drops);
-        const auto t = tube ? FromMsg(tube->msg, n, common.drops) : std::nullopt;
-        if (s && fresh && !t) fresh = false, why = "tube sample unusable";
-        if (s) {
-          stt::ControlOutput u;
-          if (fresh) {
-            // Step: the tube evaluated at the state's time, then the control law.
-            const stt::TubeSample& held = t->value;
-            const double floor = r_lo > 0.0 && held.radius >= r_lo ? r_lo : 0.5 * held.radius;
-            const stt::TubeAtTime at =
-                stt::ExtrapolateTube(held, s->value.t, opt.tube_age_s, floor);
-            if (at.fresh) {
-              u = stage.Step(relative(s->value), at.sample);
-            } else {
-              fresh = false;
-              why = "tube sample older than --tube-age in the state's time";
-            }
-          }
-          if (!fresh) u = stage.BrakeOutput(s->value.v);  // the bounded brake, flagged stale
-          publish(u, s->value.t, s->meta.seq, s->meta.stamp_ns);
-        } else {
-          fresh = false;
-          why = "plant state unusable";
-        }
-      }
-      const double now_s = Seconds(now.time_since_epoch());
-      const StaleGuard::Update g = guard.update(now_s, fresh);
-      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
-      // Logged on entering the stale state and whenever its reason changes (a second input
-      // dying during an outage is reported too).
-      if (g.state == StaleGuard::State::kStale &&
-          (g.changed || std::strcmp(why, stale_reason) != 0)) {
-        stale_reason = why;
-        log.warn(
-            "stale input ({}; state age {}, tube age {}, limit {:.3f} s): "
-            "commanding the bounded brake",
-            why, state_age.text(), tube_arrival_age.text(), o.stale);
-        const auto ls = states.liveliness();
-        const auto lt = tubes.liveliness();
-        log.info("liveliness: plant state writers {} alive / {} not (lease {:.3f} s), tube {} / {}",
-                 ls.alive, ls.not_alive, ls.lease_s, lt.alive, lt.not_alive);
-        common.report.detail = std::string("stale input: bounded brake (") + why + ")";
-        common.report.state = HealthState::kDegraded;
-        common.health.update(common.report, stamp, next_k, true);
-      } else if (g.changed && g.state == StaleGuard::State::kFresh && was_stale) {
-        log.info("inputs fresh again: nominal control resumed");
-      }
-      if (g.state == StaleGuard::State::kFault) {
-        log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {}",
-                  guard.stale_for_s(now_s), opt.stale_fault_s, why);
-        code = kExitFault;
-        break;
-      }
-      was_stale = g.state != StaleGuard::State::kFresh;
-      if (!was_stale) stale_reason = "";
-      common.report.state = was_stale ? HealthState::kDegraded : HealthState::kRunning;
-      if (!was_stale) common.report.detail.clear();
+  // Realtime: one pass of supervision and, for a new state, its command; run under on_state's
+  // lock by an input's listener (on arrival) or by the loop (a wake-up or every supervise_period).
+  // `finished` (a fault) stops both.
+  bool finished = false;
+  auto realtime_step = [&] {
+    if (finished) return;
+    const auto now = Clock::now();
+    const Latest<msg::PlantState>* state = states.latest();
+    const Latest<msg::Tube>* tube = tubes.latest();
+    const bool new_state = state != nullptr && state->count != last_state_count;
+    if (new_state) last_state_count = state->count;
+    const InputAge state_age = AgeOf(state, now, started);
+    const InputAge tube_arrival_age = AgeOf(tube, now, started);
+    const bool plant_lost = states.writer_lost(), tube_lost = tubes.writer_lost();
+    const char* why = "";
+    if (!state_age.fresh(o.stale) || plant_lost) {
+      why = plant_lost ? "plant state: writer liveliness lost" : "plant state stale or missing";
+    } else if (!tube_arrival_age.fresh(o.stale) || tube_lost) {
+      why = tube_lost ? "tube: writer liveliness lost" : "tube stale or missing";
     }
+    bool fresh = *why == '\0';
+    common.report.input_age = OldestHealthAge(state_age, tube_arrival_age);
+    if (new_state) {
+      const auto s = FromMsg(state->msg, n, common.drops);
+      const auto t = tube ? FromMsg(tube->msg, n, common.drops) : std::nullopt;
+      if (s && fresh && !t) fresh = false, why = "tube sample unusable";
+      if (s) {
+        stt::ControlOutput u;
+        if (fresh) {
+          // Step: the tube evaluated at the state's time, then the control law.
+          const stt::TubeSample& held = t->value;
+          const double floor = r_lo > 0.0 && held.radius >= r_lo ? r_lo : 0.5 * held.radius;
+          const stt::TubeAtTime at = stt::ExtrapolateTube(held, s->value.t, opt.tube_age_s, floor);
+          if (at.fresh) {
+            u = stage.Step(relative(s->value), at.sample);
+          } else {
+            fresh = false;
+            why = "tube sample older than --tube-age in the state's time";
+          }
+        }
+        if (!fresh) u = stage.BrakeOutput(s->value.v);  // the bounded brake, flagged stale
+        publish(u, s->value.t, s->meta.seq, s->meta.stamp_ns);
+      } else {
+        fresh = false;
+        why = "plant state unusable";
+      }
+    }
+    const double now_s = Seconds(now.time_since_epoch());
+    const StaleGuard::Update g = guard.update(now_s, fresh);
+    if (g.state == StaleGuard::State::kStale) ++common.report.stale;
+    // Logged on entering the stale state and whenever its reason changes (a second input dying
+    // during an outage is reported too).
+    if (g.state == StaleGuard::State::kStale &&
+        (g.changed || std::strcmp(why, stale_reason) != 0)) {
+      stale_reason = why;
+      log.warn(
+          "stale input ({}; state age {}, tube age {}, limit {:.3f} s): "
+          "commanding the bounded brake",
+          why, state_age.text(), tube_arrival_age.text(), o.stale);
+      const auto ls = states.liveliness();
+      const auto lt = tubes.liveliness();
+      log.info("liveliness: plant state writers {} alive / {} not (lease {:.3f} s), tube {} / {}",
+               ls.alive, ls.not_alive, ls.lease_s, lt.alive, lt.not_alive);
+      common.report.detail = std::string("stale input: bounded brake (") + why + ")";
+      common.report.state = HealthState::kDegraded;
+      common.health.update(common.report, stamp, next_k, true);
+    } else if (g.changed && g.state == StaleGuard::State::kFresh && was_stale) {
+      log.info("inputs fresh again: nominal control resumed");
+    }
+    if (g.state == StaleGuard::State::kFault) {
+      log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {}",
+                guard.stale_for_s(now_s), opt.stale_fault_s, why);
+      code = kExitFault;
+      finished = true;
+      wake.notify();  // the loop ends the run
+      return;
+    }
+    was_stale = g.state != StaleGuard::State::kFresh;
+    if (!was_stale) stale_reason = "";
+    common.report.state = was_stale ? HealthState::kDegraded : HealthState::kRunning;
+    if (!was_stale) common.report.detail.clear();
+    common.report.dropped = common.drops.total() + states.rejected() + tubes.rejected();
+    common.report.deadline_missed = states.deadline_missed() + tubes.deadline_missed();
+    common.health.update(common.report, stamp, next_k);
+  };
+
+  if (rt) {
+    RunStepOnArrival(on_state, wake, supervise_period, realtime_step, [&] {
+      return !finished && !TakeRunEnded(common.events, common.drops, log, &time_base);
+    });
+    log.info("realtime steps run by an input's listener on arrival: {}", on_state.listener_runs());
+  }
+  while (!rt && !StopRequested()) {
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
+    // Read -> step -> write, one step at a time, in order.
+    while (auto in = lockstep.next(next_k, 0.05)) {
+      const stt::PlantState& s = in->first.value;
+      publish(stage.Step(relative(s), in->second.value), s.t, next_k, TimeToNs(s.t));
+      ++next_k;
+      idle.fed();
+    }
+    if (idle.expired()) {
+      log.error("fault: no input for {:.1f} s (plant simulator or tube generator gone?)",
+                idle.idle_s());
+      code = kExitFault;
+      break;
+    }
+    // A writer gone after the run's end event is the normal end, not a fault.
+    if (states.writer_lost() || tubes.writer_lost()) {
+      if (TakeRunEnded(common.events, common.drops, log)) break;
+      log.error("fault: {} lost its liveliness (process gone)",
+                states.writer_lost() ? "the plant state's writer" : "the tube's writer");
+      code = kExitFault;
+      break;
+    }
+    common.report.input_age = idle.idle_s();
+    common.report.state = HealthState::kRunning;
     common.report.dropped = common.drops.total() + states.rejected() + tubes.rejected();
     common.report.deadline_missed = states.deadline_missed() + tubes.deadline_missed();
     common.health.update(common.report, stamp, next_k);

@@ -1,6 +1,7 @@
 // stt-obstacle-tracker: obstacle measurements -> stt::TrackerStage -> obstacle estimates.
 // Lockstep: one estimate batch per measurement batch, carrying its step k. Realtime: the newest
-// measurement batch is processed on its arrival (the reader's listener wakes the loop).
+// measurement batch is processed on its arrival, on the reader's listener thread
+// (stt::dds::StepOnArrival; by the loop's thread only when it held the step).
 #include <chrono>
 
 #include "stt/dds/service.hpp"
@@ -22,10 +23,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
   const int n = scenario.dimension;
   using MeasReader = Reader<msg::ObstacleMeasurements, msg::ObstacleMeasurementsPubSubType>;
   Participant participant(kObstacleTrackerNode, o.domain);
-  InputSignal wake;  // realtime: each new measurement batch wakes the loop
+  InputSignal wake;          // realtime: wakes the loop when the listener could not step
+  StepOnArrival on_arrival;  // realtime: the listener steps each new batch (set below)
   MeasReader measurements(participant, kObstacleMeasurementsTopic,
                           QosProfileName(kObstacleMeasurementsTopic, rt, Endpoint::kReader),
-                          rt ? MeasReader::Mode::kMailbox : MeasReader::Mode::kQueue, &wake);
+                          rt ? MeasReader::Mode::kMailbox : MeasReader::Mode::kQueue, &wake,
+                          nullptr, rt ? &on_arrival : nullptr);
   Writer<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType> estimates(
       participant, kObstacleEstimatesTopic,
       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kWriter));
@@ -38,7 +41,6 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
   IdleWatchdog idle(opt.idle_timeout_s);
   std::uint64_t last_count = 0;
   std::int64_t stamp = 0, seq = 0;
-  std::uint64_t seen_wake = 0;
   const auto started = std::chrono::steady_clock::now();  // no input has an age before its first
   StaleGuard guard({opt.stale_fault_s}, Seconds(started.time_since_epoch()));
   const auto supervise_period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -62,53 +64,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
     idle.fed();
   };
 
-  int code = kExitOk;
-  while (!StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log)) break;
-    if (rt) {
-      seen_wake = wake.wait(seen_wake, supervise_period);
-      const auto now = std::chrono::steady_clock::now();
-      const Latest<msg::ObstacleMeasurements>* latest = measurements.latest();
-      // Fresh: a batch that arrived within --stale from a live writer; without one no estimates
-      // are published (the tube generator, then the controller, hold their safe behaviour);
-      // continuously for --stale-fault is a fault.
-      const InputAge age = AgeOf(latest, now, started);
-      const bool fresh = age.fresh(o.stale) && !measurements.writer_lost();
-      const double now_s = Seconds(now.time_since_epoch());
-      const StaleGuard::Update g = guard.update(now_s, fresh);
-      if (g.changed && g.state == StaleGuard::State::kStale) {
-        log.warn("stale input (measurements age {}, limit {:.3f} s): no estimates", age.text(),
-                 o.stale);
-      }
-      if (g.state == StaleGuard::State::kFault) {
-        log.error("fault: measurements stale for {:.1f} s (> --stale-fault {:.1f} s)",
-                  guard.stale_for_s(now_s), opt.stale_fault_s);
-        code = kExitFault;
-        break;
-      }
-      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
-      if (fresh && latest->count != last_count) {
-        last_count = latest->count;
-        process(latest->msg);
-      }
-    } else if (measurements.wait(0.05)) {
-      msg::ObstacleMeasurements m;
-      while (measurements.take(m)) process(m);
-    }
-    if (!rt && idle.expired()) {
-      log.error("fault: no measurements for {:.1f} s (stt-world, the obstacle source, gone?)",
-                idle.idle_s());
-      code = kExitFault;
-      break;
-    }
-    if (!rt && measurements.writer_lost() && !TakeRunEnded(common.events, common.drops, log)) {
-      log.error(
-          "fault: the measurements' writer lost its liveliness (stt-world, the obstacle source, "
-          "gone)");
-      code = kExitFault;
-      break;
-    }
-    if (!rt && measurements.writer_lost()) break;  // the run ended
+  auto report_health = [&] {
     common.report.state = !rt || guard.state() == StaleGuard::State::kFresh
                               ? HealthState::kRunning
                               : HealthState::kDegraded;
@@ -117,6 +73,67 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
     common.report.input_age = idle.idle_s();
     common.report.detail = "tracks " + std::to_string(tracks.tracks.size());
     common.health.update(common.report, stamp, seq);
+  };
+
+  int code = kExitOk;
+  bool finished = false;  // realtime: a fault (guarded by on_arrival's lock)
+  // Realtime: supervision and, for a new fresh batch, its estimates; run under on_arrival's lock
+  // by the listener on arrival or by the loop (a wake-up, every supervise_period).
+  auto realtime_step = [&] {
+    if (finished) return;
+    const auto now = std::chrono::steady_clock::now();
+    const Latest<msg::ObstacleMeasurements>* latest = measurements.latest();
+    // Fresh: a batch that arrived within --stale from a live writer; without one no estimates
+    // are published (the tube generator, then the controller, hold their safe behaviour);
+    // continuously for --stale-fault is a fault.
+    const InputAge age = AgeOf(latest, now, started);
+    const bool fresh = age.fresh(o.stale) && !measurements.writer_lost();
+    const double now_s = Seconds(now.time_since_epoch());
+    const StaleGuard::Update g = guard.update(now_s, fresh);
+    if (g.changed && g.state == StaleGuard::State::kStale) {
+      log.warn("stale input (measurements age {}, limit {:.3f} s): no estimates", age.text(),
+               o.stale);
+    }
+    if (g.state == StaleGuard::State::kFault) {
+      log.error("fault: measurements stale for {:.1f} s (> --stale-fault {:.1f} s)",
+                guard.stale_for_s(now_s), opt.stale_fault_s);
+      code = kExitFault;
+      finished = true;
+      wake.notify();  // the loop ends the run
+      return;
+    }
+    if (g.state == StaleGuard::State::kStale) ++common.report.stale;
+    if (fresh && latest->count != last_count) {
+      last_count = latest->count;
+      process(latest->msg);
+    }
+    report_health();
+  };
+  if (rt) {
+    RunStepOnArrival(on_arrival, wake, supervise_period, realtime_step,
+                     [&] { return !finished && !TakeRunEnded(common.events, common.drops, log); });
+  }
+  while (!rt && !StopRequested()) {
+    if (TakeRunEnded(common.events, common.drops, log)) break;
+    if (measurements.wait(0.05)) {
+      msg::ObstacleMeasurements m;
+      while (measurements.take(m)) process(m);
+    }
+    if (idle.expired()) {
+      log.error("fault: no measurements for {:.1f} s (stt-world, the obstacle source, gone?)",
+                idle.idle_s());
+      code = kExitFault;
+      break;
+    }
+    if (measurements.writer_lost() && !TakeRunEnded(common.events, common.drops, log)) {
+      log.error(
+          "fault: the measurements' writer lost its liveliness (stt-world, the obstacle source, "
+          "gone)");
+      code = kExitFault;
+      break;
+    }
+    if (measurements.writer_lost()) break;  // the run ended
+    report_health();
   }
   common.health.finish(common.report, code, stamp, seq);
   log.info("processed {} batches, dropped {}", common.report.processed, common.drops.total());

@@ -50,12 +50,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   using EstReader = Reader<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType>;
   const auto mode = rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue;
   Participant participant(kTubeGeneratorNode, o.domain);
-  // Realtime: each new plant state wakes the loop; only samples the adapters accept reach the
-  // mailboxes (as in the controller).
+  // Realtime: each new plant state runs the step on the state listener's thread (the loop's
+  // thread when it held the step: the listener then wakes it); only samples the adapters accept
+  // reach the mailboxes (as in the controller).
   InputSignal wake;
+  StepOnArrival on_state;  // set below
   StateReader states(participant, kPlantStateTopic,
                      QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake,
-                     AcceptedByAdapter<msg::PlantState>(n));
+                     AcceptedByAdapter<msg::PlantState>(n), rt ? &on_state : nullptr);
   EstReader estimates(participant, kObstacleEstimatesTopic,
                       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kReader),
                       rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue, nullptr,
@@ -84,7 +86,6 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   std::uint64_t last_state_count = 0;
   std::optional<stt::TubeSample> last_sample;
   stt::RunTimeBase time_base;
-  std::uint64_t seen_wake = 0;
   const auto started = Clock::now();  // realtime: inputs missing since then have no age yet
   StaleGuard guard({opt.stale_fault_s}, Seconds(started.time_since_epoch()));
   // Realtime: run control's RUN_STARTED reaches a restarted generator from the plant writer's
@@ -119,154 +120,166 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   };
 
   int code = kExitOk;
-  while (!StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
-    if (!rt) {
-      // Read -> step -> write, one step at a time, in order.
-      while (auto in = lockstep.next(next_k, 0.05)) {
-        const double t_plant = in->first.value.t;
-        const double t = time_base.relative(t_plant);
-        const stt::TubeSample sample = stage.Evaluate(tube_state, t, in->second.value.output);
-        publish(sample, t_plant, next_k, TimeToNs(t_plant));
-        tube_state.t = t;
-        tube_state = stage.Advance(tube_state, sample, dt);
-        ++next_k;
-        idle.fed();
-      }
-      if (idle.expired()) {
-        log.error("fault: no input for {:.1f} s (plant or tracker gone?)", idle.idle_s());
-        code = kExitFault;
-        break;
-      }
-      // A writer gone after the run's end event is the normal end, not a fault.
-      if (states.writer_lost() || estimates.writer_lost()) {
-        if (TakeRunEnded(common.events, common.drops, log)) break;
-        log.error("fault: {} lost its liveliness (process gone)",
-                  states.writer_lost() ? "the plant state's writer" : "the estimates' writer");
-        code = kExitFault;
-        break;
-      }
-      common.report.input_age = idle.idle_s();
-      common.report.state = HealthState::kRunning;
-    } else {
-      seen_wake = wake.wait(seen_wake, supervise_period);
-      const auto now = Clock::now();
-      const Latest<msg::PlantState>* state = states.latest();
-      const Latest<msg::ObstacleEstimates>* est = estimates.latest();
-      const InputAge state_age = AgeOf(state, now, started);
-      const InputAge est_age = AgeOf(est, now, started);
-      const bool plant_lost = states.writer_lost(), tracker_lost = estimates.writer_lost();
-      // Fresh inputs: a state and estimates that arrived within --stale from live writers, and
-      // (checked on each new state) estimates made within --estimates-age of the state's time.
-      // Without them no tube is published (the controller's bounded brake is the safe
-      // behaviour: no tube, hence no avoidance claim, rests on stale estimates); continuously
-      // for --stale-fault is a fault.
-      const char* why = "";
-      if (!state_age.fresh(o.stale) || plant_lost) {
-        why = plant_lost ? "plant state: writer liveliness lost" : "plant state stale or missing";
-      } else if (!est_age.fresh(o.stale) || tracker_lost) {
-        why = tracker_lost ? "obstacle estimates: writer liveliness lost (tracker gone)"
-                           : "obstacle estimates stale or missing (tracker silent)";
-      }
-      // A restart that has not heard run control's start (it reaches a restarted reader from the
-      // writer's history late, and in about 1 kill in 3 not at all) takes the run's origin from
-      // this run's checkpoint, when the state is at most --checkpoint-max-age after it.
-      if (!time_base.has_origin() && restored.origin_s && *why == '\0') {
-        const double t_plant = state->msg.t();
-        const double t_checkpoint = *restored.origin_s + restored.state->t;  // plant time
-        if (t_plant >= t_checkpoint && t_plant - t_checkpoint <= opt.checkpoint.max_age_s) {
-          time_base.announce_start(*restored.origin_s);
-          log.info(
-              "run started at plant time {:.3f} s (from the checkpoint; run control's start "
-              "not heard)",
-              *restored.origin_s);
-        }
-      }
-      const bool origin_pending = !time_base.has_origin() && common.events.matched() > 0 &&
-                                  Seconds(now - started) < kRunStartWaitS;
-      if (origin_pending && *why == '\0' && !origin_wait_logged) {
-        origin_wait_logged = true;
-        log.info("a state before run control's start ({} run-control writer matched): waiting",
-                 common.events.matched());
-      }
-      if (*why == '\0' && !origin_pending && state->count != last_state_count) {
-        last_state_count = state->count;
-        const auto s = FromMsg(state->msg, n, common.drops);
-        const auto e = FromMsg(est->msg, n, common.drops);
-        if (s && e) {
-          const double t_plant = s->value.t;
-          const double t = time_base.relative(t_plant);
-          // Estimates are predicted to the time of the measurements they came from; at the
-          // state's time every obstacle may have moved speed_bound * |age| since: each ball is
-          // grown by speed_bound * --estimates-age (constant per batch, stt::EstimatesAt).
-          const stt::EstimatesAtTime at = stt::EstimatesAt(e->value.output, e->value.t, t_plant,
-                                                           opt.estimates_age_s, speed_bound);
-          estimates_too_old = !at.fresh;
-          if (estimates_too_old) {
-            ++estimates_refused;
-            estimates_age_refused = std::max(estimates_age_refused, at.age_s);
-          } else {
-            if (!last_sample && t > opt.resume_after_s) {
-              // A restart in the middle of a run (its start announced by run control earlier than
-              // the first state; t is the time since that start): the checkpoint advanced to the
-              // plant's time, or (none, refused) the centre on the plant's configuration (e1 = 0).
-              // Once per run.
-              const stt::TubeResume r = stt::ResumeTube(stage, restored.state, t, s->value.x,
-                                                        at.estimates, dt, opt.checkpoint.max_age_s);
-              tube_state = r.state;
-              LogResume(log, r, restored, t);
-            } else if (last_sample && t > tube_state.t) {
-              tube_state = stage.Advance(tube_state, *last_sample, t - tube_state.t);
-            }
-            tube_state.t = t;
-            const stt::TubeSample sample = stage.Evaluate(tube_state, t, at.estimates);
-            publish(sample, t_plant, s->meta.seq, s->meta.stamp_ns);
-            // The checkpoint holds the tube law's time (since the run's start), as ResumeTube
-            // takes it (publish() stamps its own copy with the plant's time), and is stamped with
-            // the plant's time: the two give a restart the run's origin.
-            if (checkpoint) checkpoint->offer(sample, s->meta.seq, TimeToNs(t_plant));
-            last_sample = sample;
-            estimates_age_used = std::max(estimates_age_used, at.age_s);
-          }
-        }
-      }
-      // The last state's verdict on the estimates' age holds until the next state.
-      if (*why == '\0' && estimates_too_old) why = kEstimatesTooOld;
-      const bool fresh = *why == '\0';
-      const double now_s = Seconds(now.time_since_epoch());
-      const StaleGuard::Update g = guard.update(now_s, fresh);
-      // Logged on entering the stale state and whenever its reason changes (the tracker dying
-      // during a plant-state gap is reported too), and announced in health at once.
-      if (g.state == StaleGuard::State::kStale &&
-          (g.changed || std::strcmp(why, stale_reason) != 0)) {
-        if (g.changed) episode_reason = why;
-        stale_reason = why;
-        log.warn("stale input ({}; state age {}, estimates age {}, limit {:.3f} s): no tube", why,
-                 state_age.text(), est_age.text(), o.stale);
-        common.report.detail = std::string("stale input: no tube (") + why + ")";
-        common.report.state = HealthState::kDegraded;
-        common.health.update(common.report, stamp, next_k, true);
-      } else if (g.changed && g.state == StaleGuard::State::kFresh) {
-        log.info("inputs fresh: tube published");
-      }
-      if (g.state == StaleGuard::State::kFault) {
-        // Both the reason now and the one that began the episode (a plant-state gap at the end
-        // of a tracker outage must not hide the outage).
-        log.error(
-            "fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {} (stale since: {})",
-            guard.stale_for_s(now_s), opt.stale_fault_s, why, episode_reason);
-        code = kExitFault;
-        break;
-      }
-      if (g.state == StaleGuard::State::kStale) ++common.report.stale;
-      if (g.state == StaleGuard::State::kFresh) {
-        stale_reason = "";
-        common.report.detail.clear();
-      }
-      common.report.state =
-          g.state == StaleGuard::State::kFresh ? HealthState::kRunning : HealthState::kDegraded;
-      common.report.input_age = OldestHealthAge(state_age, est_age);
+  bool finished = false;  // realtime: a fault (guarded by on_state's lock)
+  // Realtime: supervision and, for a new state with fresh estimates, its tube; run under
+  // on_state's lock by the state listener on arrival or by the loop (a wake-up, every
+  // supervise_period).
+  auto realtime_step = [&] {
+    if (finished) return;
+    const auto now = Clock::now();
+    const Latest<msg::PlantState>* state = states.latest();
+    const Latest<msg::ObstacleEstimates>* est = estimates.latest();
+    const InputAge state_age = AgeOf(state, now, started);
+    const InputAge est_age = AgeOf(est, now, started);
+    const bool plant_lost = states.writer_lost(), tracker_lost = estimates.writer_lost();
+    // Fresh inputs: a state and estimates that arrived within --stale from live writers, and
+    // (checked on each new state) estimates made within --estimates-age of the state's time.
+    // Without them no tube is published (the controller's bounded brake is the safe
+    // behaviour: no tube, hence no avoidance claim, rests on stale estimates); continuously
+    // for --stale-fault is a fault.
+    const char* why = "";
+    if (!state_age.fresh(o.stale) || plant_lost) {
+      why = plant_lost ? "plant state: writer liveliness lost" : "plant state stale or missing";
+    } else if (!est_age.fresh(o.stale) || tracker_lost) {
+      why = tracker_lost ? "obstacle estimates: writer liveliness lost (tracker gone)"
+                         : "obstacle estimates stale or missing (tracker silent)";
     }
+    // A restart that has not heard run control's start (it reaches a restarted reader from the
+    // writer's history late, and in about 1 kill in 3 not at all) takes the run's origin from
+    // this run's checkpoint, when the state is at most --checkpoint-max-age after it.
+    if (!time_base.has_origin() && restored.origin_s && *why == '\0') {
+      const double t_plant = state->msg.t();
+      const double t_checkpoint = *restored.origin_s + restored.state->t;  // plant time
+      if (t_plant >= t_checkpoint && t_plant - t_checkpoint <= opt.checkpoint.max_age_s) {
+        time_base.announce_start(*restored.origin_s);
+        log.info(
+            "run started at plant time {:.3f} s (from the checkpoint; run control's start "
+            "not heard)",
+            *restored.origin_s);
+      }
+    }
+    const bool origin_pending = !time_base.has_origin() && common.events.matched() > 0 &&
+                                Seconds(now - started) < kRunStartWaitS;
+    if (origin_pending && *why == '\0' && !origin_wait_logged) {
+      origin_wait_logged = true;
+      log.info("a state before run control's start ({} run-control writer matched): waiting",
+               common.events.matched());
+    }
+    if (*why == '\0' && !origin_pending && state->count != last_state_count) {
+      last_state_count = state->count;
+      const auto s = FromMsg(state->msg, n, common.drops);
+      const auto e = FromMsg(est->msg, n, common.drops);
+      if (s && e) {
+        const double t_plant = s->value.t;
+        const double t = time_base.relative(t_plant);
+        // Estimates are predicted to the time of the measurements they came from; at the
+        // state's time every obstacle may have moved speed_bound * |age| since: each ball is
+        // grown by speed_bound * --estimates-age (constant per batch, stt::EstimatesAt).
+        const stt::EstimatesAtTime at = stt::EstimatesAt(e->value.output, e->value.t, t_plant,
+                                                         opt.estimates_age_s, speed_bound);
+        estimates_too_old = !at.fresh;
+        if (estimates_too_old) {
+          ++estimates_refused;
+          estimates_age_refused = std::max(estimates_age_refused, at.age_s);
+        } else {
+          if (!last_sample && t > opt.resume_after_s) {
+            // A restart in the middle of a run (its start announced by run control earlier than
+            // the first state; t is the time since that start): the checkpoint advanced to the
+            // plant's time, or (none, refused) the centre on the plant's configuration (e1 = 0).
+            // Once per run.
+            const stt::TubeResume r = stt::ResumeTube(stage, restored.state, t, s->value.x,
+                                                      at.estimates, dt, opt.checkpoint.max_age_s);
+            tube_state = r.state;
+            LogResume(log, r, restored, t);
+          } else if (last_sample && t > tube_state.t) {
+            tube_state = stage.Advance(tube_state, *last_sample, t - tube_state.t);
+          }
+          tube_state.t = t;
+          const stt::TubeSample sample = stage.Evaluate(tube_state, t, at.estimates);
+          publish(sample, t_plant, s->meta.seq, s->meta.stamp_ns);
+          // The checkpoint holds the tube law's time (since the run's start), as ResumeTube
+          // takes it (publish() stamps its own copy with the plant's time), and is stamped with
+          // the plant's time: the two give a restart the run's origin.
+          if (checkpoint) checkpoint->offer(sample, s->meta.seq, TimeToNs(t_plant));
+          last_sample = sample;
+          estimates_age_used = std::max(estimates_age_used, at.age_s);
+        }
+      }
+    }
+    // The last state's verdict on the estimates' age holds until the next state.
+    if (*why == '\0' && estimates_too_old) why = kEstimatesTooOld;
+    const bool fresh = *why == '\0';
+    const double now_s = Seconds(now.time_since_epoch());
+    const StaleGuard::Update g = guard.update(now_s, fresh);
+    // Logged on entering the stale state and whenever its reason changes (the tracker dying
+    // during a plant-state gap is reported too), and announced in health at once.
+    if (g.state == StaleGuard::State::kStale &&
+        (g.changed || std::strcmp(why, stale_reason) != 0)) {
+      if (g.changed) episode_reason = why;
+      stale_reason = why;
+      log.warn("stale input ({}; state age {}, estimates age {}, limit {:.3f} s): no tube", why,
+               state_age.text(), est_age.text(), o.stale);
+      common.report.detail = std::string("stale input: no tube (") + why + ")";
+      common.report.state = HealthState::kDegraded;
+      common.health.update(common.report, stamp, next_k, true);
+    } else if (g.changed && g.state == StaleGuard::State::kFresh) {
+      log.info("inputs fresh: tube published");
+    }
+    if (g.state == StaleGuard::State::kFault) {
+      // Both the reason now and the one that began the episode (a plant-state gap at the end
+      // of a tracker outage must not hide the outage).
+      log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {} (stale since: {})",
+                guard.stale_for_s(now_s), opt.stale_fault_s, why, episode_reason);
+      code = kExitFault;
+      finished = true;
+      wake.notify();  // the loop ends the run
+      return;
+    }
+    if (g.state == StaleGuard::State::kStale) ++common.report.stale;
+    if (g.state == StaleGuard::State::kFresh) {
+      stale_reason = "";
+      common.report.detail.clear();
+    }
+    common.report.state =
+        g.state == StaleGuard::State::kFresh ? HealthState::kRunning : HealthState::kDegraded;
+    common.report.input_age = OldestHealthAge(state_age, est_age);
+    common.report.dropped = common.drops.total() + states.rejected() + estimates.rejected();
+    common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
+    common.health.update(common.report, stamp, next_k);
+  };
+  if (rt) {
+    RunStepOnArrival(on_state, wake, supervise_period, realtime_step, [&] {
+      return !finished && !TakeRunEnded(common.events, common.drops, log, &time_base);
+    });
+  }
+  while (!rt && !StopRequested()) {
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
+    // Read -> step -> write, one step at a time, in order.
+    while (auto in = lockstep.next(next_k, 0.05)) {
+      const double t_plant = in->first.value.t;
+      const double t = time_base.relative(t_plant);
+      const stt::TubeSample sample = stage.Evaluate(tube_state, t, in->second.value.output);
+      publish(sample, t_plant, next_k, TimeToNs(t_plant));
+      tube_state.t = t;
+      tube_state = stage.Advance(tube_state, sample, dt);
+      ++next_k;
+      idle.fed();
+    }
+    if (idle.expired()) {
+      log.error("fault: no input for {:.1f} s (plant or tracker gone?)", idle.idle_s());
+      code = kExitFault;
+      break;
+    }
+    // A writer gone after the run's end event is the normal end, not a fault.
+    if (states.writer_lost() || estimates.writer_lost()) {
+      if (TakeRunEnded(common.events, common.drops, log)) break;
+      log.error("fault: {} lost its liveliness (process gone)",
+                states.writer_lost() ? "the plant state's writer" : "the estimates' writer");
+      code = kExitFault;
+      break;
+    }
+    common.report.input_age = idle.idle_s();
+    common.report.state = HealthState::kRunning;
     common.report.dropped = common.drops.total() + states.rejected() + estimates.rejected();
     common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
     common.health.update(common.report, stamp, next_k);

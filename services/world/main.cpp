@@ -4,9 +4,10 @@
 // capture or perception on the same topic.
 // Lockstep: one batch per plant state, with the state's seq and stamp (the lockstep join of the
 // stack includes this step: the tracker, hence the tube of step k, waits for it). Realtime:
-// event-driven, one batch for each new plant state, on its arrival (the state reader's listener
-// wakes the loop; a state its adapter refuses never reaches the mailbox, so a writer of garbage
-// on rt/stt/plant_state neither displaces the plant's newest state nor wakes the loop).
+// event-driven, one batch for each new plant state, on its arrival, made on the state reader's
+// listener thread (stt::dds::StepOnArrival; the loop's thread only when it held the step); a
+// state its adapter refuses never reaches the mailbox, so a writer of garbage on
+// rt/stt/plant_state neither displaces the plant's newest state nor runs a step.
 // The obstacles move from the run's time origin (stt::RunTimeBase: any epoch of the plant's
 // clock); the noise of a batch is keyed by its seq, as stt-sim keys it by the step k.
 #include <chrono>
@@ -30,11 +31,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptio
   const int n = scenario.dimension;
   using StateReader = Reader<msg::PlantState, msg::PlantStatePubSubType>;
   Participant participant(kWorldNode, o.domain);
-  InputSignal wake;  // realtime: each new plant state wakes the loop
+  InputSignal wake;        // realtime: wakes the loop when the listener could not step
+  StepOnArrival on_state;  // realtime: the state listener measures on arrival (set below)
   StateReader states(participant, kPlantStateTopic,
                      QosProfileName(kPlantStateTopic, rt, Endpoint::kReader),
                      rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue, &wake,
-                     AcceptedByAdapter<msg::PlantState>(n));
+                     AcceptedByAdapter<msg::PlantState>(n), rt ? &on_state : nullptr);
   Writer<msg::ObstacleMeasurements, msg::ObstacleMeasurementsPubSubType> measurements(
       participant, kObstacleMeasurementsTopic,
       QosProfileName(kObstacleMeasurementsTopic, rt, Endpoint::kWriter));
@@ -47,7 +49,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptio
   const std::uint64_t seed = scenario.obstacles.measurement_seed;
   stt::RunTimeBase time_base;
   IdleWatchdog idle(opt.idle_timeout_s);
-  std::uint64_t last_count = 0, seen_wake = 0;
+  std::uint64_t last_count = 0;
   std::int64_t stamp = 0, seq = 0;
   // Without states the loop still wakes this often to see the run's end and a stop request.
   constexpr auto kIdleWake = std::chrono::milliseconds(50);
@@ -74,30 +76,41 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptio
     idle.fed();
   };
 
-  int code = kExitOk;
-  while (!StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
-    if (rt) {
-      seen_wake = wake.wait(seen_wake, kIdleWake);
-      const Latest<msg::PlantState>* latest = states.latest();
-      if (latest && latest->count != last_count) {
-        last_count = latest->count;
-        process(latest->msg);
-      }
-    } else if (states.wait(0.05)) {
-      msg::PlantState m;
-      while (states.take(m)) process(m);
-    }
-    if (!rt && idle.expired()) {
-      log.error("fault: no plant state for {:.1f} s (plant gone?)", idle.idle_s());
-      code = kExitFault;
-      break;
-    }
+  auto report_health = [&] {
     common.report.state = HealthState::kRunning;
     common.report.dropped = common.drops.total();
     common.report.deadline_missed = states.deadline_missed();
     common.report.input_age = idle.idle_s();
     common.health.update(common.report, stamp, seq);
+  };
+  // Realtime: the newest state's batch, if it is new; run under on_state's lock by the state
+  // listener on arrival or by the loop (a wake-up, every kIdleWake).
+  auto realtime_step = [&] {
+    const Latest<msg::PlantState>* latest = states.latest();
+    if (latest && latest->count != last_count) {
+      last_count = latest->count;
+      process(latest->msg);
+    }
+    report_health();
+  };
+
+  int code = kExitOk;
+  if (rt) {
+    RunStepOnArrival(on_state, wake, kIdleWake, realtime_step,
+                     [&] { return !TakeRunEnded(common.events, common.drops, log, &time_base); });
+  }
+  while (!rt && !StopRequested()) {
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
+    if (states.wait(0.05)) {
+      msg::PlantState m;
+      while (states.take(m)) process(m);
+    }
+    if (idle.expired()) {
+      log.error("fault: no plant state for {:.1f} s (plant gone?)", idle.idle_s());
+      code = kExitFault;
+      break;
+    }
+    report_health();
   }
   common.health.finish(common.report, code, stamp, seq);
   log.info("published {} measurement batches, dropped {}", common.report.processed,

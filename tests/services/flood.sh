@@ -6,7 +6,7 @@
 # of rate x wall time: a displaced plant state leaves it without input, and it publishes nothing
 # that cycle), count the garbage it received as dropped, and never apply it (the plant drops no
 # malformed command or tube).
-# The stack runs as a realtime stack is deployed, with --rt-priority 20 (SCHED_FIFO, as
+# The stack runs as a realtime stack is deployed, with launch.sh --rt-priority 20 (SCHED_FIFO, as
 # realtime_run.sh); the flooder runs at normal priority, as a process that is not the stack's. On
 # a lab network the flooding laptop has its own CPU; here it shares the stack's two cores, and at
 # the stack's priority it took one of them (the controller kept 646 of its 1000 commands/s,
@@ -21,8 +21,8 @@ rate_hz=1000  # the controller's default --rate-hz
 
 partition=stt-flood-$$  # the run's partition, which the flooder joins
 spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
-  "$scenario" --realtime --out "$WORK/rt" --domain "$domain" --partition "$partition" \
-  -- --rt-priority 20
+  "$scenario" --realtime --rt-priority 20 --out "$WORK/rt" --domain "$domain" \
+  --partition "$partition"
 launch_pid=$SPAWNED_PID
 spawn "$WORK/flood.log" "$flood" "$domain" "$PROFILE" 900 "$partition"
 flood_pid=$SPAWNED_PID

@@ -81,6 +81,103 @@ TEST(InputSignal, WakesAWaiterFromAnotherThread) {
   listener.join();
 }
 
+TEST(StepOnArrival, TheListenerRunsTheStepItselfWhenTheLoopDoesNotHoldIt) {
+  StepOnArrival step;
+  int runs = 0;
+  step.set([&] { ++runs; });
+  EXPECT_TRUE(step.try_run());
+  EXPECT_EQ(runs, 1);
+  EXPECT_EQ(step.listener_runs(), 1u);
+}
+
+TEST(StepOnArrival, TheListenerNeitherRunsNorWaitsWhileTheLoopHoldsTheStep) {
+  StepOnArrival step;
+  int runs = 0;
+  step.set([&] { ++runs; });
+  bool listener_ran = true;
+  // Inside run(), the lock is held: a listener's try_run returns at once (a waiting one would
+  // never be joined: the test would hang until ctest's timeout).
+  step.run([&] {
+    std::thread listener([&] { listener_ran = step.try_run(); });
+    listener.join();
+    return true;
+  });
+  EXPECT_FALSE(listener_ran);
+  EXPECT_EQ(runs, 1);  // the loop's own run only
+  EXPECT_EQ(step.listener_runs(), 0u);
+}
+
+TEST(StepOnArrival, AClearedOrUnsetStepRunsNothing) {
+  StepOnArrival step;
+  EXPECT_FALSE(step.try_run());
+  int runs = 0;
+  step.set([&] { ++runs; });
+  step.clear();
+  EXPECT_FALSE(step.try_run());
+  step.run();
+  EXPECT_EQ(runs, 0);
+}
+
+TEST(StepOnArrival, SkipsTheStepWhenTheLoopsBookkeepingSaysSo) {
+  StepOnArrival step;
+  int runs = 0;
+  step.set([&] { ++runs; });
+  EXPECT_FALSE(step.run([] { return false; }));
+  EXPECT_EQ(runs, 0);
+  EXPECT_TRUE(step.run([] { return true; }));
+  EXPECT_EQ(runs, 1);
+}
+
+TEST(StepOnArrival, AnExceptionOnTheListenerThreadIsThrownByTheLoopsNextRunAndStopsTheStep) {
+  StepOnArrival step;
+  int runs = 0;
+  step.set([&] {
+    ++runs;
+    throw std::runtime_error("state 42 unusable");
+  });
+  EXPECT_FALSE(step.try_run());  // caught: the listener then wakes the loop
+  EXPECT_FALSE(step.try_run());  // the step is gone
+  EXPECT_EQ(runs, 1);
+  try {
+    step.run();
+    FAIL() << "run() did not throw the listener's exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("state 42 unusable"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StepOnArrival, AScopeClearsTheStepWhenItEnds) {
+  StepOnArrival step;
+  int runs = 0;
+  {
+    StepScope scope(step, [&] { ++runs; });
+    EXPECT_TRUE(step.try_run());
+  }
+  EXPECT_FALSE(step.try_run());
+  EXPECT_EQ(runs, 1);
+}
+
+TEST(StepOnArrival, RunsTheStepOnOneThreadAtATime) {
+  StepOnArrival step;
+  int inside = 0, overlaps = 0, runs = 0;  // plain ints: the step's lock is their only guard
+  step.set([&] {
+    if (++inside != 1) ++overlaps;
+    ++runs;
+    --inside;
+  });
+  constexpr int kEach = 20000;
+  int listener_runs = 0;
+  std::thread listener([&] {
+    for (int i = 0; i < kEach; ++i) listener_runs += step.try_run() ? 1 : 0;
+  });
+  for (int i = 0; i < kEach; ++i) step.run();
+  listener.join();
+  step.clear();
+  EXPECT_EQ(overlaps, 0);
+  EXPECT_EQ(runs, kEach + listener_runs);
+  EXPECT_EQ(step.listener_runs(), static_cast<std::uint64_t>(listener_runs));
+}
+
 struct FakeSample {
   std::chrono::steady_clock::time_point arrival;
 };

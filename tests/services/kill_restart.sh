@@ -15,10 +15,10 @@ out=$WORK/run
 stale=0.05
 mkdir -p "$out"
 args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$out" --realtime
-      --stale "$stale" --rt-priority 20)
+      --stale "$stale")
 declare -A pid
 start() {
-  spawn "$out/$1.console.log" "$STT_BIN_DIR/$1" "${args[@]}"
+  spawn "$out/$1.console.log" "$STT_BIN_DIR/$1" "${args[@]}" --rt-priority "$(rt_priority_of "$1" 20)"
   pid[$1]=$SPAWNED_PID
 }
 for n in stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done

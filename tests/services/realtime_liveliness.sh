@@ -18,12 +18,13 @@ out=$WORK/run
 stale=0.05 slack=0.075 stale_fault=2
 mkdir -p "$out"
 args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$out" --realtime
-      --rt-priority 20 --stale "$stale")
+      --stale "$stale")
 declare -A pid
 names=(stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim)
 for n in "${names[@]}"; do
   own=(); [[ $n == stt-plant-sim ]] || own=(--stale-fault "$stale_fault")
-  spawn "$out/$n.console.log" "$STT_BIN_DIR/$n" "${args[@]}" "${own[@]}"
+  spawn "$out/$n.console.log" "$STT_BIN_DIR/$n" "${args[@]}" "${own[@]}" \
+    --rt-priority "$(rt_priority_of "$n" 20)"
   pid[$n]=$SPAWNED_PID
 done
 wait_ready "$out" 40 "${names[@]}"

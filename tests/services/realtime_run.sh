@@ -4,7 +4,8 @@
 # |tau|/tau_max and max |eps_v,i| stay below 1 and within FACTOR of the lockstep run's (stt-sim
 # on the same scenario: the in-process lockstep loop, whose trace the lockstep stack reproduces
 # bit for bit, tests/services/lockstep_equality.sh).
-# The stack runs with --rt-priority 20 (SCHED_FIFO, granted inside the test's guard): on a loaded
+# The stack runs with launch.sh --rt-priority 20 (SCHED_FIFO, the plant and the controller at 21,
+# granted inside the test's guard): on a loaded
 # shared host normal scheduling starves the 1 kHz loops for tens of ms (docs/BENCHMARKS.md).
 #   realtime_run.sh DOMAIN [SCENARIO [FACTOR]]
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -14,7 +15,7 @@ factor=${3:-2}
 "$STT_BIN_DIR/stt-sim" "$scenario" --quiet --trace-every 100 --out "$WORK/lockstep" \
   >"$WORK/stt-sim.log" 2>&1 || { cat "$WORK/stt-sim.log"; fail "lockstep reference (stt-sim) did not meet the task"; }
 spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
-  "$scenario" --realtime --out "$WORK/rt" --domain "$domain" -- --rt-priority 20
+  "$scenario" --realtime --rt-priority 20 --out "$WORK/rt" --domain "$domain"
 rc=0; wait_pid "$SPAWNED_PID" 900 || rc=$?
 cat "$WORK/launch.log"
 grep -h "scheduling" "$WORK"/rt/*.log | sed "s/^\[[^]]*\] //" | sort | uniq -c  # SCHED_FIFO or not

@@ -31,7 +31,7 @@ stale=0.05
 period=0.1
 mkdir -p "$out"
 args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$out" --realtime
-      --stale "$stale" --rt-priority 20 --partition "stt-checkpoint-test-$$")
+      --stale "$stale" --partition "stt-checkpoint-test-$$")
 if [[ ${STT_CHECKPOINT_SECURE:-0} == 1 ]]; then
   "$STT_SOURCE_DIR/deploy/security/make-keys.sh" "$WORK/keys" >"$WORK/make-keys.log" 2>&1 ||
     { cat "$WORK/make-keys.log" >&2; fail "make-keys.sh failed"; }
@@ -39,7 +39,8 @@ if [[ ${STT_CHECKPOINT_SECURE:-0} == 1 ]]; then
 fi
 declare -A pid
 start() {
-  spawn "$out/$1.console.log" "$STT_BIN_DIR/$1" "${args[@]}" "${@:2}"
+  spawn "$out/$1.console.log" "$STT_BIN_DIR/$1" "${args[@]}" "${@:2}" \
+    --rt-priority "$(rt_priority_of "$1" 20)"
   pid[$1]=$SPAWNED_PID
 }
 for n in stt-world stt-obstacle-tracker stt-controller stt-plant-sim; do start "$n"; done

@@ -270,6 +270,17 @@ void AnnounceReady(const std::string& node, const std::string& out_dir, const st
   std::cout << "READY " << node << " " << detail << std::endl;
 }
 
+void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
+                      std::chrono::steady_clock::duration supervise_period,
+                      std::function<void()> step, const std::function<bool()>& keep_going) {
+  const StepScope scope(on_arrival, std::move(step));
+  std::uint64_t seen = wake.generation();
+  while (!StopRequested()) {
+    seen = wake.wait(seen, supervise_period);
+    if (!on_arrival.run(keep_going)) break;
+  }
+}
+
 bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::logger& log,
                   RunTimeBase* time_base) {
   stt_msgs::msg::RunControl m;

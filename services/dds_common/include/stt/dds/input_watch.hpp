@@ -6,6 +6,9 @@
 //    its safe behaviour (stale: the controller's bounded brake), or gives up (fault) after the
 //    inputs have been stale continuously for longer than a stated limit; counts both.
 //  - InputAge: how old an input is at one pass of the loop, including before its first sample.
+//  - StepOnArrival: lets the DDS listener thread run the stage's step on a sample's arrival
+//    itself, without a hand-off to the loop's thread (one thread wake-up less per hop), and
+//    never blocks it: while the loop holds the step, the listener wakes the loop instead.
 #pragma once
 
 #include <algorithm>
@@ -13,6 +16,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -46,6 +50,75 @@ class InputSignal {
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::uint64_t generation_ = 0;  // guarded by mutex_
+};
+
+// The step of a realtime stage, run by whichever thread has the input: the DDS listener thread on
+// a sample's arrival (try_run: never waits; false when the loop's thread holds the step or none
+// is set, and the listener then wakes the loop through its InputSignal, which runs it), or the
+// loop's thread on a wake-up or a supervision timeout (run). The step runs under one mutex, so
+// the stage's state needs no other synchronisation. Set the step once the state it touches
+// exists, and clear it before that state is destroyed: a listener may still fire until its
+// reader is gone, and a cleared step does nothing.
+// No deadlock through the step's lock: only run() waits for it, and the loop's thread calls run()
+// holding no other lock (a listener holds its reader's lock, so it must not wait: try_run).
+class StepOnArrival {
+ public:
+  // Listener thread: runs the step unless the loop's thread holds it; false when it did not run.
+  // An exception of the step never reaches the middleware's thread: the step is dropped and the
+  // loop's next run() throws it (false here, so the listener wakes the loop).
+  bool try_run() {
+    std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+    if (!lock.owns_lock() || !step_) return false;
+    try {
+      step_();
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      step_ = nullptr;
+      return false;
+    }
+    ++listener_runs_;
+    return true;
+  }
+  // Loop thread: under the step's lock (waits while a listener runs it), `before` (the loop's own
+  // bookkeeping that the step reads), then the step unless `before` returned false. Returns what
+  // `before` returned (true without one). Throws std::runtime_error with the message of a step
+  // that threw on the listener thread.
+  bool run(const std::function<bool()>& before = nullptr) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_.empty()) throw std::runtime_error("on the DDS listener thread: " + error_);
+    if (before && !before()) return false;
+    if (step_) step_();
+    return true;
+  }
+  void set(std::function<void()> step) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    step_ = std::move(step);
+  }
+  void clear() { set(nullptr); }
+  // How many steps the listener ran itself (read under the lock: after clear(), or in a step).
+  std::uint64_t listener_runs() const { return listener_runs_; }
+
+ private:
+  std::mutex mutex_;
+  std::function<void()> step_;  // guarded by mutex_
+  std::string error_;           // guarded by mutex_: what the step threw on the listener thread
+  std::uint64_t listener_runs_ = 0;  // guarded by mutex_
+};
+
+// Sets a StepOnArrival's step for its own lifetime: declare it after everything the step touches,
+// so that it is cleared (no listener runs it any more) before any of that is destroyed, however
+// the scope is left.
+class StepScope {
+ public:
+  StepScope(StepOnArrival& on_arrival, std::function<void()> step) : on_arrival_(on_arrival) {
+    on_arrival_.set(std::move(step));
+  }
+  ~StepScope() { on_arrival_.clear(); }
+  StepScope(const StepScope&) = delete;
+  StepScope& operator=(const StepScope&) = delete;
+
+ private:
+  StepOnArrival& on_arrival_;
 };
 
 // Fresh -> stale -> fault supervision of a realtime stage's inputs on wall time (s, any origin).

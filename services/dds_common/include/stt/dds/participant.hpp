@@ -258,12 +258,17 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   // (or take()) and is counted in rejected(), so a writer of garbage cannot displace the newest
   // valid sample, however fast it publishes, nor become the followed writer. `accept` runs on
   // the thread that takes (the DDS listener thread in mailbox mode).
+  // Mailbox mode with `step`: after each new sample the listener thread runs the stage's step
+  // itself (StepOnArrival::try_run, never waiting) and notifies `wake` only when it could not
+  // (the loop's thread held the step): no thread hand-off on the sample's path.
   Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode,
-         InputSignal* wake = nullptr, std::function<bool(const Msg&)> accept = nullptr)
+         InputSignal* wake = nullptr, std::function<bool(const Msg&)> accept = nullptr,
+         StepOnArrival* step = nullptr)
       : description_("reader of " + topic + " (profile " + profile + ")"),
         topic_(topic),
         mode_(mode),
         wake_(wake),
+        step_(step),
         accept_(std::move(accept)),
         single_writer_(topic != kHealthTopic),
         writer_silence_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -397,6 +402,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
       scratch_.arrival = now;
       ++scratch_.count;
       mailbox_.write(scratch_);
+      if (step_ != nullptr && step_->try_run()) continue;
       if (wake_ != nullptr) wake_->notify();
     }
   }
@@ -405,6 +411,7 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   std::string topic_;
   Mode mode_;
   InputSignal* wake_ = nullptr;
+  StepOnArrival* step_ = nullptr;
   std::function<bool(const Msg&)> accept_;
   bool ever_alive_ = false;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
