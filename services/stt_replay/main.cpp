@@ -259,7 +259,14 @@ class Replayer {
         out.writer->get_publication_matched_status(s);
         if (s.current_count < 1) missing += " " + out.name;
       }
-      if (missing.empty()) return true;
+      if (missing.empty()) {
+        // The writer's side of a match completes before the reader's: a sample written in
+        // between reaches a reader that does not know the writer yet and is dropped there, for
+        // good by a volatile one (seen in CI: a replay's subscriber missed the first 8 of 200
+        // samples). Give the readers' side time to complete.
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+        return true;
+      }
       if (stt::dds::StopRequested()) return false;
       if (stt::dds::Seconds(Clock::now() - start) > o_.wait_readers) {
         std::cerr << "stt-replay: no reader within " << o_.wait_readers << " s for:" << missing
