@@ -97,10 +97,8 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   int code = kExitOk;
   // Realtime: one pass of supervision and, for a new state, its command; run under on_state's
   // lock by an input's listener (on arrival) or by the loop (a wake-up or every supervise_period).
-  // `finished` (a fault) stops both.
-  bool finished = false;
-  auto realtime_step = [&] {
-    if (finished) return;
+  // It returns false on a fault, which ends the loop.
+  auto realtime_step = [&]() -> bool {
     const auto now = Clock::now();
     const Latest<msg::PlantState>* state = states.latest();
     const Latest<msg::Tube>* tube = tubes.latest();
@@ -168,9 +166,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
       log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {}",
                 guard.stale_for_s(now_s), opt.stale_fault_s, why);
       code = kExitFault;
-      finished = true;
-      wake.notify();  // the loop ends the run
-      return;
+      return false;  // the loop ends the run
     }
     was_stale = g.state != StaleGuard::State::kFresh;
     if (!was_stale) stale_reason = "";
@@ -179,12 +175,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
     common.report.dropped = common.drops.total() + states.rejected() + tubes.rejected();
     common.report.deadline_missed = states.deadline_missed() + tubes.deadline_missed();
     common.health.update(common.report, stamp, next_k);
+    return true;
   };
 
   if (rt) {
-    RunStepOnArrival(on_state, wake, supervise_period, realtime_step, [&] {
-      return !finished && !TakeRunEnded(common.events, common.drops, log, &time_base);
-    });
+    RunStepOnArrival(on_state, wake, supervise_period, realtime_step,
+                     [&] { return !TakeRunEnded(common.events, common.drops, log, &time_base); });
     log.info("realtime steps run by an input's listener on arrival: {}", on_state.listener_runs());
   }
   while (!rt && !StopRequested()) {

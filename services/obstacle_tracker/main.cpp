@@ -76,11 +76,9 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
   };
 
   int code = kExitOk;
-  bool finished = false;  // realtime: a fault (guarded by on_arrival's lock)
   // Realtime: supervision and, for a new fresh batch, its estimates; run under on_arrival's lock
   // by the listener on arrival or by the loop (a wake-up, every supervise_period).
-  auto realtime_step = [&] {
-    if (finished) return;
+  auto realtime_step = [&]() -> bool {
     const auto now = std::chrono::steady_clock::now();
     const Latest<msg::ObstacleMeasurements>* latest = measurements.latest();
     // Fresh: a batch that arrived within --stale from a live writer; without one no estimates
@@ -98,9 +96,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
       log.error("fault: measurements stale for {:.1f} s (> --stale-fault {:.1f} s)",
                 guard.stale_for_s(now_s), opt.stale_fault_s);
       code = kExitFault;
-      finished = true;
-      wake.notify();  // the loop ends the run
-      return;
+      return false;  // the loop ends the run
     }
     if (g.state == StaleGuard::State::kStale) ++common.report.stale;
     if (fresh && latest->count != last_count) {
@@ -108,10 +104,11 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
       process(latest->msg);
     }
     report_health();
+    return true;
   };
   if (rt) {
     RunStepOnArrival(on_arrival, wake, supervise_period, realtime_step,
-                     [&] { return !finished && !TakeRunEnded(common.events, common.drops, log); });
+                     [&] { return !TakeRunEnded(common.events, common.drops, log); });
   }
   while (!rt && !StopRequested()) {
     if (TakeRunEnded(common.events, common.drops, log)) break;

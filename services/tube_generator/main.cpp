@@ -120,12 +120,10 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   };
 
   int code = kExitOk;
-  bool finished = false;  // realtime: a fault (guarded by on_state's lock)
   // Realtime: supervision and, for a new state with fresh estimates, its tube; run under
   // on_state's lock by the state listener on arrival or by the loop (a wake-up, every
   // supervise_period).
-  auto realtime_step = [&] {
-    if (finished) return;
+  auto realtime_step = [&]() -> bool {
     const auto now = Clock::now();
     const Latest<msg::PlantState>* state = states.latest();
     const Latest<msg::ObstacleEstimates>* est = estimates.latest();
@@ -231,9 +229,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
       log.error("fault: inputs stale for {:.1f} s (> --stale-fault {:.1f} s): {} (stale since: {})",
                 guard.stale_for_s(now_s), opt.stale_fault_s, why, episode_reason);
       code = kExitFault;
-      finished = true;
-      wake.notify();  // the loop ends the run
-      return;
+      return false;  // the loop ends the run
     }
     if (g.state == StaleGuard::State::kStale) ++common.report.stale;
     if (g.state == StaleGuard::State::kFresh) {
@@ -246,11 +242,11 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
     common.report.dropped = common.drops.total() + states.rejected() + estimates.rejected();
     common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
     common.health.update(common.report, stamp, next_k);
+    return true;
   };
   if (rt) {
-    RunStepOnArrival(on_state, wake, supervise_period, realtime_step, [&] {
-      return !finished && !TakeRunEnded(common.events, common.drops, log, &time_base);
-    });
+    RunStepOnArrival(on_state, wake, supervise_period, realtime_step,
+                     [&] { return !TakeRunEnded(common.events, common.drops, log, &time_base); });
   }
   while (!rt && !StopRequested()) {
     if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;

@@ -85,13 +85,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptio
   };
   // Realtime: the newest state's batch, if it is new; run under on_state's lock by the state
   // listener on arrival or by the loop (a wake-up, every kIdleWake).
-  auto realtime_step = [&] {
+  auto realtime_step = [&]() -> bool {
     const Latest<msg::PlantState>* latest = states.latest();
     if (latest && latest->count != last_count) {
       last_count = latest->count;
       process(latest->msg);
     }
     report_health();
+    return true;
   };
 
   int code = kExitOk;

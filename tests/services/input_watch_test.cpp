@@ -84,7 +84,7 @@ TEST(InputSignal, WakesAWaiterFromAnotherThread) {
 TEST(StepOnArrival, TheListenerRunsTheStepItselfWhenTheLoopDoesNotHoldIt) {
   StepOnArrival step;
   int runs = 0;
-  step.set([&] { ++runs; });
+  step.set([&] { return ++runs > 0; });
   EXPECT_TRUE(step.try_run());
   EXPECT_EQ(runs, 1);
   EXPECT_EQ(step.listener_runs(), 1u);
@@ -93,7 +93,7 @@ TEST(StepOnArrival, TheListenerRunsTheStepItselfWhenTheLoopDoesNotHoldIt) {
 TEST(StepOnArrival, TheListenerNeitherRunsNorWaitsWhileTheLoopHoldsTheStep) {
   StepOnArrival step;
   int runs = 0;
-  step.set([&] { ++runs; });
+  step.set([&] { return ++runs > 0; });
   bool listener_ran = true;
   // Inside run(), the lock is held: a listener's try_run returns at once (a waiting one would
   // never be joined: the test would hang until ctest's timeout).
@@ -111,7 +111,7 @@ TEST(StepOnArrival, AClearedOrUnsetStepRunsNothing) {
   StepOnArrival step;
   EXPECT_FALSE(step.try_run());
   int runs = 0;
-  step.set([&] { ++runs; });
+  step.set([&] { return ++runs > 0; });
   step.clear();
   EXPECT_FALSE(step.try_run());
   step.run();
@@ -121,7 +121,7 @@ TEST(StepOnArrival, AClearedOrUnsetStepRunsNothing) {
 TEST(StepOnArrival, SkipsTheStepWhenTheLoopsBookkeepingSaysSo) {
   StepOnArrival step;
   int runs = 0;
-  step.set([&] { ++runs; });
+  step.set([&] { return ++runs > 0; });
   EXPECT_FALSE(step.run([] { return false; }));
   EXPECT_EQ(runs, 0);
   EXPECT_TRUE(step.run([] { return true; }));
@@ -131,7 +131,7 @@ TEST(StepOnArrival, SkipsTheStepWhenTheLoopsBookkeepingSaysSo) {
 TEST(StepOnArrival, AnExceptionOnTheListenerThreadIsThrownByTheLoopsNextRunAndStopsTheStep) {
   StepOnArrival step;
   int runs = 0;
-  step.set([&] {
+  step.set([&]() -> bool {
     ++runs;
     throw std::runtime_error("state 42 unusable");
   });
@@ -146,11 +146,22 @@ TEST(StepOnArrival, AnExceptionOnTheListenerThreadIsThrownByTheLoopsNextRunAndSt
   }
 }
 
+TEST(StepOnArrival, AStepThatFinishesTheStageRunsNoMoreAndEndsTheLoop) {
+  StepOnArrival step;
+  int runs = 0;
+  step.set([&] { return ++runs < 2; });  // the second run is a fault
+  EXPECT_TRUE(step.try_run());
+  EXPECT_FALSE(step.try_run());  // finished: the listener wakes the loop
+  EXPECT_FALSE(step.try_run());
+  EXPECT_FALSE(step.run());  // the loop ends without running it again
+  EXPECT_EQ(runs, 2);
+}
+
 TEST(StepOnArrival, AScopeClearsTheStepWhenItEnds) {
   StepOnArrival step;
   int runs = 0;
   {
-    StepScope scope(step, [&] { ++runs; });
+    StepScope scope(step, [&] { return ++runs > 0; });
     EXPECT_TRUE(step.try_run());
   }
   EXPECT_FALSE(step.try_run());
@@ -164,6 +175,7 @@ TEST(StepOnArrival, RunsTheStepOnOneThreadAtATime) {
     if (++inside != 1) ++overlaps;
     ++runs;
     --inside;
+    return true;
   });
   constexpr int kEach = 20000;
   int listener_runs = 0;

@@ -272,7 +272,7 @@ void AnnounceReady(const std::string& node, const std::string& out_dir, const st
 
 void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
                       std::chrono::steady_clock::duration supervise_period,
-                      std::function<void()> step, const std::function<bool()>& keep_going) {
+                      StepOnArrival::Step step, const std::function<bool()>& keep_going) {
   const StepScope scope(on_arrival, std::move(step));
   std::uint64_t seen = wake.generation();
   while (!StopRequested()) {

@@ -63,34 +63,37 @@ class InputSignal {
 // holding no other lock (a listener holds its reader's lock, so it must not wait: try_run).
 class StepOnArrival {
  public:
-  // Listener thread: runs the step unless the loop's thread holds it; false when it did not run.
-  // An exception of the step never reaches the middleware's thread: the step is dropped and the
-  // loop's next run() throws it (false here, so the listener wakes the loop).
+  // The step returns false when the stage is finished (a fault): from then on it runs no more,
+  // and run() returns false (the loop ends).
+  using Step = std::function<bool()>;
+  // Listener thread: runs the step unless the loop's thread holds it; false when it did not run
+  // or finished the stage (the listener then wakes the loop). An exception of the step never
+  // reaches the middleware's thread: the step is dropped and the loop's next run() throws it.
   bool try_run() {
     std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
-    if (!lock.owns_lock() || !step_) return false;
+    if (!lock.owns_lock() || !step_ || finished_) return false;
     try {
-      step_();
+      finished_ = !step_();
     } catch (const std::exception& e) {
       error_ = e.what();
       step_ = nullptr;
       return false;
     }
     ++listener_runs_;
-    return true;
+    return !finished_;
   }
   // Loop thread: under the step's lock (waits while a listener runs it), `before` (the loop's own
-  // bookkeeping that the step reads), then the step unless `before` returned false. Returns what
-  // `before` returned (true without one). Throws std::runtime_error with the message of a step
-  // that threw on the listener thread.
+  // bookkeeping that the step reads), then the step unless `before` returned false. False when
+  // `before` returned false or the step finished the stage (now or earlier). Throws
+  // std::runtime_error with the message of a step that threw on the listener thread.
   bool run(const std::function<bool()>& before = nullptr) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!error_.empty()) throw std::runtime_error("on the DDS listener thread: " + error_);
-    if (before && !before()) return false;
-    if (step_) step_();
-    return true;
+    if (finished_ || (before && !before())) return false;
+    if (step_) finished_ = !step_();
+    return !finished_;
   }
-  void set(std::function<void()> step) {
+  void set(Step step) {
     std::lock_guard<std::mutex> lock(mutex_);
     step_ = std::move(step);
   }
@@ -100,8 +103,9 @@ class StepOnArrival {
 
  private:
   std::mutex mutex_;
-  std::function<void()> step_;  // guarded by mutex_
-  std::string error_;           // guarded by mutex_: what the step threw on the listener thread
+  Step step_;              // guarded by mutex_
+  bool finished_ = false;  // guarded by mutex_: the step returned false
+  std::string error_;      // guarded by mutex_: what the step threw on the listener thread
   std::uint64_t listener_runs_ = 0;  // guarded by mutex_
 };
 
@@ -110,7 +114,7 @@ class StepOnArrival {
 // the scope is left.
 class StepScope {
  public:
-  StepScope(StepOnArrival& on_arrival, std::function<void()> step) : on_arrival_(on_arrival) {
+  StepScope(StepOnArrival& on_arrival, StepOnArrival::Step step) : on_arrival_(on_arrival) {
     on_arrival_.set(std::move(step));
   }
   ~StepScope() { on_arrival_.clear(); }

@@ -158,13 +158,14 @@ bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::log
 // The realtime loop of an event-driven stage whose input readers run `step` on each sample's
 // arrival (Reader with `on_arrival`, the listener's thread): sets the step for the loop's
 // lifetime and, until a stop request, waits for a wake-up (a sample the listener could not step,
-// a liveliness change, a fault) or `supervise_period`, then, under the step's lock, asks
-// `keep_going` (the run's end, a fault: false leaves the loop) and runs the step (supervision
-// without a new sample). The step is cleared before this returns; a step that threw on the
-// listener thread is thrown here.
+// a liveliness change, the step finishing) or `supervise_period`, then, under the step's lock,
+// asks `keep_going` (the run's end: false leaves the loop) and runs the step (supervision without
+// a new sample). The loop also ends once the step returned false (a fault), on whichever thread.
+// The step is cleared before this returns; a step that threw on the listener thread is thrown
+// here.
 void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
                       std::chrono::steady_clock::duration supervise_period,
-                      std::function<void()> step, const std::function<bool()>& keep_going);
+                      StepOnArrival::Step step, const std::function<bool()>& keep_going);
 
 // The sim time of step k, exactly as stt::RunClosedLoop computes it (stt/step_clock.hpp).
 using ::stt::StepStampNs;
