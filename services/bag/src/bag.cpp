@@ -619,10 +619,40 @@ void BagReader::OpenAndCheck() {
   }
   Statement probe(db_, "SELECT id, topic_id, timestamp, data FROM messages LIMIT 0",
                   where + " has no rosbag2 messages table (wrong schema)");
+  {
+    // rosbag2 declares both columns INTEGER NOT NULL, but SQLite stores any type there. A text or
+    // blob timestamp sorts above every integer, so MIN/MAX and the replay's time window disagree
+    // with the value read back as int64 (found by fuzz_bag: a topic's first > last timestamp).
+    Statement bad(db_,
+                  "SELECT COUNT(*), MIN(id) FROM messages"
+                  " WHERE typeof(timestamp) != 'integer' OR typeof(topic_id) != 'integer'",
+                  where + ": reading messages");
+    if (sqlite3_step(bad.stmt) != SQLITE_ROW) {
+      throw BagError(where + ": reading messages: " + sqlite3_errmsg(db_));
+    }
+    const std::int64_t n_bad = sqlite3_column_int64(bad.stmt, 0);
+    if (n_bad != 0) {
+      Statement first(db_,
+                      "SELECT id, typeof(topic_id), typeof(timestamp), quote(timestamp)"
+                      " FROM messages WHERE id = ?",
+                      where + ": reading messages");
+      sqlite3_bind_int64(first.stmt, 1, sqlite3_column_int64(bad.stmt, 1));
+      std::string example;
+      if (sqlite3_step(first.stmt) == SQLITE_ROW) {
+        example = " (the first, message id " + std::to_string(sqlite3_column_int64(first.stmt, 0)) +
+                  ": topic_id of type " + ColumnText(first.stmt, 1) + ", timestamp " +
+                  ColumnText(first.stmt, 3) + " of type " + ColumnText(first.stmt, 2) + ")";
+      }
+      throw BagError(where + " is damaged: " + std::to_string(n_bad) +
+                     " message(s) with a topic_id or timestamp that is not an integer; rosbag2 "
+                     "stores both as INTEGER (timestamp in ns since the epoch)" +
+                     example);
+    }
+  }
   Statement s(
       db_,
       "SELECT t.id, t.name, t.type, t.serialization_format, t.offered_qos_profiles,"
-      " COUNT(m.id), MIN(m.timestamp), MAX(m.timestamp)"
+      " COUNT(m.topic_id), MIN(m.timestamp), MAX(m.timestamp)"
       " FROM topics t LEFT JOIN messages m ON m.topic_id = t.id GROUP BY t.id ORDER BY t.id",
       where + " has no rosbag2 topics table (wrong schema)");
   int rc;

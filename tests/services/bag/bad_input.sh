@@ -21,7 +21,8 @@ expect() {
 }
 
 # Bags made here with Python's sqlite3: a good one (rosbag2 schema, 20000 messages), one with
-# the wrong schema, a truncated copy, a text file, a bag whose QoS text is not YAML.
+# the wrong schema, a truncated copy, a text file, a bag whose QoS text is not YAML, one with a
+# text timestamp.
 python3 - "$WORK" <<'PY'
 import os, sqlite3, sys
 w = sys.argv[1]
@@ -44,6 +45,10 @@ def make(folder, qos_text=qos, n=20000):
     db.close()
 make(f"{w}/good")
 make(f"{w}/badqos", qos_text="- history: [unclosed", n=10)
+make(f"{w}/texttime", n=10)  # one timestamp stored as text: SQLite keeps any type in a column
+db = sqlite3.connect(f"{w}/texttime/texttime_0.db3")
+db.execute("UPDATE messages SET timestamp = 'soon' WHERE id = 4")
+db.commit(); db.close()
 os.makedirs(f"{w}/wrong")
 db = sqlite3.connect(f"{w}/wrong/wrong_0.db3")
 db.execute("CREATE TABLE readings(id INTEGER PRIMARY KEY, value REAL)")
@@ -65,6 +70,7 @@ for tool in "stt-bag info" "stt-replay"; do
   expect 5 "no rosbag2 (messages|topics) table \(wrong schema\)" "${cmd[@]}" "$WORK/wrong"
   expect 5 "is damaged \(truncated or corrupted\)" "${cmd[@]}" "$WORK/truncated"
   expect 5 "offered_qos_profiles" "${cmd[@]}" "$WORK/badqos"
+  expect 5 "1 message\\(s\\) with a topic_id or timestamp that is not an integer.*message id 4.*'soon' of type text" "${cmd[@]}" "$WORK/texttime"
 done
 expect 0 "Count: 20000" "$STT_BIN_DIR/stt-bag" info "$WORK/good"
 expect 2 "" "$STT_BIN_DIR/stt-bag"
