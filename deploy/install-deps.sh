@@ -11,6 +11,7 @@ packages=(
   libsqlite3-dev
   python3 python3-matplotlib python3-numpy
   iproute2 tcpdump procps
+  rt-tests  # cyclictest: the machine baseline of deploy/bench_latency.sh
   tshark
 )
 missing=()

@@ -1,5 +1,6 @@
 // stt-controller: tube + plant state -> stt::ControllerStage -> command (tau and diagnostics).
-// Lockstep: for each step k (state k and tube k both in), compute and publish with seq k.
+// Lockstep: for each step k (state k and tube k both in), compute and publish with seq k, on the
+// listener thread of the input that completed the pair (stt::dds::StepOnArrival, as in realtime).
 // Realtime: event-driven. The input readers' listener threads run the realtime step themselves
 // on each new plant state or tube (stt::dds::StepOnArrival: no hand-off to another thread on the
 // sense-to-act path); when another thread holds the step, the listener wakes the loop instead
@@ -49,13 +50,13 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
   // samples the adapters accept reach the mailboxes (a writer flooding garbage on a topic cannot
   // displace the newest valid sample); the refused ones count as dropped.
   InputSignal wake;
-  StepOnArrival on_state;  // realtime: the inputs' listeners run the step (set below)
+  StepOnArrival on_state;  // the inputs' listeners run the step (set below)
   StateReader states(participant, kPlantStateTopic,
                      QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake,
-                     AcceptedByAdapter<msg::PlantState>(n), rt ? &on_state : nullptr);
+                     AcceptedByAdapter<msg::PlantState>(n), &on_state);
   TubeReader tubes(participant, kTubeTopic, QosProfileName(kTubeTopic, rt, Endpoint::kReader),
                    rt ? TubeReader::Mode::kMailbox : TubeReader::Mode::kQueue, &wake,
-                   AcceptedByAdapter<msg::Tube>(n), rt ? &on_state : nullptr);
+                   AcceptedByAdapter<msg::Tube>(n), &on_state);
   Writer<msg::Command, msg::CommandPubSubType> commands(
       participant, kCommandTopic, QosProfileName(kCommandTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kControllerNode, o);
@@ -183,34 +184,47 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const Controller
                      [&] { return !TakeRunEnded(common.events, common.drops, log, &time_base); });
     log.info("realtime steps run by an input's listener on arrival: {}", on_state.listener_runs());
   }
-  while (!rt && !StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
-    // Read -> step -> write, one step at a time, in order.
-    while (auto in = lockstep.next(next_k, 0.05)) {
+  // Lockstep: read -> step -> write for every complete (state k, tube k), in order; run under
+  // on_state's lock by an input's listener on arrival or by the loop.
+  auto lockstep_step = [&]() -> bool {
+    while (auto in = lockstep.take_ready(next_k)) {
       const stt::PlantState& s = in->first.value;
       publish(stage.Step(relative(s), in->second.value), s.t, next_k, TimeToNs(s.t));
       ++next_k;
       idle.fed();
     }
+    return true;
+  };
+  // Lockstep supervision, by the loop (a wake-up, every 50 ms) under the same lock before the
+  // step: the run's end, the idle watchdog, a lost writer, the health report. False ends the loop.
+  auto lockstep_supervise = [&]() -> bool {
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) return false;
+    lockstep_step();  // what arrived while the loop held the step
     if (idle.expired()) {
       log.error("fault: no input for {:.1f} s (plant simulator or tube generator gone?)",
                 idle.idle_s());
       code = kExitFault;
-      break;
+      return false;
     }
     // A writer gone after the run's end event is the normal end, not a fault.
     if (states.writer_lost() || tubes.writer_lost()) {
-      if (TakeRunEnded(common.events, common.drops, log)) break;
+      if (TakeRunEnded(common.events, common.drops, log)) return false;
       log.error("fault: {} lost its liveliness (process gone)",
                 states.writer_lost() ? "the plant state's writer" : "the tube's writer");
       code = kExitFault;
-      break;
+      return false;
     }
     common.report.input_age = idle.idle_s();
     common.report.state = HealthState::kRunning;
     common.report.dropped = common.drops.total() + states.rejected() + tubes.rejected();
     common.report.deadline_missed = states.deadline_missed() + tubes.deadline_missed();
     common.health.update(common.report, stamp, next_k);
+    return true;
+  };
+  if (!rt) {
+    RunStepOnArrival(on_state, wake, std::chrono::milliseconds(50), lockstep_step,
+                     lockstep_supervise);
+    log.info("lockstep steps run by an input's listener on arrival: {}", on_state.listener_runs());
   }
   common.health.finish(common.report, code, stamp, next_k);
   log.info(

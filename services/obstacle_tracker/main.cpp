@@ -1,6 +1,6 @@
 // stt-obstacle-tracker: obstacle measurements -> stt::TrackerStage -> obstacle estimates.
 // Lockstep: one estimate batch per measurement batch, carrying its step k. Realtime: the newest
-// measurement batch is processed on its arrival, on the reader's listener thread
+// measurement batch. Both on its arrival, on the reader's listener thread
 // (stt::dds::StepOnArrival; by the loop's thread only when it held the step).
 #include <chrono>
 
@@ -23,12 +23,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
   const int n = scenario.dimension;
   using MeasReader = Reader<msg::ObstacleMeasurements, msg::ObstacleMeasurementsPubSubType>;
   Participant participant(kObstacleTrackerNode, o.domain);
-  InputSignal wake;          // realtime: wakes the loop when the listener could not step
-  StepOnArrival on_arrival;  // realtime: the listener steps each new batch (set below)
+  InputSignal wake;          // wakes the loop when the listener could not step
+  StepOnArrival on_arrival;  // the listener steps each new batch (set below)
   MeasReader measurements(participant, kObstacleMeasurementsTopic,
                           QosProfileName(kObstacleMeasurementsTopic, rt, Endpoint::kReader),
                           rt ? MeasReader::Mode::kMailbox : MeasReader::Mode::kQueue, &wake,
-                          nullptr, rt ? &on_arrival : nullptr);
+                          nullptr, &on_arrival);
   Writer<msg::ObstacleEstimates, msg::ObstacleEstimatesPubSubType> estimates(
       participant, kObstacleEstimatesTopic,
       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kWriter));
@@ -110,27 +110,38 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TrackerOpt
     RunStepOnArrival(on_arrival, wake, supervise_period, realtime_step,
                      [&] { return !TakeRunEnded(common.events, common.drops, log); });
   }
-  while (!rt && !StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log)) break;
-    if (measurements.wait(0.05)) {
-      msg::ObstacleMeasurements m;
-      while (measurements.take(m)) process(m);
-    }
+  // Lockstep: every batch in order, run under on_arrival's lock by the listener on arrival or by
+  // the loop.
+  msg::ObstacleMeasurements queued;  // lockstep: the batch taken from the queue
+  auto lockstep_step = [&]() -> bool {
+    while (measurements.take(queued)) process(queued);
+    return true;
+  };
+  // Lockstep supervision, by the loop (a wake-up, every 50 ms) under the same lock before the
+  // step: the run's end, the idle watchdog, a lost writer, the health report. False ends the loop.
+  auto lockstep_supervise = [&]() -> bool {
+    if (TakeRunEnded(common.events, common.drops, log)) return false;
+    lockstep_step();  // what arrived while the loop held the step
     if (idle.expired()) {
       log.error("fault: no measurements for {:.1f} s (stt-world, the obstacle source, gone?)",
                 idle.idle_s());
       code = kExitFault;
-      break;
+      return false;
     }
-    if (measurements.writer_lost() && !TakeRunEnded(common.events, common.drops, log)) {
+    if (measurements.writer_lost()) {
+      if (TakeRunEnded(common.events, common.drops, log)) return false;  // the run ended
       log.error(
           "fault: the measurements' writer lost its liveliness (stt-world, the obstacle source, "
           "gone)");
       code = kExitFault;
-      break;
+      return false;
     }
-    if (measurements.writer_lost()) break;  // the run ended
     report_health();
+    return true;
+  };
+  if (!rt) {
+    RunStepOnArrival(on_arrival, wake, std::chrono::milliseconds(50), lockstep_step,
+                     lockstep_supervise);
   }
   common.health.finish(common.report, code, stamp, seq);
   log.info("processed {} batches, dropped {}", common.report.processed, common.drops.total());

@@ -40,6 +40,7 @@ class PlantSimulator {
         initial_(stt::InitialObstacles(s)),
         recorder_(s, feasibility, o.out, opt.outputs) {
     stack_.realtime = o.realtime;
+    io_.latency.set_period(s.sim.dt);
   }
 
   int run() {
@@ -136,7 +137,15 @@ class PlantSimulator {
     const auto start = Clock::now();
     for (k_ = 0;; ++k_) {
       if (StopRequested()) return fault("stopped by a signal at step " + std::to_string(k_));
-      std::this_thread::sleep_until(start + k_ * period);
+      const auto scheduled = start + k_ * period;
+      std::this_thread::sleep_until(scheduled);
+      const auto woke = Clock::now();
+      const auto late = woke - scheduled;
+      stack_.loop_wake_late.add(late);
+      stack_.loop_stalls_1ms += late >= std::chrono::milliseconds(1) && !late_1ms_;
+      stack_.loop_stalls_4ms += late >= std::chrono::milliseconds(4) && !late_4ms_;
+      late_1ms_ = late >= std::chrono::milliseconds(1);
+      late_4ms_ = late >= std::chrono::milliseconds(4);
       stt::PlantState state;
       const std::vector<stt::Obstacle> truth = sense(state);
       // Read the newest command and tube (zero-order hold; never blocks).
@@ -156,6 +165,9 @@ class PlantSimulator {
       health_.state =
           command_stale_ || tube_stale_ ? HealthState::kDegraded : HealthState::kRunning;
       if (!act(state, last_tube_, *control, truth)) return;
+      const auto done = Clock::now();
+      stack_.loop_work.add(done - woke);
+      if (done > scheduled + period) ++stack_.loop_overruns;
     }
   }
 
@@ -180,6 +192,7 @@ class PlantSimulator {
   std::int64_t k_ = 0, stamp_ = 0;
   std::string fault_;
   bool in_contact_ = false, command_stale_ = false, tube_stale_ = false;
+  bool late_1ms_ = false, late_4ms_ = false;  // the previous realtime step woke that late
 };
 
 int Run(const stt::Scenario& scenario, const ServiceOptions& o, const PlantOptions& opt,

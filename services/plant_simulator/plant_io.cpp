@@ -46,6 +46,7 @@ void PlantIo::publish_step(std::int64_t k, std::int64_t stamp_ns, const PlantSta
   const Meta meta{stamp_ns, k, kPlantSimNode};
   stt_msgs::msg::PlantState sm = ToMsg(state, meta);
   latency.state_sent(k, std::chrono::steady_clock::now());
+  last_state_seq_ = k;
   if (!state_writer_.write(sm)) log_.warn("state for step {} not written", k);
 }
 
@@ -91,6 +92,7 @@ std::optional<ControlOutput> PlantIo::fresh_command(double stale_s, int dimensio
   const Latest<stt_msgs::msg::Command>* c = commands.latest();
   if (c == nullptr) return std::nullopt;
   latency.command_seen(*c);
+  latency.step_read(last_state_seq_, std::chrono::steady_clock::now());
   if (Seconds(std::chrono::steady_clock::now() - c->arrival) > stale_s) return std::nullopt;
   if (c->count != last_command_count_) {
     last_command_count_ = c->count;

@@ -73,6 +73,7 @@ class PlantIo {
   HealthPublisher health_;
   // The newest command, checked once per sample (fresh_command).
   std::uint64_t last_command_count_ = 0;
+  std::int64_t last_state_seq_ = 0;  // the seq of the last state published
   bool last_command_ok_ = false;
   ControlOutput last_command_;
 };

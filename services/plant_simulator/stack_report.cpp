@@ -9,18 +9,29 @@ void LatencyProbe::state_sent(std::int64_t seq, Clock::time_point sent) {
   Sent& slot = sent_[static_cast<std::size_t>(seq) % sent_.size()];
   slot.seq = seq;
   slot.at = sent;
+  slot.answered = false;
 }
 
 void LatencyProbe::command_seen(const Latest<stt_msgs::msg::Command>& c) {
   const std::int64_t seq = c.msg.seq();
   if (seq <= last_seq_) return;
   last_seq_ = seq;
-  const Sent& p = sent_[static_cast<std::size_t>(seq) % sent_.size()];
+  Sent& p = sent_[static_cast<std::size_t>(seq) % sent_.size()];
   if (p.seq != seq || c.first_arrival < p.at) {
     ++unmatched_;
     return;
   }
+  p.answered = true;
   latency_.add(c.first_arrival - p.at);
+}
+
+void LatencyProbe::step_read(std::int64_t k, Clock::time_point now) {
+  if (k < 2) return;  // seq 0 is skipped
+  const Sent& previous = sent_[static_cast<std::size_t>(k - 1) % sent_.size()];
+  if (previous.seq != k - 1 || previous.answered) return;
+  unanswered_window_.add(now - previous.at);
+  if (last_unanswered_ != k - 2) ++unanswered_runs_;
+  last_unanswered_ = k - 1;
 }
 
 void HealthMonitor::take(HealthReader& reader, DropCounter& drops, spdlog::logger& log) {
@@ -74,6 +85,19 @@ void WriteStackReport(const std::string& path, const StackReport& r, const RunSu
     // that state seq (listener time), in us.
     j["latency_us"] = latency.histogram().json();
     j["latency_unmatched"] = latency.unmatched();
+    // States without a command by the plant's next read, with the time each had (us).
+    j["unanswered_window_us"] = latency.unanswered_windows().json();
+    j["unanswered_window_us"]["under_half_period"] = latency.unanswered_squeezed();
+    j["unanswered_window_us"]["runs"] = latency.unanswered_runs();
+    // Wakes late by one period or more, and by 4 ms or more: with the plant state's 5 ms
+    // requested deadline (deploy/profiles), the latter is a deadline miss at every reader.
+    j["plant_loop"] = {{"wake_late_us", r.loop_wake_late.json()},
+                       {"wake_late_at_least_1ms", r.loop_wake_late.count_at_least_us(1000)},
+                       {"wake_late_at_least_4ms", r.loop_wake_late.count_at_least_us(4000)},
+                       {"stalls_at_least_1ms", r.loop_stalls_1ms},
+                       {"stalls_at_least_4ms", r.loop_stalls_4ms},
+                       {"work_us", r.loop_work.json()},
+                       {"overruns", r.loop_overruns}};
   }
   j["steps"] = summary.steps;
   WriteFileWhole(path, j.dump(2) + "\n");

@@ -1,12 +1,13 @@
 // stt-tube-generator: obstacle estimates + plant state (time base) -> stt::TubeStage -> tube.
 // Lockstep: for each step k (state k and estimates k both in), evaluate the tube at the state's
 // time, publish it with seq k, then advance the tube state by dt: exactly stt::RunClosedLoop's
-// order. Realtime: event-driven, on each new plant state (the state reader's listener wakes the
-// loop, no polling): evaluate at that state's time with the newest estimates, after advancing the
-// centre by the time elapsed since the last sample. The tube is a function of the time since the
-// run's start (stt::RunTimeBase: any epoch of the plant's clock); the samples carry the plant's
-// time. The estimates are supervised like the
-// controller supervises the tube: arrival within --stale from a live tracker, and made within
+// order; on the listener thread of the input that completed the pair (stt::dds::StepOnArrival).
+// Realtime: event-driven, on each new plant state (the state reader's listener wakes the loop, no
+// polling): evaluate at that state's time with the newest estimates, after advancing the centre by
+// the time elapsed since the last sample. The tube is a function of the time since the run's start
+// (stt::RunTimeBase: any epoch of the plant's clock); the samples carry the plant's time. The
+// estimates are supervised like the controller supervises the tube: arrival within --stale from a
+// live tracker, and made within
 // --estimates-age of the state's time, their balls grown by obstacles.speed_bound times that
 // limit (stt::EstimatesAt); otherwise no tube (the controller's bounded brake), health DEGRADED,
 // and a fault after --stale-fault (docs/FAULTS.md).
@@ -57,11 +58,14 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
   StepOnArrival on_state;  // set below
   StateReader states(participant, kPlantStateTopic,
                      QosProfileName(kPlantStateTopic, rt, Endpoint::kReader), mode, &wake,
-                     AcceptedByAdapter<msg::PlantState>(n), rt ? &on_state : nullptr);
+                     AcceptedByAdapter<msg::PlantState>(n), &on_state);
+  // Realtime steps on the state only (the estimates' mailbox is read with it); lockstep on
+  // whichever input completes the pair of step k.
   EstReader estimates(participant, kObstacleEstimatesTopic,
                       QosProfileName(kObstacleEstimatesTopic, rt, Endpoint::kReader),
-                      rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue, nullptr,
-                      AcceptedByAdapter<msg::ObstacleEstimates>(n));
+                      rt ? EstReader::Mode::kMailbox : EstReader::Mode::kQueue,
+                      rt ? nullptr : &wake, AcceptedByAdapter<msg::ObstacleEstimates>(n),
+                      rt ? nullptr : &on_state);
   Writer<msg::Tube, msg::TubePubSubType> tubes(participant, kTubeTopic,
                                                QosProfileName(kTubeTopic, rt, Endpoint::kWriter));
   StageCommon common(participant, kTubeGeneratorNode, o);
@@ -248,10 +252,10 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
     RunStepOnArrival(on_state, wake, supervise_period, realtime_step,
                      [&] { return !TakeRunEnded(common.events, common.drops, log, &time_base); });
   }
-  while (!rt && !StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
-    // Read -> step -> write, one step at a time, in order.
-    while (auto in = lockstep.next(next_k, 0.05)) {
+  // Lockstep: read -> step -> write for every complete (state k, estimates k), in order; run
+  // under on_state's lock by an input's listener on arrival or by the loop.
+  auto lockstep_step = [&]() -> bool {
+    while (auto in = lockstep.take_ready(next_k)) {
       const double t_plant = in->first.value.t;
       const double t = time_base.relative(t_plant);
       const stt::TubeSample sample = stage.Evaluate(tube_state, t, in->second.value.output);
@@ -261,24 +265,37 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const TubeGenera
       ++next_k;
       idle.fed();
     }
+    return true;
+  };
+  // Lockstep supervision, by the loop (a wake-up, every 50 ms) under the same lock before the
+  // step: the run's end, the idle watchdog, a lost writer, the health report. False ends the loop.
+  auto lockstep_supervise = [&]() -> bool {
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) return false;
+    lockstep_step();  // what arrived while the loop held the step
     if (idle.expired()) {
       log.error("fault: no input for {:.1f} s (plant or tracker gone?)", idle.idle_s());
       code = kExitFault;
-      break;
+      return false;
     }
     // A writer gone after the run's end event is the normal end, not a fault.
     if (states.writer_lost() || estimates.writer_lost()) {
-      if (TakeRunEnded(common.events, common.drops, log)) break;
+      if (TakeRunEnded(common.events, common.drops, log)) return false;
       log.error("fault: {} lost its liveliness (process gone)",
                 states.writer_lost() ? "the plant state's writer" : "the estimates' writer");
       code = kExitFault;
-      break;
+      return false;
     }
     common.report.input_age = idle.idle_s();
     common.report.state = HealthState::kRunning;
     common.report.dropped = common.drops.total() + states.rejected() + estimates.rejected();
     common.report.deadline_missed = states.deadline_missed() + estimates.deadline_missed();
     common.health.update(common.report, stamp, next_k);
+    return true;
+  };
+  if (!rt) {
+    RunStepOnArrival(on_state, wake, std::chrono::milliseconds(50), lockstep_step,
+                     lockstep_supervise);
+    log.info("lockstep steps run by an input's listener on arrival: {}", on_state.listener_runs());
   }
   common.health.finish(common.report, code, stamp, next_k);
   log.info("published {} tube samples, dropped {} messages", common.report.processed,

@@ -3,10 +3,10 @@
 // on rt/stt/obstacle_measurements on the plant's clock. A robot setup replaces it by motion
 // capture or perception on the same topic.
 // Lockstep: one batch per plant state, with the state's seq and stamp (the lockstep join of the
-// stack includes this step: the tracker, hence the tube of step k, waits for it). Realtime:
-// event-driven, one batch for each new plant state, on its arrival, made on the state reader's
-// listener thread (stt::dds::StepOnArrival; the loop's thread only when it held the step); a
-// state its adapter refuses never reaches the mailbox, so a writer of garbage on
+// stack includes this step: the tracker, hence the tube of step k, waits for it). Realtime: one
+// batch for each new plant state. Both event-driven, on the state's arrival, made on the state
+// reader's listener thread (stt::dds::StepOnArrival; the loop's thread only when it held the step);
+// a state its adapter refuses never reaches the mailbox, so a writer of garbage on
 // rt/stt/plant_state neither displaces the plant's newest state nor runs a step.
 // The obstacles move from the run's time origin (stt::RunTimeBase: any epoch of the plant's
 // clock); the noise of a batch is keyed by its seq, as stt-sim keys it by the step k.
@@ -31,12 +31,12 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptio
   const int n = scenario.dimension;
   using StateReader = Reader<msg::PlantState, msg::PlantStatePubSubType>;
   Participant participant(kWorldNode, o.domain);
-  InputSignal wake;        // realtime: wakes the loop when the listener could not step
-  StepOnArrival on_state;  // realtime: the state listener measures on arrival (set below)
+  InputSignal wake;        // wakes the loop when the listener could not step
+  StepOnArrival on_state;  // the state listener measures on arrival (set below)
   StateReader states(participant, kPlantStateTopic,
                      QosProfileName(kPlantStateTopic, rt, Endpoint::kReader),
                      rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue, &wake,
-                     AcceptedByAdapter<msg::PlantState>(n), rt ? &on_state : nullptr);
+                     AcceptedByAdapter<msg::PlantState>(n), &on_state);
   Writer<msg::ObstacleMeasurements, msg::ObstacleMeasurementsPubSubType> measurements(
       participant, kObstacleMeasurementsTopic,
       QosProfileName(kObstacleMeasurementsTopic, rt, Endpoint::kWriter));
@@ -100,19 +100,27 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptio
     RunStepOnArrival(on_state, wake, kIdleWake, realtime_step,
                      [&] { return !TakeRunEnded(common.events, common.drops, log, &time_base); });
   }
-  while (!rt && !StopRequested()) {
-    if (TakeRunEnded(common.events, common.drops, log, &time_base)) break;
-    if (states.wait(0.05)) {
-      msg::PlantState m;
-      while (states.take(m)) process(m);
-    }
+  // Lockstep: every state in order, run under on_state's lock by the listener on arrival or by
+  // the loop.
+  msg::PlantState queued;  // lockstep: the state taken from the queue
+  auto lockstep_step = [&]() -> bool {
+    while (states.take(queued)) process(queued);
+    return true;
+  };
+  // Lockstep supervision, by the loop (a wake-up, every kIdleWake) under the same lock before the
+  // step: the run's end, the idle watchdog, the health report. False ends the loop.
+  auto lockstep_supervise = [&]() -> bool {
+    if (TakeRunEnded(common.events, common.drops, log, &time_base)) return false;
+    lockstep_step();  // what arrived while the loop held the step
     if (idle.expired()) {
       log.error("fault: no plant state for {:.1f} s (plant gone?)", idle.idle_s());
       code = kExitFault;
-      break;
+      return false;
     }
     report_health();
-  }
+    return true;
+  };
+  if (!rt) RunStepOnArrival(on_state, wake, kIdleWake, lockstep_step, lockstep_supervise);
   common.health.finish(common.report, code, stamp, seq);
   log.info("published {} measurement batches, dropped {}", common.report.processed,
            common.drops.total());

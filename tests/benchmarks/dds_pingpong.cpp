@@ -279,10 +279,15 @@ class Pinger final : public fdds::DataReaderListener {
 struct Stats {
   std::size_t count = 0;
   double mean = 0, p50 = 0, p99 = 0, max = 0;  // us
+  // Samples of at least one ping period: a stack at that rate would have taken its next step
+  // before this answer came (the raw counterpart of a state the plant finds unanswered).
+  std::size_t at_least_period = 0;
 };
 
-// Nearest-rank percentiles over the measured samples (index >= from), scaled by `scale`.
-Stats Summarize(const std::vector<std::int64_t>& v, std::size_t from, double scale) {
+// Nearest-rank percentiles over the measured samples (index >= from), scaled by `scale`;
+// `period_us` is the ping period.
+Stats Summarize(const std::vector<std::int64_t>& v, std::size_t from, double scale,
+                double period_us) {
   std::vector<double> x;
   for (std::size_t i = from; i < v.size(); ++i)
     if (v[i] >= 0) x.push_back(static_cast<double>(v[i]) * 1e-3 * scale);
@@ -300,6 +305,8 @@ Stats Summarize(const std::vector<std::int64_t>& v, std::size_t from, double sca
   s.p50 = rank(0.50);
   s.p99 = rank(0.99);
   s.max = x.back();
+  s.at_least_period =
+      static_cast<std::size_t>(x.end() - std::lower_bound(x.begin(), x.end(), period_us));
   return s;
 }
 
@@ -364,10 +371,11 @@ int RunPing(const Options& o) {
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       pinger.detach();
       const auto w = static_cast<std::size_t>(o.warmup);
-      const Stats half = Summarize(pinger.rtt(), w, 0.5);
-      const Stats rtt = Summarize(pinger.rtt(), w, 1.0);
-      const Stats ow_ping = Summarize(pinger.ping_way(), w, 1.0);
-      const Stats ow_pong = Summarize(pinger.pong_way(), w, 1.0);
+      const double period_us = 1e6 / o.rate_hz;
+      const Stats half = Summarize(pinger.rtt(), w, 0.5, period_us);
+      const Stats rtt = Summarize(pinger.rtt(), w, 1.0, period_us);
+      const Stats ow_ping = Summarize(pinger.ping_way(), w, 1.0, period_us);
+      const Stats ow_pong = Summarize(pinger.pong_way(), w, 1.0, period_us);
       const std::size_t ping_bytes = msg::PlantState::getCdrSerializedSize(ping) + 4;
       const std::size_t pong_bytes = msg::Command::getCdrSerializedSize(MakePong(o.dim)) + 4;
       std::printf(
@@ -378,6 +386,8 @@ int RunPing(const Options& o) {
           kPongReader, o.dim, ping_bytes, pong_bytes, static_cast<long long>(o.samples), o.rate_hz,
           static_cast<long long>(o.warmup), rtt.count,
           static_cast<std::size_t>(o.samples) - rtt.count);
+      std::printf("round trips of at least one period (%.0f us): %zu of %zu\n", period_us,
+                  rtt.at_least_period, rtt.count);
       std::printf("%-14s %8s %9s %9s %9s %9s\n", "metric", "count", "mean_us", "p50_us", "p99_us",
                   "max_us");
       const std::pair<const char*, const Stats*> rows[] = {
@@ -396,11 +406,9 @@ int RunPing(const Options& o) {
         j["pong_bytes"] = pong_bytes;
         j["answered"] = rtt.count;
         for (const auto& [name, s] : rows) {
-          j[name] = {{"count", s->count},
-                     {"mean", s->mean},
-                     {"p50", s->p50},
-                     {"p99", s->p99},
-                     {"max", s->max}};
+          j[name] = {{"count", s->count}, {"mean", s->mean},
+                     {"p50", s->p50},     {"p99", s->p99},
+                     {"max", s->max},     {"at_least_period", s->at_least_period}};
         }
         stt::WriteFileWhole(o.json, j.dump(2) + "\n");
       }

@@ -15,7 +15,8 @@ endif()
 
 stt_add_test(stt_dds_adapters_test adapters_test.cpp)
 # The service skeleton's middleware-free pieces.
-stt_add_test(stt_dds_skeleton_test seq_join_test.cpp realtime_buffer_test.cpp input_watch_test.cpp)
+stt_add_test(stt_dds_skeleton_test seq_join_test.cpp realtime_buffer_test.cpp input_watch_test.cpp
+             latency_histogram_test.cpp)
 target_include_directories(stt_dds_skeleton_test PRIVATE ${PROJECT_SOURCE_DIR}/services/dds_common/include)
 target_link_libraries(stt_dds_skeleton_test PRIVATE Threads::Threads)
 target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)

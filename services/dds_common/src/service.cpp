@@ -275,10 +275,8 @@ void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
                       StepOnArrival::Step step, const std::function<bool()>& keep_going) {
   const StepScope scope(on_arrival, std::move(step));
   std::uint64_t seen = wake.generation();
-  while (!StopRequested()) {
-    seen = wake.wait(seen, supervise_period);
-    if (!on_arrival.run(keep_going)) break;
-  }
+  // A first pass at once: inputs that arrived before the step was set woke nobody.
+  while (!StopRequested() && on_arrival.run(keep_going)) seen = wake.wait(seen, supervise_period);
 }
 
 bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::logger& log,

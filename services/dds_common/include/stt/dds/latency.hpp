@@ -57,6 +57,16 @@ class LatencyHistogram {
     return max_us();
   }
 
+  // Samples of at least `us` microseconds (1 us bins: exact for a whole number of us below the
+  // histogram's maximum; every overflow sample counts for any `us` at or above it).
+  std::uint64_t count_at_least_us(std::int64_t us) const {
+    if (us <= 0) return count_;
+    const std::size_t first = std::min(static_cast<std::size_t>(us), bins_.size() - 1);
+    std::uint64_t n = 0;
+    for (std::size_t b = first; b < bins_.size(); ++b) n += bins_[b];
+    return n;
+  }
+
   // {"count": N, "mean": .., "p50": .., "p99": .., "max": .., "min": .., "overflow": N} in us;
   // null for the statistics of an empty histogram.
   nlohmann::ordered_json json() const {

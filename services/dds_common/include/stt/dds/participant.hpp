@@ -258,9 +258,10 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   // (or take()) and is counted in rejected(), so a writer of garbage cannot displace the newest
   // valid sample, however fast it publishes, nor become the followed writer. `accept` runs on
   // the thread that takes (the DDS listener thread in mailbox mode).
-  // Mailbox mode with `step`: after each new sample the listener thread runs the stage's step
-  // itself (StepOnArrival::try_run, never waiting) and notifies `wake` only when it could not
-  // (the loop's thread held the step): no thread hand-off on the sample's path.
+  // With `step`: after each new sample the listener thread runs the stage's step itself
+  // (StepOnArrival::try_run, never waiting) and notifies `wake` only when it could not (the
+  // loop's thread held the step): no thread hand-off on the sample's path. In mailbox mode the
+  // listener has put the sample in the mailbox first; in queue mode the step takes it.
   Reader(Participant& participant, const std::string& topic, const std::string& profile, Mode mode,
          InputSignal* wake = nullptr, std::function<bool(const Msg&)> accept = nullptr,
          StepOnArrival* step = nullptr)
@@ -275,7 +276,8 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
             std::chrono::duration<double>(GetParticipantSetup().writer_silence_s))) {
     eprosima::fastdds::dds::Topic* t =
         participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
-    reader_ = participant.create_reader(t, profile, mode == Mode::kMailbox ? this : nullptr);
+    reader_ = participant.create_reader(t, profile,
+                                        mode == Mode::kMailbox || step != nullptr ? this : nullptr);
   }
   ~Reader() override {
     if (reader_ != nullptr) reader_->set_listener(nullptr);
@@ -392,6 +394,11 @@ class Reader final : public Matchable, private eprosima::fastdds::dds::DataReade
   // DDS listener thread: takes into its own scratch sample (the listener's allocations never
   // reach the control thread) and hands it over through the mailbox.
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    if (mode_ == Mode::kQueue) {  // the step takes (queue mode has a listener only with a step)
+      if (step_ != nullptr && step_->try_run()) return;
+      if (wake_ != nullptr) wake_->notify();
+      return;
+    }
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&scratch_.msg, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data || !accepted(scratch_.msg) || !from_followed_writer(info)) continue;

@@ -155,14 +155,14 @@ using RunControlReader = Reader<stt_msgs::msg::RunControl, stt_msgs::msg::RunCon
 bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::logger& log,
                   RunTimeBase* time_base = nullptr);
 
-// The realtime loop of an event-driven stage whose input readers run `step` on each sample's
-// arrival (Reader with `on_arrival`, the listener's thread): sets the step for the loop's
-// lifetime and, until a stop request, waits for a wake-up (a sample the listener could not step,
-// a liveliness change, the step finishing) or `supervise_period`, then, under the step's lock,
-// asks `keep_going` (the run's end: false leaves the loop) and runs the step (supervision without
-// a new sample). The loop also ends once the step returned false (a fault), on whichever thread.
-// The step is cleared before this returns; a step that threw on the listener thread is thrown
-// here.
+// The loop of an event-driven stage (realtime or lockstep) whose input readers run `step` on
+// each sample's arrival (Reader with `on_arrival`, the listener's thread): sets the step for the
+// loop's lifetime and, at once and then after each wake-up (a sample the listener could not
+// step, a liveliness change, the step finishing) or `supervise_period`, until a stop request,
+// under the step's lock asks `keep_going` (the run's end, supervision: false leaves the loop)
+// and runs the step (what arrived while the loop held it, or supervision without a sample). The
+// loop also ends once the step returned false (a fault), on whichever thread. The step is cleared
+// before this returns; a step that threw on the listener thread is thrown here.
 void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
                       std::chrono::steady_clock::duration supervise_period,
                       StepOnArrival::Step step, const std::function<bool()>& keep_going);
@@ -259,6 +259,13 @@ class LockstepInputs {
 
   // Waits up to `wait_s` for the input still missing for step `seq` (the first stream's before
   // the second's), takes whatever arrived, and returns both inputs of step `seq` once complete.
+  // Takes whatever arrived, without waiting, and returns both inputs of step `seq` once complete
+  // (a step run on a listener thread on arrival, StepOnArrival).
+  std::optional<std::pair<First, Second>> take_ready(std::int64_t seq) {
+    drain(first_, [this](First v) { join_.push_first(v.meta.seq, std::move(v)); });
+    drain(second_, [this](Second v) { join_.push_second(v.meta.seq, std::move(v)); });
+    return join_.take(seq);
+  }
   std::optional<std::pair<First, Second>> next(std::int64_t seq, double wait_s) {
     if (!join_.has_first(seq)) {
       static_cast<void>(first_.wait(wait_s));  // both queues are drained either way
