@@ -274,9 +274,13 @@ void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
                       std::chrono::steady_clock::duration supervise_period,
                       StepOnArrival::Step step, const std::function<bool()>& keep_going) {
   const StepScope scope(on_arrival, std::move(step));
-  std::uint64_t seen = wake.generation();
-  // A first pass at once: inputs that arrived before the step was set woke nobody.
-  while (!StopRequested() && on_arrival.run(keep_going)) seen = wake.wait(seen, supervise_period);
+  // From generation 0: inputs that arrived before the step was set found no step and notified
+  // `wake` (their listener could not step them), so the first wait returns at once for them.
+  std::uint64_t seen = 0;
+  while (!StopRequested()) {
+    seen = wake.wait(seen, supervise_period);
+    if (!on_arrival.run(keep_going)) break;
+  }
 }
 
 bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::logger& log,

@@ -157,10 +157,11 @@ bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::log
 
 // The loop of an event-driven stage (realtime or lockstep) whose input readers run `step` on
 // each sample's arrival (Reader with `on_arrival`, the listener's thread): sets the step for the
-// loop's lifetime and, at once and then after each wake-up (a sample the listener could not
-// step, a liveliness change, the step finishing) or `supervise_period`, until a stop request,
-// under the step's lock asks `keep_going` (the run's end, supervision: false leaves the loop)
-// and runs the step (what arrived while the loop held it, or supervision without a sample). The
+// loop's lifetime and, after each wake-up (a sample the listener could not step, also one that
+// came before the step was set; a liveliness change; the step finishing) or `supervise_period`,
+// until a stop request, under the step's lock asks `keep_going` (the run's end, supervision:
+// false leaves the loop) and runs the step (what arrived while the loop held it, or supervision
+// without a sample). The
 // loop also ends once the step returned false (a fault), on whichever thread. The step is cleared
 // before this returns; a step that threw on the listener thread is thrown here.
 void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
