@@ -110,7 +110,7 @@ if [[ -n ${cyclic_pid} ]]; then
   wait "${cyclic_pid}" 2>/dev/null
   cyclic_pid=""
 fi
-echo "launch.sh exit ${stack_rc} (0 task met, 1 not met: expected for runs shorter than ~110 s), wall $(((t1 - t0) / 1000000)) ms"
+echo "launch.sh exit ${stack_rc} (0 task met, 3 task not met: expected for runs shorter than ~110 s), wall $(((t1 - t0) / 1000000)) ms"
 report="${out_root}/stack/stack_report.json"
 if [[ ! -f "${report}" ]]; then
   echo "bench_latency.sh: no stack_report.json; launch.log:" >&2
