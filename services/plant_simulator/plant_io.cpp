@@ -91,9 +91,10 @@ std::optional<ControlOutput> PlantIo::fresh_command(double stale_s, int dimensio
                                                     const Vec& tau_max) {
   const Latest<stt_msgs::msg::Command>* c = commands.latest();
   if (c == nullptr) return std::nullopt;
+  const auto now = std::chrono::steady_clock::now();
   latency.command_seen(*c);
-  latency.step_read(last_state_seq_, std::chrono::steady_clock::now());
-  if (Seconds(std::chrono::steady_clock::now() - c->arrival) > stale_s) return std::nullopt;
+  latency.step_read(last_state_seq_, now);
+  if (Seconds(now - c->arrival) > stale_s) return std::nullopt;
   if (c->count != last_command_count_) {
     last_command_count_ = c->count;
     last_command_ok_ = false;

@@ -161,9 +161,9 @@ bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::log
 // came before the step was set; a liveliness change; the step finishing) or `supervise_period`,
 // until a stop request, under the step's lock asks `keep_going` (the run's end, supervision:
 // false leaves the loop) and runs the step (what arrived while the loop held it, or supervision
-// without a sample). The
-// loop also ends once the step returned false (a fault), on whichever thread. The step is cleared
-// before this returns; a step that threw on the listener thread is thrown here.
+// without a sample). The loop also ends once the step returned false (a fault), on whichever
+// thread. The step is cleared before this returns; a step that threw on the listener thread is
+// thrown here.
 void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
                       std::chrono::steady_clock::duration supervise_period,
                       StepOnArrival::Step step, const std::function<bool()>& keep_going);
@@ -273,9 +273,7 @@ class LockstepInputs {
     } else if (!join_.has_second(seq)) {
       static_cast<void>(second_.wait(wait_s));
     }
-    drain(first_, [this](First v) { join_.push_first(v.meta.seq, std::move(v)); });
-    drain(second_, [this](Second v) { join_.push_second(v.meta.seq, std::move(v)); });
-    return join_.take(seq);
+    return take_ready(seq);
   }
   bool has_first(std::int64_t seq) const { return join_.has_first(seq); }
   bool has_second(std::int64_t seq) const { return join_.has_second(seq); }
