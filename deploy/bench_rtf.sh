@@ -16,7 +16,7 @@
 #   - RTF = sim_time / wall, for both: RTF(proc) = sim_time / wall(proc), RTF(loop) = sim_time /
 #     wall(loop). sim_time ends early once the state has settled in T (sim.settle_time).
 #   - reached, reach_time, max_tau_ratio are read from summary.json; "exit" is stt-sim's exit
-#     status (see services/stt_sim: 0 task met; 3 ran but the task was not met, e.g.
+#     status (see services/tools/stt_sim: 0 task met; 3 ran but the task was not met, e.g.
 #     |tau_i| > tau_max_i for the unbounded RT-STT baseline, which is expected; 1 infeasible
 #     design refused; 2 malformed scenario). The script fails only when a run leaves no
 #     summary.json.

@@ -1,7 +1,11 @@
-add_subdirectory(stt_check)
-add_subdirectory(stt_sim)
-add_subdirectory(stt_design)
-add_subdirectory(stt_campaign)
+# services/ by role: tools/ (offline and user tools), and with Fast DDS lib/ (the DDS and bag
+# libraries), stages/ (the stack's computing stages and the obstacle source), plants/ (the
+# simulated plant, the plant bridges and the plant-contract check), recording/ (record, inspect,
+# replay ROS 2 bags).
+add_subdirectory(tools/stt_check)
+add_subdirectory(tools/stt_sim)
+add_subdirectory(tools/stt_design)
+add_subdirectory(tools/stt_campaign)
 if(STT_BUILD_DDS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/dds_services.cmake)
 endif()

@@ -192,7 +192,7 @@
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability><liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration></liveliness></qos>
     </data_reader>
     <!-- rt/stt/tube_checkpoint: the realtime tube generator's checkpoint of its last tube, read
-         back by a restarted generator (services/tube_generator/checkpoint.hpp, docs/FAULTS.md):
+         back by a restarted generator (services/stages/tube_generator/checkpoint.hpp, docs/FAULTS.md):
          reliable, durability TRANSIENT in Fast DDS's SQLite persistence under a fixed persistence
          GUID (the process sets the file: one per run). The writer keeps 2 (a SIGKILL between the
          removal of the oldest row and the insertion of the new one leaves 1), the reader 1.

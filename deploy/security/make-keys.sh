@@ -31,7 +31,7 @@ shift
 days=365
 domain_min=0
 domain_max=232
-# The services' topics (services/*/main.cpp, services/plant_simulator/plant_io.cpp): NAME PUBLISH SUBSCRIBE.
+# The services' topics (services/*/main.cpp, services/plants/plant_simulator/plant_io.cpp): NAME PUBLISH SUBSCRIBE.
 identities=(
   "stt-plant-sim" "rt/stt/plant_state,rt/stt/sim_events,rt/stt/run_control,rt/stt/health" "rt/stt/command,rt/stt/tube,rt/stt/health"
   "stt-world" "rt/stt/obstacle_measurements,rt/stt/health" "rt/stt/plant_state,rt/stt/run_control"

@@ -17,7 +17,7 @@ stt_add_test(stt_dds_adapters_test adapters_test.cpp)
 # The service skeleton's middleware-free pieces.
 stt_add_test(stt_dds_skeleton_test seq_join_test.cpp realtime_buffer_test.cpp input_watch_test.cpp
              latency_histogram_test.cpp)
-target_include_directories(stt_dds_skeleton_test PRIVATE ${PROJECT_SOURCE_DIR}/services/dds_common/include)
+target_include_directories(stt_dds_skeleton_test PRIVATE ${PROJECT_SOURCE_DIR}/services/lib/dds/include)
 target_link_libraries(stt_dds_skeleton_test PRIVATE Threads::Threads)
 target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)
 # The participant options the services and the tools share (AddParticipantOptions).
@@ -47,8 +47,8 @@ target_compile_definitions(stt_dds_profiles_test PRIVATE STT_SOURCE_DIR="${PROJE
 add_test(NAME stt_dds_profiles COMMAND ${stt_guard} $<TARGET_FILE:stt_dds_profiles_test>)
 # The tube generator's persisted checkpoint across a restart (domain 191): run in the guard.
 add_executable(stt_dds_tube_checkpoint_test checkpoint_test.cpp
-                                            ${PROJECT_SOURCE_DIR}/services/tube_generator/checkpoint.cpp)
-target_include_directories(stt_dds_tube_checkpoint_test PRIVATE ${PROJECT_SOURCE_DIR}/services/tube_generator)
+                                            ${PROJECT_SOURCE_DIR}/services/stages/tube_generator/checkpoint.cpp)
+target_include_directories(stt_dds_tube_checkpoint_test PRIVATE ${PROJECT_SOURCE_DIR}/services/stages/tube_generator)
 target_link_libraries(stt_dds_tube_checkpoint_test PRIVATE stt_dds stt_stages GTest::gtest
                                                            GTest::gtest_main stt_warnings)
 target_compile_definitions(stt_dds_tube_checkpoint_test PRIVATE STT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,4 @@
-// The realtime stages' input supervision (services/dds_common, no middleware).
+// The realtime stages' input supervision (services/lib/dds, no middleware).
 #include "stt/dds/input_watch.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The latest-value hand-over of the realtime loops (services/dds_common, no middleware).
+// The latest-value hand-over of the realtime loops (services/lib/dds, no middleware).
 #include "stt/dds/realtime_buffer.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Realtime: a tube generator killed (SIGKILL) at about 3 s and restarted at once resumes from its
-# persisted checkpoint (rt/stt/tube_checkpoint, services/tube_generator/checkpoint.hpp), not from
+# persisted checkpoint (rt/stt/tube_checkpoint, services/stages/tube_generator/checkpoint.hpp), not from
 # the robot's position:
 #  - its log says "resuming a run in progress at t = T s from the checkpoint of t = T_ck s";
 #  - the checkpoint is a tube published before the kill (trace.csv has a centre within v_c --stale

@@ -1,4 +1,4 @@
-// The lockstep join of two streams by step number (services/dds_common, no middleware).
+// The lockstep join of two streams by step number (services/lib/dds, no middleware).
 #include "stt/dds/seq_join.hpp"
 
 #include <gtest/gtest.h>

@@ -453,7 +453,7 @@ class Replayer {
       std::cerr << "stt-replay: could not create the command/tube readers\n";
       return kExitFault;
     }
-    // The plant simulator's start condition (services/plant_simulator): its state matched by the
+    // The plant simulator's start condition (services/plants/plant_simulator): its state matched by the
     // tube generator and the controller, every other topic by a stage, the command and the tube
     // writers found; then a moment for the remaining matches of the topics read by several.
     const auto start = Clock::now();
