@@ -11,8 +11,22 @@ function(stt_add_test name)
                                              STT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # Label gtest: the GoogleTests start no DDS process; deploy/run-tests.sh runs them sanitized
   # (target stt_gtests builds them all).
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gtest)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gtest RESOURCE_GROUPS cpus:1)
   set_property(GLOBAL APPEND PROPERTY STT_GTEST_TARGETS ${name})
+endfunction()
+
+# Every test of the calling directory that declares no RESOURCE_GROUPS takes one of the "cpus"
+# slots of tests/ctest_resources.json (deploy/run-tests.sh: 4 slots for the 2 cores; see
+# tests/services/CMakeLists.txt, "Scheduling"). Called last in each tests/ CMakeLists.txt that
+# adds tests with add_test; stt_add_test's GoogleTests declare theirs when discovered.
+function(stt_test_resources)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS tests)
+    get_test_property(${test} RESOURCE_GROUPS groups)
+    if(NOT groups)
+      set_tests_properties(${test} PROPERTIES RESOURCE_GROUPS cpus:1)
+    endif()
+  endforeach()
 endfunction()
 
 add_subdirectory(common/core)

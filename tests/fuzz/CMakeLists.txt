@@ -32,6 +32,7 @@ stt_add_fuzz_target(scenario SOURCES fuzz_scenario.cpp LIBS stt_scenario
                     SEEDS ${PROJECT_SOURCE_DIR}/deploy/scenarios ${PROJECT_SOURCE_DIR}/tests/data/scenarios)
 
 if(NOT STT_BUILD_DDS)
+  stt_test_resources()
   return()
 endif()
 
@@ -57,3 +58,4 @@ get_property(stt_fuzz_targets GLOBAL PROPERTY STT_FUZZ_TARGETS)
 if(stt_fuzz_targets)
   add_custom_target(stt_fuzz_all DEPENDS ${stt_fuzz_targets})
 endif()
+stt_test_resources()

@@ -7,3 +7,4 @@ add_test(NAME stt_msgs_package_is_well_formed
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/package_test.py
                  ${PROJECT_SOURCE_DIR}/idl --mutations --ament-cmake)
 set_tests_properties(stt_msgs_package_is_well_formed PROPERTIES TIMEOUT 120)
+stt_test_resources()

@@ -10,6 +10,7 @@ add_test(NAME stt_processes_lib
 set_tests_properties(stt_processes_lib PROPERTIES TIMEOUT 60)
 
 if(NOT STT_BUILD_DDS)
+  stt_test_resources()
   return()
 endif()
 
@@ -59,8 +60,7 @@ set(stt_env STT_BIN_DIR=${PROJECT_BINARY_DIR}/bin STT_SOURCE_DIR=${PROJECT_SOURC
 function(stt_add_stack_test name domain script timeout)
   add_test(NAME ${name}
            COMMAND ${stt_guard} bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${domain} ${ARGN})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${stt_env}" TIMEOUT ${timeout}
-                                          RESOURCE_LOCK stt_dds_cpu)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${stt_env}" TIMEOUT ${timeout})
 endfunction()
 
 stt_add_stack_test(stt_dds_lockstep_equality 61 lockstep_equality.sh 900)
@@ -170,10 +170,11 @@ stt_add_stack_test(stt_dds_lossy_10_lockstep_trace_is_bit_identical 140 lossy_ne
                    lockstep)
 stt_add_stack_test(stt_dds_lossy_25_lockstep_trace_is_bit_identical 141 lossy_network.sh 600 25
                    lockstep)
+# (the short realtime scenario: the task is met in about 11.5 s of wall time)
 stt_add_stack_test(stt_dds_lossy_10_realtime_meets_the_2d_case 142 lossy_network.sh 1000 10
-                   realtime)
+                   realtime ${CMAKE_CURRENT_SOURCE_DIR}/data/realtime_short.yaml)
 stt_add_stack_test(stt_dds_lossy_25_realtime_meets_the_2d_case 143 lossy_network.sh 1000 25
-                   realtime)
+                   realtime ${CMAKE_CURRENT_SOURCE_DIR}/data/realtime_short.yaml)
 # A realtime run while busy loops saturate every core: only braking, no bound violated.
 stt_add_stack_test(stt_dds_realtime_under_cpu_load_only_brakes 144 cpu_load.sh 600)
 set_tests_properties(stt_dds_lossy_10_realtime_meets_the_2d_case
@@ -185,7 +186,8 @@ add_subdirectory(bag)
 # Garbage flood on rt/stt/plant_state during a realtime run (docs/FUZZING.md).
 add_executable(stt_flood_plant_state flood_plant_state.cpp)
 target_link_libraries(stt_flood_plant_state PRIVATE stt_dds stt_warnings)
-stt_add_stack_test(stt_dds_flood_plant_state 160 flood.sh 1000 $<TARGET_FILE:stt_flood_plant_state>)
+stt_add_stack_test(stt_dds_flood_plant_state 160 flood.sh 1000 $<TARGET_FILE:stt_flood_plant_state>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/realtime_short.yaml)
 set_tests_properties(stt_dds_flood_plant_state PROPERTIES LABELS long)
 
 # The realtime runs held to the un-degraded guarantee (the funnel, the lockstep run's bounds, the
@@ -195,3 +197,22 @@ set_tests_properties(stt_dds_flood_plant_state PROPERTIES LABELS long)
 set_tests_properties(stt_dds_realtime_2d stt_dds_realtime_tube_checkpoint_resume
                      stt_dds_security_realtime_tube_checkpoint_resume stt_dds_flood_plant_state
                      PROPERTIES RUN_SERIAL TRUE)
+
+# Scheduling (deploy/run-tests.sh runs ctest with tests/ctest_resources.json: 4 "cpus" slots for
+# the 2 cores). A lockstep stack test takes 1 slot: its processes wait on each other's samples
+# more than they compute, and its trace does not depend on timing, so several run at once. A
+# realtime stack test (1 kHz loops that must get a core when they wake) takes 3, so at most one
+# other test runs beside it, and the lock keeps realtime stacks apart also when ctest is run
+# without the resource file. The tests above that are RUN_SERIAL run alone.
+set(stt_realtime_stack_tests
+    stt_dds_realtime_2d stt_dds_kill_restart stt_dds_realtime_tube_checkpoint_resume
+    stt_dds_security_realtime_tube_checkpoint_resume stt_dds_realtime_liveliness
+    stt_dds_realtime_tracker_loss stt_dds_diffdrive_run stt_dds_diffdrive_run_with_odometry_faults
+    stt_dds_diffdrive_watchdog stt_dds_ros_types_capture stt_dds_plant_check
+    stt_dds_kill_realtime_tracker stt_dds_kill_realtime_tube stt_dds_kill_realtime_controller
+    stt_dds_kill_realtime_plant stt_dds_lossy_10_realtime_meets_the_2d_case
+    stt_dds_lossy_25_realtime_meets_the_2d_case stt_dds_realtime_under_cpu_load_only_brakes
+    stt_dds_flood_plant_state)
+set_tests_properties(${stt_realtime_stack_tests} PROPERTIES RESOURCE_GROUPS cpus:3
+                                                            RESOURCE_LOCK stt_dds_cpu)
+stt_test_resources()

@@ -22,3 +22,4 @@ add_test(NAME scenario_doc_is_current
          COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:stt_scenario_doc>
                  -DDOC=${PROJECT_SOURCE_DIR}/docs/SCENARIO.md -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_doc/check_doc.cmake)
+stt_test_resources()

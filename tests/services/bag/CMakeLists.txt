@@ -27,8 +27,7 @@ set(bag_env ${stt_env} STT_BAG_PLANT_STATES=$<TARGET_FILE:stt_bag_plant_states>
 function(stt_add_bag_test name domain script timeout)
   add_test(NAME ${name}
            COMMAND ${stt_guard} bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${domain} ${ARGN})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${bag_env}" TIMEOUT ${timeout}
-                                          RESOURCE_LOCK stt_dds_cpu)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${bag_env}" TIMEOUT ${timeout})
 endfunction()
 
 # A lockstep run of the 2-D case study recorded; counts equal the steps, plant states equal
@@ -51,3 +50,6 @@ stt_add_bag_test(stt_bag_stall_loss 116 stall_loss.sh 600)
 stt_add_bag_test(stt_bag_foxglove_reader 114 foxglove_reader.sh 600
                  ${CMAKE_CURRENT_SOURCE_DIR}/../bag_reader)
 set_tests_properties(stt_bag_foxglove_reader PROPERTIES SKIP_RETURN_CODE 77)
+# A realtime run (tests/services/CMakeLists.txt, "Scheduling").
+set_tests_properties(stt_bag_stall_loss PROPERTIES RESOURCE_GROUPS cpus:3 RESOURCE_LOCK stt_dds_cpu)
+stt_test_resources()

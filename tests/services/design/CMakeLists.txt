@@ -12,3 +12,4 @@ add_test(NAME stt_designed_scenarios
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/designed_scenarios.sh
                  $<TARGET_FILE:stt_check_tool> $<TARGET_FILE:stt_sim_tool> ${PROJECT_SOURCE_DIR})
 set_tests_properties(stt_designed_scenarios PROPERTIES TIMEOUT 900)
+stt_test_resources()
