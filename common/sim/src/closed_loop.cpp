@@ -21,32 +21,47 @@ StepRecord MakeStepRecord(std::int64_t k, const PlantState& state, const TubeSam
   return record;
 }
 
+TubeChain::TubeChain(const Scenario& scenario)
+    : scenario_(scenario),
+      tracker_(scenario),
+      tube_(scenario),
+      initial_(InitialObstacles(scenario)),
+      tube_state_(tube_.InitialState()) {}
+
+TubeChain::Step TubeChain::evaluate(std::int64_t k, double dt_s) {
+  Step out;
+  out.t = StepTime(k, dt_s);
+  out.truth = TrueObstaclesAt(initial_, out.t);
+  TrackerStage::Result tracked =
+      tracker_.Step(tracks_,
+                    MeasureObstacles(out.truth, out.t, k, scenario_.obstacles.measurement_noise,
+                                     scenario_.obstacles.measurement_seed),
+                    out.t);
+  tracks_ = std::move(tracked.tracks);
+  out.tube = tube_.Evaluate(tube_state_, out.t, tracked.estimates);
+  return out;
+}
+
+void TubeChain::advance(const TubeSample& sample, double dt_s) {
+  tube_state_ = tube_.Advance(tube_state_, sample, dt_s);
+}
+
 RunSummary RunClosedLoop(const Scenario& scenario, RunRecorder& recorder,
                          const ClosedLoopCallbacks& callbacks) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double dt = scenario.sim.dt;
   const std::int64_t progress_every = std::max<std::int64_t>(1, recorder.last_step() / 100);
 
-  const TrackerStage tracker(scenario);
-  const TubeStage tube(scenario);
+  TubeChain chain(scenario);
   const ControllerStage controller(scenario);
   const std::unique_ptr<plant::Plant> plant = plant::MakePlant(scenario.plant, scenario.dimension);
-  const std::vector<Obstacle> initial = InitialObstacles(scenario);
 
-  TrackerState tracks;
-  TubeState tube_state = tube.InitialState();
   for (std::int64_t k = 0;; ++k) {
-    const double t = StepTime(k, dt);
-    const std::vector<Obstacle> truth = TrueObstaclesAt(initial, t);
-    TrackerStage::Result tracked =
-        tracker.Step(tracks,
-                     MeasureObstacles(truth, t, k, scenario.obstacles.measurement_noise,
-                                      scenario.obstacles.measurement_seed),
-                     t);
-    tracks = std::move(tracked.tracks);
-    const TubeSample sample = tube.Evaluate(tube_state, t, tracked.estimates);
+    const TubeChain::Step step = chain.evaluate(k, dt);
+    const std::vector<Obstacle>& truth = step.truth;
+    const TubeSample& sample = step.tube;
     PlantState state = plant->state();
-    state.t = t;
+    state.t = step.t;
     const ControlOutput control = controller.Step(state, sample);
     const StepRecord record = MakeStepRecord(k, state, sample, control, truth, *plant);
 
@@ -60,7 +75,7 @@ RunSummary RunClosedLoop(const Scenario& scenario, RunRecorder& recorder,
     if (done) break;
 
     plant->step(control.tau, dt);
-    tube_state = tube.Advance(tube_state, sample, dt);
+    chain.advance(sample, dt);
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -446,36 +446,25 @@ SearchSpace MakeSearchSpace(const Scenario& input, double spread) {
 }
 
 TubeRun RunTube(const Scenario& scenario, double dt_s, double cap_s) {
-  const TrackerStage tracker(scenario);
-  const TubeStage tube(scenario);
-  const std::vector<Obstacle> initial = InitialObstacles(scenario);
+  TubeChain chain(scenario);
   const std::int64_t last = static_cast<std::int64_t>(std::ceil(cap_s / dt_s - 1e-9));
-  TrackerState tracks;
-  TubeState state = tube.InitialState();
   TubeRun out;
   for (std::int64_t k = 0;; ++k) {
-    const double t = StepTime(k, dt_s);
-    const std::vector<Obstacle> truth = TrueObstaclesAt(initial, t);
-    TrackerStage::Result tracked =
-        tracker.Step(tracks,
-                     MeasureObstacles(truth, t, k, scenario.obstacles.measurement_noise,
-                                      scenario.obstacles.measurement_seed),
-                     t);
-    tracks = std::move(tracked.tracks);
-    const TubeSample sample = tube.Evaluate(state, t, tracked.estimates);
+    const TubeChain::Step step = chain.evaluate(k, dt_s);
+    const TubeSample& sample = step.tube;
     out.steps = k + 1;
     out.distance_left = (sample.center - scenario.tube.target).norm();
     const bool inside = out.distance_left <= scenario.target_set.radius;
-    if (inside && !out.center_in_target) out.center_entry_time = t;
+    if (inside && !out.center_in_target) out.center_entry_time = step.t;
     if (!inside) out.center_entry_time = -1.0;
     out.center_in_target = inside;
     if (sample.reached) {
       out.reached = true;
-      out.reach_time = t;
+      out.reach_time = step.t;
       return out;
     }
     if (k >= last || !sample.center.allFinite()) return out;
-    state = tube.Advance(state, sample, dt_s);
+    chain.advance(sample, dt_s);
   }
 }
 

@@ -23,6 +23,32 @@ StepRecord MakeStepRecord(std::int64_t k, const PlantState& state, const TubeSam
                           const ControlOutput& control, const std::vector<Obstacle>& truth,
                           const plant::Plant& plant);
 
+// The stages upstream of the controller, in the lockstep order of one step: the true obstacles
+// at t_k, measured (the scenario's noise and seed), tracked, and the tube evaluated at t_k. The
+// tracks and the tube's state are this chain's; RunClosedLoop and stt-design's tube-only runs
+// (RunTube) both step it.
+class TubeChain {
+ public:
+  explicit TubeChain(const Scenario& scenario);
+  struct Step {
+    double t = 0.0;               // s, StepTime(k, dt)
+    std::vector<Obstacle> truth;  // the true obstacles at t
+    TubeSample tube;              // Gamma(t)
+  };
+  // Step k at step size dt_s (the tracks move on to t_k).
+  Step evaluate(std::int64_t k, double dt_s);
+  // After step k: the tube's centre advanced by dt_s with the rate of `sample`.
+  void advance(const TubeSample& sample, double dt_s);
+
+ private:
+  const Scenario& scenario_;
+  TrackerStage tracker_;
+  TubeStage tube_;
+  std::vector<Obstacle> initial_;
+  TrackerState tracks_;
+  TubeState tube_state_;
+};
+
 struct ClosedLoopCallbacks {
   // Called for every step after it was recorded. May be empty.
   std::function<void(const StepRecord&, const std::vector<Obstacle>& truth)> on_step;
