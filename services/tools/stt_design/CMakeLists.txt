@@ -14,6 +14,9 @@ target_include_directories(stt_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                       PRIVATE ${STT_NLOPT_CXX_INCLUDE})
 target_link_libraries(stt_design PUBLIC stt_sim PRIVATE ${stt_nlopt} yaml-cpp stt_warnings)
 
+add_library(stt_design_command design_tool.cpp)
+target_link_libraries(stt_design_command PUBLIC stt_design stt_scenario PRIVATE stt_warnings)
+
 add_executable(stt_design_tool main.cpp)
 set_target_properties(stt_design_tool PROPERTIES OUTPUT_NAME stt-design RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(stt_design_tool PRIVATE stt_design stt_scenario CLI11::CLI11 stt_warnings)
+target_link_libraries(stt_design_tool PRIVATE stt_design_command CLI11::CLI11 stt_warnings)

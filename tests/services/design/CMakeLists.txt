@@ -12,3 +12,7 @@ add_test(NAME stt_designed_scenarios
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/designed_scenarios.sh
                  $<TARGET_FILE:stt_check_tool> $<TARGET_FILE:stt_sim_tool> ${PROJECT_SOURCE_DIR})
 set_tests_properties(stt_designed_scenarios PROPERTIES TIMEOUT 900)
+
+# The command's texts and choice (no search).
+stt_add_test(stt_design_tool_test design_tool_test.cpp)
+target_link_libraries(stt_design_tool_test PRIVATE stt_design_command)
