@@ -181,6 +181,8 @@ set_tests_properties(stt_dds_lossy_10_realtime_meets_the_2d_case
                      stt_dds_realtime_under_cpu_load_only_brakes PROPERTIES LABELS long)
 # Recording and replay (ROS 2 bags): tests/services/bag, domains 110-119.
 add_subdirectory(bag)
+# The recording tools' libraries (no DDS entity).
+add_subdirectory(recording)
 
 # Garbage flood on rt/stt/plant_state during a realtime run (docs/FUZZING.md).
 add_executable(stt_flood_plant_state flood_plant_state.cpp)

@@ -11,7 +11,8 @@
 
 namespace {
 
-constexpr int kExitConfig = 2, kExitBadBag = 5;
+constexpr int kExitConfig = 2;
+using stt::bag::kExitBadBag;
 
 std::string Size(std::uint64_t bytes) {
   char buf[64];

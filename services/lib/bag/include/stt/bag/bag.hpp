@@ -21,6 +21,10 @@ struct sqlite3_stmt;
 
 namespace stt::bag {
 
+// The exit code of the bag tools (stt-bag, stt-replay) when the bag cannot be read; the codes
+// below it are the run's (stt/run.hpp).
+inline constexpr int kExitBadBag = 5;
+
 // A bag that cannot be read or written: the message names the file and what is wrong.
 class BagError : public std::runtime_error {
  public:
