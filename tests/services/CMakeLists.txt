@@ -24,7 +24,7 @@ target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)
 stt_add_test(stt_dds_participant_options_test participant_options_test.cpp)
 target_link_libraries(stt_dds_participant_options_test PRIVATE stt_dds)
 stt_add_test(stt_topic_format_test topic_format_test.cpp)
-target_link_libraries(stt_topic_format_test PRIVATE stt_topic_format stt_dds)
+target_link_libraries(stt_topic_format_test PRIVATE stt_topic_commands)
 
 set(STT_NO_OFFHOST "$ENV{STT_NO_OFFHOST}"
     CACHE FILEPATH "Loopback guard wrapped around every DDS test (empty: none)")
