@@ -25,6 +25,9 @@ stt_add_test(stt_dds_participant_options_test participant_options_test.cpp)
 target_link_libraries(stt_dds_participant_options_test PRIVATE stt_dds)
 stt_add_test(stt_topic_format_test topic_format_test.cpp)
 target_link_libraries(stt_topic_format_test PRIVATE stt_topic_commands)
+# stt-plant-check's rules without DDS (the check itself: plant_check.sh).
+stt_add_test(stt_plant_check_test plant_check_test.cpp)
+target_link_libraries(stt_plant_check_test PRIVATE stt_plant_check_lib)
 
 set(STT_NO_OFFHOST "$ENV{STT_NO_OFFHOST}"
     CACHE FILEPATH "Loopback guard wrapped around every DDS test (empty: none)")
