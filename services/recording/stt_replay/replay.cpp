@@ -412,11 +412,49 @@ class Replayer {
     return s.current_count;
   }
 
+  // What a lockstep replay takes from the bag: the topics, and the recorded outputs and obstacle
+  // measurements by step.
+  struct LockstepRecording {
+    const stt::bag::TopicInfo* state = nullptr;
+    const stt::bag::TopicInfo* command = nullptr;
+    const stt::bag::TopicInfo* tube = nullptr;
+    const stt::bag::TopicInfo* measurements = nullptr;  // optional
+    std::map<std::int64_t, stt_msgs::msg::Command> commands;
+    std::map<std::int64_t, stt_msgs::msg::Tube> tubes;
+    std::map<std::int64_t, std::vector<std::vector<std::uint8_t>>> measurement_batches;
+  };
+
   int lockstep() {
+    LockstepRecording rec;
+    if (const int code = load_lockstep_recording(rec); code != kExitOk) return code;
+    // The plant's side is everything the stages under test do not publish themselves: the plant
+    // state, the obstacle measurements, the sim events (and whatever else the recording has).
+    const std::set<std::string> stage_outputs = {
+        stt::bag::RosTopicName(stt::dds::kCommandTopic),
+        stt::bag::RosTopicName(stt::dds::kTubeTopic),
+        stt::bag::RosTopicName(stt::dds::kObstacleEstimatesTopic),
+        stt::bag::RosTopicName(stt::dds::kHealthTopic)};
+    for (const stt::bag::TopicInfo& t : bag_.topics()) {
+      if (t.message_count == 0 || stage_outputs.count(t.name) > 0) continue;
+      if (!add_writer(t, t.name)) return kExitFault;
+    }
+    fdds::DataReader* commands = reader(*rec.command);
+    fdds::DataReader* tubes = reader(*rec.tube);
+    if (commands == nullptr || tubes == nullptr) {
+      std::cerr << "stt-replay: could not create the command/tube readers\n";
+      return kExitFault;
+    }
+    if (!wait_for_stages(commands, tubes, rec.state->id)) return kExitFault;
+    if (!o_.quiet) std::cerr << "stt-replay: --lockstep: stages matched\n";
+    return step_through(rec, commands, tubes);
+  }
+
+  // The topics and the recorded outputs (kExitBadBag, said, when the bag is no lockstep run).
+  int load_lockstep_recording(LockstepRecording& rec) const {
     using stt::dds::kCommandTopic, stt::dds::kTubeTopic, stt::dds::kPlantStateTopic;
-    const stt::bag::TopicInfo* state = find(kPlantStateTopic);
-    const stt::bag::TopicInfo* command = find(kCommandTopic);
-    const stt::bag::TopicInfo* tube = find(kTubeTopic);
+    const stt::bag::TopicInfo* state = rec.state = find(kPlantStateTopic);
+    const stt::bag::TopicInfo* command = rec.command = find(kCommandTopic);
+    const stt::bag::TopicInfo* tube = rec.tube = find(kTubeTopic);
     std::string missing;
     for (const auto& [t, name] :
          {std::pair{state, kPlantStateTopic}, {command, kCommandTopic}, {tube, kTubeTopic}}) {
@@ -428,14 +466,11 @@ class Replayer {
                 << missing << ")\n";
       return kExitBadBag;
     }
-    // The recorded outputs, by seq.
-    std::map<std::int64_t, stt_msgs::msg::Command> rec_commands;
-    std::map<std::int64_t, stt_msgs::msg::Tube> rec_tubes;
     // stt-world's obstacle measurements of step k answer the plant state k; the recorder's
     // readers receive them in any order relative to the next state, so they are replayed by
     // their seq, right after the state of their step.
-    const stt::bag::TopicInfo* measurements = find(stt::dds::kObstacleMeasurementsTopic);
-    std::map<std::int64_t, std::vector<std::vector<std::uint8_t>>> rec_measurements;
+    const stt::bag::TopicInfo* measurements = rec.measurements =
+        find(stt::dds::kObstacleMeasurementsTopic);
     bool undecodable = false;
     bag_.for_each(0, INT64_MAX, [&](const stt::bag::BagMessage& m) {
       if (m.topic_id == command->id) {
@@ -444,14 +479,14 @@ class Replayer {
           undecodable = true;
           return false;
         }
-        rec_commands.emplace(c.seq(), c);
+        rec.commands.emplace(c.seq(), c);
       } else if (m.topic_id == tube->id) {
         stt_msgs::msg::Tube t;
         if (!Decode<stt_msgs::msg::Tube, stt_msgs::msg::TubePubSubType>(m.data, t)) {
           undecodable = true;
           return false;
         }
-        rec_tubes.emplace(t.seq(), t);
+        rec.tubes.emplace(t.seq(), t);
       } else if (measurements != nullptr && m.topic_id == measurements->id) {
         stt_msgs::msg::ObstacleMeasurements batch;
         if (!Decode<stt_msgs::msg::ObstacleMeasurements,
@@ -459,7 +494,7 @@ class Replayer {
           undecodable = true;
           return false;
         }
-        rec_measurements[batch.seq()].push_back(m.data);
+        rec.measurement_batches[batch.seq()].push_back(m.data);
       }
       return true;
     });
@@ -468,45 +503,43 @@ class Replayer {
                 << command->type << " / " << tube->type << " (recorded with other types?)\n";
       return kExitBadBag;
     }
-    // The plant's side is everything the stages under test do not publish themselves: the plant
-    // state, the obstacle measurements, the sim events (and whatever else the recording has).
-    const std::set<std::string> stage_outputs = {
-        stt::bag::RosTopicName(kCommandTopic), stt::bag::RosTopicName(kTubeTopic),
-        stt::bag::RosTopicName(stt::dds::kObstacleEstimatesTopic),
-        stt::bag::RosTopicName(stt::dds::kHealthTopic)};
-    for (const stt::bag::TopicInfo& t : bag_.topics()) {
-      if (t.message_count == 0 || stage_outputs.count(t.name) > 0) continue;
-      if (!add_writer(t, t.name)) return kExitFault;
-    }
-    fdds::DataReader* commands = reader(*command);
-    fdds::DataReader* tubes = reader(*tube);
-    if (commands == nullptr || tubes == nullptr) {
-      std::cerr << "stt-replay: could not create the command/tube readers\n";
-      return kExitFault;
-    }
-    // The plant simulator's start condition (services/plants/plant_simulator): its state matched by
-    // the tube generator and the controller, every other topic by a stage, the command and the tube
-    // writers found; then a moment for the remaining matches of the topics read by several.
+    return kExitOk;
+  }
+
+  // The plant simulator's start condition (services/plants/plant_simulator): its state matched by
+  // the tube generator and the controller, every other topic by a stage, the command and the tube
+  // writers found; then a moment for the remaining matches of the topics read by several. False,
+  // said, after --match-timeout or a stop request.
+  bool wait_for_stages(fdds::DataReader* commands, fdds::DataReader* tubes,
+                       std::int64_t state_id) const {
     const auto start = Clock::now();
     for (;;) {
       bool all = Matched(commands) >= 1 && Matched(tubes) >= 1;
       for (const auto& [id, out] : writers_) {
-        all = all && Matched(out.writer) >= (id == state->id ? 2 : 1);
+        all = all && Matched(out.writer) >= (id == state_id ? 2 : 1);
       }
       if (all) break;
-      if (stt::dds::StopRequested()) return kExitFault;
+      if (stt::dds::StopRequested()) return false;
       if (stt::dds::Seconds(Clock::now() - start) > o_.match_timeout) {
         std::cerr << "stt-replay: --lockstep: the tracker, tube generator and controller did not "
                      "all match within "
                   << o_.match_timeout << " s\n";
-        return kExitFault;
+        return false;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    if (!o_.quiet) std::cerr << "stt-replay: --lockstep: stages matched\n";
+    return true;
+  }
 
-    LockstepComparison comparison(std::move(rec_commands), std::move(rec_tubes), o_.tolerance);
+  // Publishes the plant's side step by step, awaits each step's command and tube and compares
+  // them with the recorded ones; the verdict's exit code.
+  int step_through(LockstepRecording& rec, fdds::DataReader* commands, fdds::DataReader* tubes) {
+    using stt::dds::kPlantStateTopic;
+    const stt::bag::TopicInfo* state = rec.state;
+    const stt::bag::TopicInfo* measurements = rec.measurements;
+
+    LockstepComparison comparison(std::move(rec.commands), std::move(rec.tubes), o_.tolerance);
     // The stages' answers, joined by step: step k is complete once its command and its tube came.
     stt::dds::SeqJoin<stt_msgs::msg::Command, stt_msgs::msg::Tube> answers;
     auto drain = [&] {
@@ -585,8 +618,8 @@ class Replayer {
       }
       pending = s.seq();
       if (measurements != nullptr) {
-        const auto batches = rec_measurements.find(*pending);
-        if (batches == rec_measurements.end()) return true;
+        const auto batches = rec.measurement_batches.find(*pending);
+        if (batches == rec.measurement_batches.end()) return true;
         for (const std::vector<std::uint8_t>& batch : batches->second) {
           if (!write(writers_.at(measurements->id).writer, batch)) {
             fault = "DDS refused a sample of " + measurements->name;
