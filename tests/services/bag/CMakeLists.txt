@@ -3,6 +3,9 @@
 # The recorder's loss count: gaps in each writer's sequence numbers.
 stt_add_test(stt_bag_seq_gaps_test seq_gaps_test.cpp)
 target_link_libraries(stt_bag_seq_gaps_test PRIVATE stt_bag)
+# What stt-bag info prints, of a bag written by the test.
+stt_add_test(stt_bag_info_test bag_info_test.cpp)
+target_link_libraries(stt_bag_info_test PRIVATE stt_bag)
 
 add_executable(stt_bag_plant_states plant_states.cpp)
 target_link_libraries(stt_bag_plant_states PRIVATE stt_bag stt_msgs stt_warnings)
