@@ -50,11 +50,11 @@ TEST(PlantCheckCommands, TheGarbageIsNonFiniteBeyondTheBoundOfTheWrongLengthOrFo
 
 TEST(PlantCheckTally, AnOptionalItemNotMetPassesARequiredOneFailsWithExit3) {
   ConformanceTally tally;
-  EXPECT_STREQ(tally.item(true, true, "a"), "PASS");
-  EXPECT_STREQ(tally.item(false, false, "b"), "NOT MET (optional)");
+  EXPECT_STREQ(tally.item(true, true), "PASS");
+  EXPECT_STREQ(tally.item(false, false), "NOT MET (optional)");
   EXPECT_EQ(tally.exit_code(), 0);
   EXPECT_EQ(tally.summary(), "PASS: 1 items passed, 0 failed, 1 optional items not met");
-  EXPECT_STREQ(tally.item(false, true, "c"), "FAIL");
+  EXPECT_STREQ(tally.item(false, true), "FAIL");
   EXPECT_EQ(tally.exit_code(), 3);
   EXPECT_EQ(tally.summary(), "FAIL: 1 items passed, 1 failed, 1 optional items not met");
 }

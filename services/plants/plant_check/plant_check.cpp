@@ -42,7 +42,7 @@ Vec UnitTowards(const Vec& from, const Vec& to) {
   return dir;
 }
 
-const char* ConformanceTally::item(bool ok, bool required, const std::string& /*what*/) {
+const char* ConformanceTally::item(bool ok, bool required) {
   if (ok) {
     ++passed_;
     return "PASS";
@@ -158,7 +158,7 @@ class Checker {
   }
 
   void item(bool ok, bool required, const std::string& what) {
-    const char* tag = tally_.item(ok, required, what);
+    const char* tag = tally_.item(ok, required);
     std::cout << tag << "  " << what << std::endl;
     log_.info("{} {}", tag, what);
   }

@@ -47,7 +47,7 @@ Vec UnitTowards(const Vec& from, const Vec& to);
 class ConformanceTally {
  public:
   // Counts the item; its tag ("PASS", "FAIL", "NOT MET (optional)").
-  const char* item(bool ok, bool required, const std::string& what);
+  const char* item(bool ok, bool required);
   // "PASS: 6 items passed, 0 failed, 1 optional items not met" (FAIL when one failed).
   std::string summary() const;
   int exit_code() const;
