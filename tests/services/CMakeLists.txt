@@ -25,7 +25,10 @@ target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)
 stt_add_test(stt_dds_participant_options_test participant_options_test.cpp)
 target_link_libraries(stt_dds_participant_options_test PRIVATE stt_dds)
 stt_add_test(stt_topic_format_test topic_format_test.cpp)
-target_link_libraries(stt_topic_format_test PRIVATE stt_topic_format stt_dds)
+target_link_libraries(stt_topic_format_test PRIVATE stt_topic_commands)
+# stt-plant-check's rules without DDS (the check itself: plant_check.sh).
+stt_add_test(stt_plant_check_test plant_check_test.cpp)
+target_link_libraries(stt_plant_check_test PRIVATE stt_plant_check_lib)
 
 set(STT_NO_OFFHOST "$ENV{STT_NO_OFFHOST}"
     CACHE FILEPATH "Loopback guard wrapped around every DDS test (empty: none)")
@@ -182,6 +185,8 @@ set_tests_properties(stt_dds_lossy_10_realtime_meets_the_2d_case
                      stt_dds_realtime_under_cpu_load_only_brakes PROPERTIES LABELS long)
 # Recording and replay (ROS 2 bags): tests/services/bag, domains 110-119.
 add_subdirectory(bag)
+# The recording tools' libraries (no DDS entity).
+add_subdirectory(recording)
 
 # Garbage flood on rt/stt/plant_state during a realtime run (docs/FUZZING.md).
 add_executable(stt_flood_plant_state flood_plant_state.cpp)
