@@ -13,4 +13,5 @@ target_link_libraries(stt_dds PUBLIC stt_msgs stt_core stt_scenario stt_run fast
                                      CLI11::CLI11 Threads::Threads
                               PRIVATE stt_warnings OpenSSL::Crypto)
 target_compile_definitions(stt_dds PRIVATE
-  STT_DEFAULT_PROFILE="${PROJECT_SOURCE_DIR}/deploy/profiles/loopback.xml")
+  STT_DEFAULT_PROFILE="${PROJECT_SOURCE_DIR}/deploy/profiles/loopback.xml"
+  STT_ENDPOINT_PROFILE="${PROJECT_SOURCE_DIR}/deploy/profiles/endpoints.xml")

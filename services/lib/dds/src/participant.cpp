@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <thread>
 
+#include <tinyxml2.h>
+
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
@@ -40,6 +42,56 @@ std::string RealPath(const std::string& path) {
   return out;
 }
 
+// The lossy test transport: a reliable endpoint repairs a lost sample within a few ms instead
+// of Fast DDS's defaults (heartbeat every 3 s, answers after 5 ms), which would stall a lockstep
+// step for seconds. Only with ParticipantSetup::lossy_udp_drop_percent >= 0; the profiles' QoS
+// (deploy/profiles/endpoints.xml) is otherwise used as loaded.
+void TuneForLossyTransport(fdds::DataWriterQos& qos) {
+  if (g_setup.lossy_udp_drop_percent < 0 ||
+      qos.reliability().kind != fdds::RELIABLE_RELIABILITY_QOS) {
+    return;
+  }
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 2000000);
+  qos.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+}
+void TuneForLossyTransport(fdds::DataReaderQos& qos) {
+  if (g_setup.lossy_udp_drop_percent < 0 ||
+      qos.reliability().kind != fdds::RELIABLE_RELIABILITY_QOS) {
+    return;
+  }
+  qos.reliable_reader_qos().times.heartbeatResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+}
+
+// The first endpoint profile (data_writer, data_reader or their old names publisher,
+// subscriber) that the profile file `path` defines, as "data_writer 'name'"; "" when none (also
+// for a file tinyxml2 cannot parse: Fast DDS reports that when it loads the file). Fast DDS keeps
+// the first of two profiles of one name and only logs the second, so a transport file that
+// carried endpoint profiles would silently win or lose depending on the load order.
+std::string FirstEndpointProfile(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) return "";
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (root == nullptr) return "";
+  std::vector<const tinyxml2::XMLElement*> lists;
+  if (std::string(root->Name()) == "profiles") lists.push_back(root);
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement("profiles"); e != nullptr;
+       e = e->NextSiblingElement("profiles")) {
+    lists.push_back(e);
+  }
+  for (const tinyxml2::XMLElement* list : lists) {
+    for (const tinyxml2::XMLElement* e = list->FirstChildElement(); e != nullptr;
+         e = e->NextSiblingElement()) {
+      const std::string kind = e->Name();
+      if (kind == "data_writer" || kind == "data_reader" || kind == "publisher" ||
+          kind == "subscriber") {
+        const char* name = e->Attribute("profile_name");
+        return kind + " '" + (name != nullptr ? name : "") + "'";
+      }
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string QosProfileName(const std::string& topic, bool realtime, Endpoint endpoint) {
@@ -54,20 +106,56 @@ std::string QosProfileName(const std::string& topic, bool realtime, Endpoint end
   return "stt." + key + (realtime ? ".realtime." : ".lockstep.") + end;
 }
 
+std::string EndpointProfilePath() {
+  if (const char* env = std::getenv("STT_DDS_ENDPOINT_PROFILE"); env != nullptr && *env != '\0') {
+    return env;
+  }
+#ifdef STT_ENDPOINT_PROFILE
+  return STT_ENDPOINT_PROFILE;
+#else
+  return "deploy/profiles/endpoints.xml";
+#endif
+}
+
 void LoadProfiles(const std::string& path, const std::vector<std::string>& writer_profiles,
                   const std::vector<std::string>& reader_profiles) {
   if (path.empty()) throw ConfigError("--profile: no DDS profile file given");
   if (!IsReadableFile(path)) {
     throw ConfigError("--profile: DDS profile file '" + path + "' does not exist or is not a file");
   }
+  const std::string endpoints = EndpointProfilePath();
+  if (!IsReadableFile(endpoints)) {
+    throw ConfigError("endpoint QoS file '" + endpoints +
+                      "' (STT_DDS_ENDPOINT_PROFILE or the build's deploy/profiles/endpoints.xml) "
+                      "does not exist or is not a file");
+  }
+  if (RealPath(path) == RealPath(endpoints)) {
+    throw ConfigError("--profile: '" + path +
+                      "' is the endpoint QoS file; --profile takes a transport profile "
+                      "(deploy/profiles/loopback.xml, shm_only.xml, ...)");
+  }
+  if (const std::string endpoint = FirstEndpointProfile(path); !endpoint.empty()) {
+    throw ConfigError("--profile: '" + path + "' defines the endpoint profile " + endpoint +
+                      "; a transport profile holds only transports and the participant, every "
+                      "endpoint's QoS is in '" +
+                      endpoints + "'");
+  }
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   // The factory's own defaults (DEFAULT_FASTRTPS_PROFILES.xml, FASTRTPS_DEFAULT_PROFILES_FILE)
   // are loaded first so that they never override ours later; the same file twice would be an
-  // error (duplicate profile names), so it is loaded only once.
+  // error (duplicate profile names), so a file already loaded that way is not loaded again.
   factory->load_profiles();
   const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
-  const bool already = env != nullptr && RealPath(env) == RealPath(path);
-  if (!already && factory->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
+  auto loaded_already = [env](const std::string& file) {
+    return env != nullptr && RealPath(env) == RealPath(file);
+  };
+  if (!loaded_already(endpoints) &&
+      factory->load_XML_profiles_file(endpoints) != ReturnCode_t::RETCODE_OK) {
+    throw ConfigError("endpoint QoS file '" + endpoints +
+                      "' could not be loaded (XML syntax or schema error; Fast DDS logs the "
+                      "line)");
+  }
+  if (!loaded_already(path) && factory->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
     throw ConfigError("--profile: DDS profile file '" + path +
                       "' could not be loaded (XML syntax or schema error; Fast DDS logs the "
                       "line)");
@@ -81,13 +169,15 @@ void LoadProfiles(const std::string& path, const std::vector<std::string>& write
   for (const std::string& name : writer_profiles) {
     eprosima::fastrtps::PublisherAttributes attributes;
     if (XMLProfileManager::fillPublisherAttributes(name, attributes, false) != XMLP_ret::XML_OK) {
-      throw ConfigError("--profile: '" + path + "' defines no data_writer profile '" + name + "'");
+      throw ConfigError("endpoint QoS file '" + endpoints + "' defines no data_writer profile '" +
+                        name + "'");
     }
   }
   for (const std::string& name : reader_profiles) {
     eprosima::fastrtps::SubscriberAttributes attributes;
     if (XMLProfileManager::fillSubscriberAttributes(name, attributes, false) != XMLP_ret::XML_OK) {
-      throw ConfigError("--profile: '" + path + "' defines no data_reader profile '" + name + "'");
+      throw ConfigError("endpoint QoS file '" + endpoints + "' defines no data_reader profile '" +
+                        name + "'");
     }
   }
 }
@@ -238,7 +328,12 @@ fdds::Topic* Participant::topic(const std::string& name,
 }
 
 fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const std::string& profile) {
-  fdds::DataWriter* writer = publisher_->create_datawriter_with_profile(topic, profile);
+  fdds::DataWriterQos qos;
+  fdds::DataWriter* writer = nullptr;
+  if (publisher_->get_datawriter_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) {
+    TuneForLossyTransport(qos);
+    writer = publisher_->create_datawriter(topic, qos);
+  }
   if (writer == nullptr) {
     throw DdsError("data writer: could not create the writer of '" + topic->get_name() +
                    "' from profile '" + profile + "'");
@@ -248,7 +343,12 @@ fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const std::stri
 
 fdds::DataReader* Participant::create_reader(fdds::Topic* topic, const std::string& profile,
                                              fdds::DataReaderListener* listener) {
-  fdds::DataReader* reader = subscriber_->create_datareader_with_profile(topic, profile, listener);
+  fdds::DataReaderQos qos;
+  fdds::DataReader* reader = nullptr;
+  if (subscriber_->get_datareader_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) {
+    TuneForLossyTransport(qos);
+    reader = subscriber_->create_datareader(topic, qos, listener);
+  }
   if (reader == nullptr) {
     throw DdsError("data reader: could not create the reader of '" + topic->get_name() +
                    "' from profile '" + profile + "'");
@@ -261,6 +361,7 @@ fdds::DataWriterQos Participant::writer_qos(const std::string& profile) const {
   if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw ConfigError("writer profile '" + profile + "' is not defined");
   }
+  TuneForLossyTransport(qos);
   return qos;
 }
 
@@ -269,6 +370,7 @@ fdds::DataReaderQos Participant::reader_qos(const std::string& profile) const {
   if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw ConfigError("reader profile '" + profile + "' is not defined");
   }
+  TuneForLossyTransport(qos);
   return qos;
 }
 

@@ -41,8 +41,9 @@ void AddParticipantOptions(CLI::App& app, ParticipantOptions& o, PartitionChoice
   o.profile = DefaultProfilePath();
   o.partitions = partitions;
   app.add_option("--profile", o.profile,
-                 "Fast DDS XML profile file (participant profile 'stt_participant' and the "
-                 "endpoint QoS profiles)")
+                 "Fast DDS XML transport profile file (transports and the participant "
+                 "profile 'stt_participant'); the endpoint QoS comes from "
+                 "$STT_DDS_ENDPOINT_PROFILE, else the build's deploy/profiles/endpoints.xml")
       ->capture_default_str();
   app.add_option("--domain", o.domain, "DDS domain id")
       ->check(CLI::Range(0, 232))

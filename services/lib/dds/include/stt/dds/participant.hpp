@@ -55,10 +55,17 @@ class DdsError : public std::runtime_error {
 // repository's deploy/profiles/loopback.xml (the build's path).
 std::string DefaultProfilePath();
 
-// Loads the XML profile file into the participant factory (before any entity exists) and checks
-// that it defines the participant profile kParticipantProfile and every endpoint profile in
-// `endpoint_profiles` (writer or reader profile names). Throws ConfigError naming the file and
-// the missing profile. Call once per process.
+// The file that holds every endpoint (data writer and data reader) QoS profile, loaded with
+// every transport profile: $STT_DDS_ENDPOINT_PROFILE, else the repository's
+// deploy/profiles/endpoints.xml (the build's path).
+std::string EndpointProfilePath();
+
+// Loads the endpoint QoS file (EndpointProfilePath) and the transport profile file `path` (the
+// transports and the participant profile: --profile) into the participant factory, before any
+// entity exists, and checks that `path` defines the participant profile kParticipantProfile and
+// the endpoint file every profile in `writer_profiles` and `reader_profiles`. A transport file
+// that defines an endpoint profile too is refused. Throws ConfigError naming the file and the
+// missing or misplaced profile. Call once per process.
 void LoadProfiles(const std::string& path, const std::vector<std::string>& writer_profiles,
                   const std::vector<std::string>& reader_profiles);
 
