@@ -2,9 +2,11 @@
 //
 // Every key, its type, shape, range, default and unit is declared once in the parameter table
 // (stt/parameters.hpp); docs/SCENARIO.md is generated from it and states the schema's rules
-// (dimension from task.initial.center, no broadcasting, no quoted numbers, ...). This file reads
-// YAML against that table: the known keys of each map, the vector lengths, the ranges, the
-// cross-key rules and their messages all come from there.
+// (dimension from task.initial.center, no broadcasting, no quoted numbers, ...). This file walks
+// that table: the known keys of each map, their order, presence and defaults, the vector lengths,
+// the ranges, the cross-key rules and their messages all come from there, and each value reaches
+// its field of the Scenario through the key's binding (scenario_keys.hpp). No key is named here
+// but in the hints for keys people mistake (HintFor).
 //
 // Every error is a ScenarioError whose key is the full dotted path of the offending entry
 // (controller.p_v[1], obstacles.list[2].radius) and whose message holds the value as written,
@@ -28,6 +30,7 @@
 #include <system_error>
 #include <utility>
 
+#include "scenario_keys.hpp"
 #include "stt/parameters.hpp"
 #include "stt/scenario.hpp"
 
@@ -36,6 +39,10 @@ namespace {
 
 using params::FormatNumber;
 using params::Parameter;
+using scenario_keys::Applies;
+using scenario_keys::Binding;
+using scenario_keys::BindingOf;
+using scenario_keys::Value;
 
 // Optimal string alignment distance: insertions, deletions, substitutions and adjacent
 // transpositions each cost 1, so "mas" -> "mass" and "k21" -> "k12" are both distance 1.
@@ -178,27 +185,24 @@ class Parser {
   double Number(const Field& f) const;
   std::uint64_t Unsigned(const Field& f) const;
   std::string String(const Field& f) const;
-  template <typename E, std::size_t N>
-  E Choice(const Field& f, const EnumName<E> (&names)[N]) const;
-  // The table's rule between `f` (holding `value`) and another key's `other_value`.
-  void CheckRelation(const Field& f, double value, double other_value, int index = -1) const;
+  // One of the entry's choices, as spelled.
+  std::string Choice(const Field& f) const;
   // --- vectors ---
   Field Element(const Field& list, std::size_t i) const;
   void RequireList(const Field& f, const std::string& shape) const;
   Vec Vector(const Field& f) const;
-  // --- sections ---
-  void ParseTask(const Field& f, Scenario& s);
-  void ParsePlant(const Field& f, Scenario& s) const;
-  void ParseBounds(const Field& f, Scenario& s) const;
-  void ParseTube(const Field& f, Scenario& s) const;
-  void ParseController(const Field& f, Scenario& s) const;
-  void ParseRtStt(const MapView& top, Scenario& s) const;
-  void ParseObstacles(const Field& f, Scenario& s) const;
-  ExplicitObstacle ParseExplicitObstacle(const Field& f, double speed_bound) const;
-  RandomObstacles ParseRandomObstacles(const Field& f) const;
-  void ParseSim(const Field& f, Scenario& s) const;
-  void ParseBridge(const MapView& top, Scenario& s) const;
-  Ball ParseBall(const Field& f) const;
+  // --- the table walk ---
+  // Every key of the map `f` (table key f.schema) in table order: read when given, its default
+  // when optional and absent, an error when required and absent or refused and given. `index`:
+  // the entry of the list the map is in (0 elsewhere).
+  void ParseSection(const Field& f, Scenario& s, std::size_t index);
+  void ParseGiven(const Parameter& p, const Binding& b, const Field& f, Scenario& s,
+                  std::size_t index);
+  // The absent optional key's default.
+  void SetDefault(const Parameter& p, const Binding& b, Scenario& s, std::size_t index) const;
+  // The table's rule between the value just read and an earlier key's.
+  void CheckRelation(const Parameter& p, const Field& f, const Scenario& s,
+                     std::size_t index) const;
 
   std::string source_;
   int n_ = 0;
@@ -320,34 +324,18 @@ std::string Parser::String(const Field& f) const {
   return f.node.Scalar();
 }
 
-template <typename E, std::size_t N>
-E Parser::Choice(const Field& f, const EnumName<E> (&table)[N]) const {
-  const std::vector<std::string> names = NamesOf(table);
+std::string Parser::Choice(const Field& f) const {
+  const Parameter& p = params::Get(f.schema);
+  const std::vector<std::string> names(p.choices.begin(), p.choices.end());
   if (!f.node.IsScalar()) {
     Fail(f, "expected one of " + JoinNames(names, " | ") + ", got " + Brief(f.node));
   }
   const std::string& text = f.node.Scalar();
-  if (const E* value = ValueOf(table, text)) return *value;
+  if (std::find(names.begin(), names.end(), text) != names.end()) return text;
   std::string message = "'" + text + "' is not one of " + JoinNames(names, " | ");
   const std::string suggestion = ClosestWithin2(text, names);
   if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
   Fail(f, message);
-}
-
-// The value an absent optional enum key takes: the table's default, spelled as in `table`.
-template <typename E, std::size_t N>
-E DefaultChoice(const char* key, const EnumName<E> (&table)[N]) {
-  const E* value = ValueOf(table, params::Get(key).default_text);
-  if (value == nullptr) throw std::logic_error(std::string("no default value for ") + key);
-  return *value;
-}
-
-void Parser::CheckRelation(const Field& f, double value, double other_value, int index) const {
-  const Parameter& p = params::Get(f.schema);
-  if (!params::RelationHolds(p, value, other_value)) {
-    Fail(f, f.node.Scalar() +
-                " is out of range: " + params::RelationRequirement(p, other_value, index));
-  }
 }
 
 Field Parser::Element(const Field& list, std::size_t i) const {
@@ -388,274 +376,190 @@ Vec Parser::Vector(const Field& f) const {
   return v;
 }
 
-Ball Parser::ParseBall(const Field& f) const {
+// The index in a relation's other key: "[i]" the same entry (-1), "[k]" entry k, none -2.
+int OtherIndex(const char* other) {
+  const std::string name = other;
+  const auto open = name.find('[');
+  if (open == std::string::npos) return -2;
+  const std::string inside = name.substr(open + 1, name.size() - open - 2);
+  return inside == "i" ? -1 : std::stoi(inside);
+}
+
+std::string OtherKey(const char* other) {
+  const std::string name = other;
+  return name.substr(0, name.find('['));
+}
+
+void Parser::CheckRelation(const Parameter& p, const Field& f, const Scenario& s,
+                           std::size_t index) const {
+  if (!params::HasRelation(p)) return;
+  const Value mine = BindingOf(p.key).get(s, index);
+  const Value other = BindingOf(OtherKey(p.relation.other)).get(s, index);
+  const int other_index = OtherIndex(p.relation.other);
+  const std::string subject = p.relation.subject;
+  if (subject == "norm") {  // a vector's norm against a number
+    const double norm = std::get<Vec>(mine).norm();
+    const double bound = std::get<double>(other);
+    if (!params::RelationHolds(p, norm, bound)) {
+      Fail(f, Brief(f.node) + " has speed " + FormatNumber(norm) +
+                  ", out of range: " + params::RelationRequirement(p, bound));
+    }
+  } else if (!subject.empty()) {  // "[k]": entry k against an entry of the other key
+    const auto k = static_cast<std::size_t>(std::stoi(subject.substr(1)));
+    const double value = std::get<Vec>(mine)(static_cast<Eigen::Index>(k));
+    const double bound = std::get<Vec>(other)(other_index);
+    if (!params::RelationHolds(p, value, bound)) {
+      const Field entry = Element(f, k);
+      Fail(entry,
+           entry.node.Scalar() + " is out of range: " + params::RelationRequirement(p, bound));
+    }
+  } else if (other_index == -1) {  // every entry against the same entry of the other key
+    const Vec& values = std::get<Vec>(mine);
+    const Vec& bounds = std::get<Vec>(other);
+    for (Eigen::Index i = 0; i < values.size(); ++i) {
+      if (!params::RelationHolds(p, values(i), bounds(i))) {
+        const Field entry = Element(f, static_cast<std::size_t>(i));
+        Fail(entry, entry.node.Scalar() + " is out of range: " +
+                        params::RelationRequirement(p, bounds(i), static_cast<int>(i)));
+      }
+    }
+  } else {  // a number against a number
+    const double value = std::get<double>(mine);
+    const double bound = std::get<double>(other);
+    if (!params::RelationHolds(p, value, bound)) {
+      Fail(f, f.node.Scalar() + " is out of range: " + params::RelationRequirement(p, bound));
+    }
+  }
+}
+
+void Parser::SetDefault(const Parameter& p, const Binding& b, Scenario& s,
+                        std::size_t index) const {
+  switch (p.type) {
+    case params::Type::kNumber:
+      b.set(s, index, p.default_value);
+      break;
+    case params::Type::kWholeNumber:
+      b.set(s, index, static_cast<std::uint64_t>(p.default_value));
+      break;
+    case params::Type::kEnum:
+      b.set(s, index, std::string(p.default_text));
+      break;
+    case params::Type::kVector:
+      // A default written as a list ("[0, ..., 0]") is n copies of default_value; any other
+      // ("none ...") leaves the vector empty: the scenario does not state it.
+      if (*p.default_text == '[') b.set(s, index, Vec(Vec::Constant(n_, p.default_value)));
+      break;
+    case params::Type::kSection:
+    case params::Type::kSectionList:
+    case params::Type::kString:
+      break;  // absent sections stay absent
+  }
+}
+
+void Parser::ParseGiven(const Parameter& p, const Binding& b, const Field& f, Scenario& s,
+                        std::size_t index) {
+  switch (p.type) {
+    case params::Type::kSection:
+      if (b.create != nullptr) b.create(s);
+      ParseSection(f, s, index);
+      return;
+    case params::Type::kSectionList: {
+      const std::string key = p.key;
+      const std::string list_of = params::LastComponent(key.substr(0, key.rfind('.')));
+      RequireList(f, "a list of " + list_of + " ({" +
+                         JoinNames(params::ChildNames(std::string(p.key) + "[]"), ", ") +
+                         "} maps)");
+      b.resize(s, f.node.size());
+      for (std::size_t i = 0; i < f.node.size(); ++i) ParseSection(Element(f, i), s, i);
+      return;
+    }
+    case params::Type::kNumber:
+      b.set(s, index, Number(f));
+      break;
+    case params::Type::kVector:
+      if (p.length == params::Length::kDefinesDimension) {
+        RequireList(f, "a list of 2 or 3 numbers");
+        const std::size_t size = f.node.size();
+        if (size != 2 && size != 3) {
+          Fail(f, "has " + std::to_string(size) +
+                      " entries, expected 2 or 3 (its length is the dimension n of the "
+                      "scenario): " +
+                      Brief(f.node));
+        }
+        n_ = static_cast<int>(size);
+        s.dimension = n_;
+      }
+      b.set(s, index, Vector(f));
+      break;
+    case params::Type::kWholeNumber:
+      b.set(s, index, Unsigned(f));
+      break;
+    case params::Type::kString:
+      b.set(s, index, String(f));
+      break;
+    case params::Type::kEnum:
+      b.set(s, index, Choice(f));
+      break;
+  }
+  CheckRelation(p, f, s, index);
+  if (b.check != nullptr) {
+    const std::string broken = b.check(s);
+    if (!broken.empty()) Fail(f, broken);
+  }
+}
+
+void Parser::ParseSection(const Field& f, Scenario& s, std::size_t index) {
   const MapView map(*this, f);
-  Ball ball;
-  ball.center = Vector(map.Required("center"));
-  ball.radius = Number(map.Required("radius"));
-  return ball;
-}
-
-void Parser::ParseTask(const Field& f, Scenario& s) {
-  const MapView task(*this, f);
-  const MapView initial(*this, task.Required("initial"));
-  const Field center = initial.Required("center");
-  RequireList(center, "a list of 2 or 3 numbers");
-  const std::size_t size = center.node.size();
-  if (size != 2 && size != 3) {
-    Fail(center, "has " + std::to_string(size) +
-                     " entries, expected 2 or 3 (its length is the dimension n of the scenario): " +
-                     Brief(center.node));
+  std::vector<const Parameter*> order = params::Children(f.schema);
+  if (f.schema.empty()) {
+    // The top level: its plain keys, then the section that holds the key defining the dimension
+    // n (task: every other vector has n entries), then the other sections.
+    const auto defines_n = [](const Parameter* q) {
+      const std::string prefix = std::string(q->key) + ".";
+      for (const Parameter& e : params::Table()) {
+        if (e.length == params::Length::kDefinesDimension &&
+            std::string(e.key).rfind(prefix, 0) == 0) {
+          return true;
+        }
+      }
+      return false;
+    };
+    const auto rank = [&](const Parameter* q) {
+      if (q->type != params::Type::kSection && q->type != params::Type::kSectionList) return 0;
+      return defines_n(q) ? 1 : 2;
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](const Parameter* a, const Parameter* b) { return rank(a) < rank(b); });
   }
-  n_ = static_cast<int>(size);
-  s.dimension = n_;
-  s.initial_set = ParseBall(initial.field());
-  s.target_set = ParseBall(task.Required("target"));
-}
-
-void Parser::ParsePlant(const Field& f, Scenario& s) const {
-  const MapView plant(*this, f);
-  PlantConfig& p = s.plant;
-  const Field model = plant.Required("model");
-  p.model = Choice(model, kPlantModelNames);
-  const std::string model_name = ToString(p.model);
-  if (p.model == PlantModel::kSpacecraft) {
-    if (n_ != 3) {
-      Fail(model, "'spacecraft' needs a 3-D scenario, but task.initial.center has " +
-                      std::to_string(n_) + " entries");
+  for (const Parameter* p : order) {
+    const std::string name = params::LastComponent(p->key);
+    const Binding& b = BindingOf(p->key);
+    const std::optional<Field> given = map.Optional(name);
+    const Applies applies = b.applies != nullptr ? b.applies(s) : Applies{};
+    if (applies.kind == Applies::Kind::kRefused) {
+      if (given) Fail(*given, applies.after_value ? Brief(given->node) + applies.why : applies.why);
+      continue;
     }
-    if (const auto mass = plant.Optional("mass")) {
-      Fail(*mass, Brief(mass->node) + " is not allowed for model spacecraft (it has " +
-                      "plant.inertia, not plant.mass)");
+    if (given) {
+      ParseGiven(*p, b, *given, s, index);
+    } else if (p->presence == params::Presence::kRequired ||
+               applies.kind == Applies::Kind::kRequired) {
+      map.Required(name, applies.why);  // throws: missing
+    } else {
+      SetDefault(*p, b, s, index);
     }
-    p.inertia = Vector(plant.Required("inertia", "(model spacecraft)"));
-    if (const auto body = plant.Optional("body_torque_max")) p.body_torque_max = Vector(*body);
-  } else {
-    if (const auto inertia = plant.Optional("inertia")) {
-      Fail(*inertia, Brief(inertia->node) + " is not allowed for model " + model_name +
-                         " (it has plant.mass; plant.inertia is for spacecraft only)");
-    }
-    if (const auto body = plant.Optional("body_torque_max")) {
-      Fail(*body, Brief(body->node) + " is not allowed for model " + model_name +
-                      " (plant.body_torque_max is for spacecraft only)");
-    }
-    p.mass = Number(plant.Required("mass", "(model " + model_name + ")"));
-  }
-  p.damping = Number(plant.Required("damping"));
-  if (const auto disturbance = plant.Optional("disturbance")) {
-    const MapView d(*this, *disturbance);
-    p.disturbance.bound = Vector(d.Required("bound"));
-    p.disturbance.seed = Unsigned(d.Required("seed"));
-  }
-  p.x0 = Vector(plant.Required("x0"));
-  if (const auto v0 = plant.Optional("v0")) {
-    p.v0 = Vector(*v0);
-  } else {  // the table's default: [0, ..., 0]
-    p.v0 = Vec::Zero(n_);
-  }
-}
-
-void Parser::ParseBounds(const Field& f, Scenario& s) const {
-  const MapView bounds(*this, f);
-  PlantBounds& b = s.bounds;
-  b.tau_max = Vector(bounds.Required("tau_max"));
-  b.m_lower = Number(bounds.Required("m_lower"));
-  b.m_i = Number(bounds.Required("m_i"));
-  b.d_max = Vector(bounds.Required("d_max"));
-  b.vm_max = Vector(bounds.Required("vm_max"));
-  if (const auto domain_field = bounds.Optional("domain")) {
-    const MapView domain(*this, *domain_field);
-    b.domain_lower = Vector(domain.Required("min"));
-    const Field max = domain.Required("max");
-    b.domain_upper = Vector(max);
-    for (int i = 0; i < n_; ++i) {
-      CheckRelation(Element(max, static_cast<std::size_t>(i)), b.domain_upper(i), b.domain_lower(i),
-                    i);
-    }
-  }
-}
-
-void Parser::ParseTube(const Field& f, Scenario& s) const {
-  const MapView tube(*this, f);
-  TubeParameters& t = s.tube;
-  t.start = s.initial_set.center;
-  t.target = s.target_set.center;
-  t.target_radius = s.target_set.radius;
-  t.k1 = Number(tube.Required("k1"));
-  t.k2 = Number(tube.Required("k2"));
-  t.k3 = Number(tube.Required("k3"));
-  t.epsilon = Number(tube.Required("epsilon"));
-  t.acting_radius = Number(tube.Required("acting_radius"));
-  t.r_max = Number(tube.Required("r_max"));
-  const Field r_min = tube.Required("r_min");
-  t.r_min = Number(r_min);
-  CheckRelation(r_min, t.r_min, t.r_max);
-  const Field nu = tube.Required("nu");
-  t.nu = Number(nu);
-  CheckRelation(nu, t.nu, t.r_min);
-}
-
-void Parser::ParseController(const Field& f, Scenario& s) const {
-  const MapView controller(*this, f);
-  ControllerParameters& c = s.controller;
-  c.tau_max = s.bounds.tau_max;
-  c.v_max = Number(controller.Required("v_max"));
-  c.mu_v = Number(controller.Required("mu_v"));
-  c.p_v = Vector(controller.Required("p_v"));
-  const Field q_v = controller.Required("q_v");
-  c.q_v = Vector(q_v);
-  for (int i = 0; i < n_; ++i) {
-    CheckRelation(Element(q_v, static_cast<std::size_t>(i)), c.q_v(i), c.p_v(i), i);
-  }
-  c.psi_a = Number(controller.Required("psi_a"));
-}
-
-void Parser::ParseRtStt(const MapView& top, Scenario& s) const {
-  const auto rt = top.Optional("rt_stt");
-  if (s.method != Method::kRtStt) {
-    if (rt) {
-      Fail(*rt, Brief(rt->node) + " is only allowed with method: rt_stt (method is " +
-                    ToString(s.method) + ")");
-    }
-    return;
-  }
-  const MapView map(*this, top.Required("rt_stt", "(method is rt_stt)"));
-  RtSttParameters p;
-  p.t_c = Number(map.Required("t_c"));
-  p.gain = Number(map.Required("gain"));
-  s.rt_stt = p;
-}
-
-ExplicitObstacle Parser::ParseExplicitObstacle(const Field& f, double speed_bound) const {
-  const MapView map(*this, f);
-  ExplicitObstacle o;
-  o.center = Vector(map.Required("center"));
-  o.radius = Number(map.Required("radius"));
-  const Field velocity = map.Required("velocity");
-  o.velocity = Vector(velocity);
-  const double speed = o.velocity.norm();
-  const Parameter& rule = params::Get(velocity.schema);  // the norm <= speed_bound
-  if (!params::RelationHolds(rule, speed, speed_bound)) {
-    Fail(velocity, Brief(velocity.node) + " has speed " + FormatNumber(speed) +
-                       ", out of range: " + params::RelationRequirement(rule, speed_bound));
-  }
-  return o;
-}
-
-RandomObstacles Parser::ParseRandomObstacles(const Field& f) const {
-  const MapView map(*this, f);
-  RandomObstacles r;
-  if (const auto gap = map.Optional("min_gap")) {
-    r.min_gap = Number(*gap);
-  } else {
-    r.min_gap = params::Get("obstacles.random.min_gap").default_value;
-  }
-  if (const auto horizon = map.Optional("gap_horizon")) {
-    r.gap_horizon = Number(*horizon);
-  } else {
-    r.gap_horizon = params::Get("obstacles.random.gap_horizon").default_value;
-  }
-  r.count = static_cast<int>(Unsigned(map.Required("count")));
-  r.seed = Unsigned(map.Required("seed"));
-  const Field radius = map.Required("radius");
-  const Vec range = Vector(radius);
-  r.radius_min = range(0);
-  r.radius_max = range(1);
-  CheckRelation(Element(radius, 1), r.radius_max, r.radius_min);
-  const MapView region(*this, map.Required("region"));
-  r.region_min = Vector(region.Required("min"));
-  const Field max = region.Required("max");
-  r.region_max = Vector(max);
-  for (int i = 0; i < n_; ++i) {
-    CheckRelation(Element(max, static_cast<std::size_t>(i)), r.region_max(i), r.region_min(i), i);
-  }
-  return r;
-}
-
-void Parser::ParseObstacles(const Field& f, Scenario& s) const {
-  const MapView obstacles(*this, f);
-  ObstacleConfig& o = s.obstacles;
-  o.speed_bound = Number(obstacles.Required("speed_bound"));
-  if (const auto list = obstacles.Optional("list")) {
-    RequireList(*list, "a list of obstacles ({center, radius, velocity} maps)");
-    for (std::size_t i = 0; i < list->node.size(); ++i) {
-      o.list.push_back(ParseExplicitObstacle(Element(*list, i), o.speed_bound));
-    }
-  }
-  if (const auto random = obstacles.Optional("random")) {
-    o.random = ParseRandomObstacles(*random);
-  }
-  if (const auto noise = obstacles.Optional("measurement_noise")) {
-    o.measurement_noise = Number(*noise);
-  } else {
-    o.measurement_noise = params::Get("obstacles.measurement_noise").default_value;
-  }
-  if (const auto seed = obstacles.Optional("measurement_seed")) {
-    o.measurement_seed = Unsigned(*seed);
-  } else {
-    o.measurement_seed =
-        static_cast<std::uint64_t>(params::Get("obstacles.measurement_seed").default_value);
-  }
-}
-
-void Parser::ParseBridge(const MapView& top, Scenario& s) const {
-  const auto bridge = top.Optional("bridge");
-  if (!bridge) return;
-  if (s.dimension != 2) {
-    Fail(*bridge, "a differential-drive robot controls a 2-D point, but the task has dimension " +
-                      std::to_string(s.dimension));
-  }
-  const MapView map(*this, *bridge);
-  Scenario::Bridge b;
-  DiffDriveParameters& r = b.robot;
-  r.offset = Number(map.Required("offset"));
-  r.virtual_mass = Number(map.Required("virtual_mass"));
-  r.limits.v_max = Number(map.Required("v_max"));
-  r.limits.omega_max = Number(map.Required("omega_max"));
-  r.limits.a_max = Number(map.Required("a_max"));
-  r.limits.alpha_max = Number(map.Required("alpha_max"));
-  r.tracking_error_bound = Number(map.Required("tracking_error_bound"));
-  auto optional_number = [&](const char* key, const char* full_key) {
-    const auto v = map.Optional(key);
-    return v ? Number(*v) : params::Get(full_key).default_value;
-  };
-  r.watchdog_time = optional_number("watchdog_time", "bridge.watchdog_time");
-  r.odom_jump = optional_number("odom_jump", "bridge.odom_jump");
-  b.command_rate_hz = optional_number("command_rate", "bridge.command_rate");
-  s.bridge = b;
-}
-
-void Parser::ParseSim(const Field& f, Scenario& s) const {
-  const MapView sim(*this, f);
-  SimConfig& c = s.sim;
-  c.dt = Number(sim.Required("dt"));
-  c.duration = Number(sim.Required("duration"));
-  const auto clock = sim.Optional("clock");
-  c.clock = clock ? Choice(*clock, kClockModeNames) : DefaultChoice("sim.clock", kClockModeNames);
-  if (const auto settle = sim.Optional("settle_time")) {
-    c.settle_time = Number(*settle);
-  } else {
-    c.settle_time = params::Get("sim.settle_time").default_value;
   }
 }
 
 Scenario Parser::Parse(const YAML::Node& root) {
-  const Field root_field{root, "", "", root.Mark()};
-  const MapView top(*this, root_field);
   Scenario s;
-  s.name = String(top.Required("name"));
-  const auto method = top.Optional("method");
-  s.method = method ? Choice(*method, kMethodNames) : DefaultChoice("method", kMethodNames);
-  // The task comes first: the length of task.initial.center fixes n for every other vector.
-  ParseTask(top.Required("task"), s);
-  ParsePlant(top.Required("plant"), s);
-  ParseBounds(top.Required("bounds"), s);
-  ParseTube(top.Required("tube"), s);
-  ParseController(top.Required("controller"), s);
-  ParseRtStt(top, s);
-  ParseObstacles(top.Required("obstacles"), s);
-  ParseSim(top.Required("sim"), s);
-  ParseBridge(top, s);
+  ParseSection(Field{root, "", "", root.Mark()}, s, 0);
+  // Derived fields (no keys of their own): the tube runs from S's centre to T, and the controller
+  // holds the input bound.
+  s.tube.start = s.initial_set.center;
+  s.tube.target = s.target_set.center;
+  s.tube.target_radius = s.target_set.radius;
+  s.controller.tau_max = s.bounds.tau_max;
   return s;
 }
 

@@ -19,8 +19,16 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "scenario_keys.hpp"
+
 namespace stt {
 namespace {
+
+using params::Parameter;
+using scenario_keys::Applies;
+using scenario_keys::Binding;
+using scenario_keys::BindingOf;
+using scenario_keys::Value;
 
 std::string NumberText(double value, const std::string& key) {
   if (!std::isfinite(value)) {
@@ -51,221 +59,116 @@ bool NeedsQuotes(const std::string& text) {
   return text == "null" || text == "Null" || text == "NULL";
 }
 
+// Walks the parameter table and writes every key the scenario has, in table order, reaching
+// each value through its binding (scenario_keys.hpp): the top-level sections as blocks, the
+// sections within them as one-line flow maps.
 class Writer {
  public:
   explicit Writer(int dimension) : n_(dimension) {}
 
-  void Key(const char* key) { out_ << YAML::Key << key << YAML::Value; }
+  // The keys of section `schema` (table key; "" = the document) of the map at `path` (the dotted
+  // path for messages), for entry `index` of the list the section is in (0 elsewhere).
+  void Section(const std::string& schema, const std::string& path, const Scenario& s,
+               std::size_t index) {
+    for (const Parameter* p : params::Children(schema)) {
+      const Binding& b = BindingOf(p->key);
+      if (b.applies != nullptr && b.applies(s).kind == Applies::Kind::kRefused) continue;
+      const std::string name = params::LastComponent(p->key);
+      const std::string key_path = path.empty() ? name : path + "." + name;
+      switch (p->type) {
+        case params::Type::kSection:
+          if (b.present != nullptr && !b.present(s)) {
+            if (b.applies != nullptr && b.applies(s).kind == Applies::Kind::kRequired) {
+              throw std::invalid_argument(key_path + ": required " + b.applies(s).why +
+                                          " but the scenario has none");
+            }
+            continue;
+          }
+          Key(name);
+          if (!schema.empty()) out_ << YAML::Flow;
+          out_ << YAML::BeginMap;
+          Section(p->key, key_path, s, index);
+          out_ << YAML::EndMap;
+          break;
+        case params::Type::kSectionList: {
+          const std::size_t entries = b.size(s);
+          if (entries == 0) continue;  // optional: none
+          Key(name);
+          out_ << YAML::BeginSeq;
+          for (std::size_t i = 0; i < entries; ++i) {
+            out_ << YAML::Flow << YAML::BeginMap;
+            Section(std::string(p->key) + "[]", key_path + "[" + std::to_string(i) + "]", s, i);
+            out_ << YAML::EndMap;
+          }
+          out_ << YAML::EndSeq;
+          break;
+        }
+        default:
+          Leaf(*p, key_path, b.get(s, index));
+      }
+    }
+  }
 
-  void Number(const std::string& key, double value) { out_ << NumberText(value, key); }
+  YAML::Emitter& out() { return out_; }
 
-  void Whole(std::uint64_t value) { out_ << WholeText(value); }
+ private:
+  void Key(const std::string& key) { out_ << YAML::Key << key << YAML::Value; }
 
-  // A vector of `expected` entries (the dimension unless stated) as a flow list.
-  void Vector(const std::string& key, const Vec& v, int expected = -1) {
-    const int length = expected < 0 ? n_ : expected;
+  void Leaf(const Parameter& p, const std::string& key, const Value& value) {
+    switch (p.type) {
+      case params::Type::kNumber:
+        Key(params::LastComponent(key));
+        out_ << NumberText(std::get<double>(value), key);
+        return;
+      case params::Type::kVector: {
+        const Vec& v = std::get<Vec>(value);
+        // An optional vector the scenario does not state (plant.body_torque_max) is empty.
+        if (p.presence == params::Presence::kOptional && *p.default_text != '[' && v.size() == 0) {
+          return;
+        }
+        Key(params::LastComponent(key));
+        Vector(p, key, v);
+        return;
+      }
+      case params::Type::kWholeNumber:
+        Key(params::LastComponent(key));
+        out_ << WholeText(std::get<std::uint64_t>(value));
+        return;
+      case params::Type::kString:
+        Key(params::LastComponent(key));
+        if (NeedsQuotes(std::get<std::string>(value))) out_ << YAML::DoubleQuoted;
+        out_ << std::get<std::string>(value);
+        return;
+      case params::Type::kEnum:
+        Key(params::LastComponent(key));
+        out_ << std::get<std::string>(value);
+        return;
+      case params::Type::kSection:
+      case params::Type::kSectionList:
+        break;
+    }
+    throw std::logic_error("scenario writer: " + key + " is no leaf");
+  }
+
+  // A vector of the table's length (the dimension unless it says 2 or 3) as a flow list.
+  void Vector(const Parameter& p, const std::string& key, const Vec& v) {
+    const int length = p.length == params::Length::kTwo     ? 2
+                       : p.length == params::Length::kThree ? 3
+                                                            : n_;
     if (v.size() != length) {
       throw std::invalid_argument(key + ": has " + std::to_string(v.size()) +
                                   " entries, expected " + std::to_string(length));
     }
     out_ << YAML::Flow << YAML::BeginSeq;
     for (Eigen::Index i = 0; i < v.size(); ++i) {
-      Number(key + "[" + std::to_string(i) + "]", v(i));
+      out_ << NumberText(v(i), key + "[" + std::to_string(i) + "]");
     }
     out_ << YAML::EndSeq;
   }
 
-  void NumberEntry(const std::string& section, const char* key, double value) {
-    Key(key);
-    Number(section + "." + key, value);
-  }
-
-  void VectorEntry(const std::string& section, const char* key, const Vec& v, int expected = -1) {
-    Key(key);
-    Vector(section + "." + key, v, expected);
-  }
-
-  void Ball(const std::string& section, const char* key, const stt::Ball& ball) {
-    Key(key);
-    out_ << YAML::Flow << YAML::BeginMap;
-    VectorEntry(section + "." + key, "center", ball.center);
-    NumberEntry(section + "." + key, "radius", ball.radius);
-    out_ << YAML::EndMap;
-  }
-
-  YAML::Emitter& out() { return out_; }
-
- private:
   YAML::Emitter out_;
   int n_;
 };
-
-void WritePlant(Writer& w, const Scenario& s) {
-  const PlantConfig& p = s.plant;
-  w.Key("plant");
-  w.out() << YAML::BeginMap;
-  w.Key("model");
-  w.out() << ToString(p.model);
-  if (p.model == PlantModel::kSpacecraft) {
-    w.VectorEntry("plant", "inertia", p.inertia, 3);
-    if (p.body_torque_max.size() > 0) {
-      w.VectorEntry("plant", "body_torque_max", p.body_torque_max, 3);
-    }
-  } else {
-    w.NumberEntry("plant", "mass", p.mass);
-  }
-  w.NumberEntry("plant", "damping", p.damping);
-  if (p.disturbance.bound.size() > 0) {
-    w.Key("disturbance");
-    w.out() << YAML::Flow << YAML::BeginMap;
-    w.VectorEntry("plant.disturbance", "bound", p.disturbance.bound);
-    w.Key("seed");
-    w.Whole(p.disturbance.seed);
-    w.out() << YAML::EndMap;
-  }
-  w.VectorEntry("plant", "x0", p.x0);
-  w.VectorEntry("plant", "v0", p.v0);
-  w.out() << YAML::EndMap;
-}
-
-void WriteBounds(Writer& w, const PlantBounds& b) {
-  w.Key("bounds");
-  w.out() << YAML::BeginMap;
-  w.VectorEntry("bounds", "tau_max", b.tau_max);
-  w.NumberEntry("bounds", "m_lower", b.m_lower);
-  w.NumberEntry("bounds", "m_i", b.m_i);
-  w.VectorEntry("bounds", "d_max", b.d_max);
-  w.VectorEntry("bounds", "vm_max", b.vm_max);
-  if (b.domain_lower.size() > 0 || b.domain_upper.size() > 0) {
-    w.Key("domain");
-    w.out() << YAML::Flow << YAML::BeginMap;
-    w.VectorEntry("bounds.domain", "min", b.domain_lower);
-    w.VectorEntry("bounds.domain", "max", b.domain_upper);
-    w.out() << YAML::EndMap;
-  }
-  w.out() << YAML::EndMap;
-}
-
-void WriteTask(Writer& w, const Scenario& s) {
-  w.Key("task");
-  w.out() << YAML::BeginMap;
-  w.Ball("task", "initial", s.initial_set);
-  w.Ball("task", "target", s.target_set);
-  w.out() << YAML::EndMap;
-}
-
-void WriteTube(Writer& w, const TubeParameters& t) {
-  w.Key("tube");
-  w.out() << YAML::BeginMap;
-  w.NumberEntry("tube", "k1", t.k1);
-  w.NumberEntry("tube", "k2", t.k2);
-  w.NumberEntry("tube", "k3", t.k3);
-  w.NumberEntry("tube", "epsilon", t.epsilon);
-  w.NumberEntry("tube", "acting_radius", t.acting_radius);
-  w.NumberEntry("tube", "r_max", t.r_max);
-  w.NumberEntry("tube", "r_min", t.r_min);
-  w.NumberEntry("tube", "nu", t.nu);
-  w.out() << YAML::EndMap;
-}
-
-void WriteController(Writer& w, const ControllerParameters& c) {
-  w.Key("controller");
-  w.out() << YAML::BeginMap;
-  w.NumberEntry("controller", "v_max", c.v_max);
-  w.NumberEntry("controller", "mu_v", c.mu_v);
-  w.VectorEntry("controller", "p_v", c.p_v);
-  w.VectorEntry("controller", "q_v", c.q_v);
-  w.NumberEntry("controller", "psi_a", c.psi_a);
-  w.out() << YAML::EndMap;
-}
-
-void WriteRtStt(Writer& w, const Scenario& s) {
-  if (s.method != Method::kRtStt) return;
-  if (!s.rt_stt) {
-    throw std::invalid_argument("rt_stt: method is rt_stt but the scenario has no rt_stt block");
-  }
-  w.Key("rt_stt");
-  w.out() << YAML::BeginMap;
-  w.NumberEntry("rt_stt", "t_c", s.rt_stt->t_c);
-  w.NumberEntry("rt_stt", "gain", s.rt_stt->gain);
-  w.out() << YAML::EndMap;
-}
-
-void WriteObstacles(Writer& w, const ObstacleConfig& o) {
-  w.Key("obstacles");
-  w.out() << YAML::BeginMap;
-  w.NumberEntry("obstacles", "speed_bound", o.speed_bound);
-  if (!o.list.empty()) {
-    w.Key("list");
-    w.out() << YAML::BeginSeq;
-    for (std::size_t i = 0; i < o.list.size(); ++i) {
-      const std::string key = "obstacles.list[" + std::to_string(i) + "]";
-      const ExplicitObstacle& e = o.list[i];
-      w.out() << YAML::Flow << YAML::BeginMap;
-      w.VectorEntry(key, "center", e.center);
-      w.NumberEntry(key, "radius", e.radius);
-      w.VectorEntry(key, "velocity", e.velocity);
-      w.out() << YAML::EndMap;
-    }
-    w.out() << YAML::EndSeq;
-  }
-  if (o.random) {
-    const RandomObstacles& r = *o.random;
-    if (r.count < 0) {
-      throw std::invalid_argument("obstacles.random.count: " + std::to_string(r.count) +
-                                  " is negative");
-    }
-    w.Key("random");
-    w.out() << YAML::Flow << YAML::BeginMap;
-    w.Key("count");
-    w.Whole(static_cast<std::uint64_t>(r.count));
-    w.Key("seed");
-    w.Whole(r.seed);
-    Vec radius(2);
-    radius << r.radius_min, r.radius_max;
-    w.VectorEntry("obstacles.random", "radius", radius, 2);
-    w.Key("region");
-    w.out() << YAML::Flow << YAML::BeginMap;
-    w.VectorEntry("obstacles.random.region", "min", r.region_min);
-    w.VectorEntry("obstacles.random.region", "max", r.region_max);
-    w.out() << YAML::EndMap;
-    w.NumberEntry("obstacles.random", "min_gap", r.min_gap);
-    w.NumberEntry("obstacles.random", "gap_horizon", r.gap_horizon);
-    w.out() << YAML::EndMap;
-  }
-  w.NumberEntry("obstacles", "measurement_noise", o.measurement_noise);
-  w.Key("measurement_seed");
-  w.Whole(o.measurement_seed);
-  w.out() << YAML::EndMap;
-}
-
-void WriteSim(Writer& w, const SimConfig& c) {
-  w.Key("sim");
-  w.out() << YAML::BeginMap;
-  w.NumberEntry("sim", "dt", c.dt);
-  w.NumberEntry("sim", "duration", c.duration);
-  w.Key("clock");
-  w.out() << ToString(c.clock);
-  w.NumberEntry("sim", "settle_time", c.settle_time);
-  w.out() << YAML::EndMap;
-}
-
-void WriteBridge(Writer& w, const Scenario::Bridge& b) {
-  const DiffDriveParameters& r = b.robot;
-  w.Key("bridge");
-  w.out() << YAML::BeginMap;
-  w.NumberEntry("bridge", "offset", r.offset);
-  w.NumberEntry("bridge", "virtual_mass", r.virtual_mass);
-  w.NumberEntry("bridge", "v_max", r.limits.v_max);
-  w.NumberEntry("bridge", "omega_max", r.limits.omega_max);
-  w.NumberEntry("bridge", "a_max", r.limits.a_max);
-  w.NumberEntry("bridge", "alpha_max", r.limits.alpha_max);
-  w.NumberEntry("bridge", "watchdog_time", r.watchdog_time);
-  w.NumberEntry("bridge", "tracking_error_bound", r.tracking_error_bound);
-  w.NumberEntry("bridge", "odom_jump", r.odom_jump);
-  w.NumberEntry("bridge", "command_rate", b.command_rate_hz);
-  w.out() << YAML::EndMap;
-}
 
 std::string CommentLines(const std::string& comment) {
   if (comment.empty()) return "";
@@ -290,20 +193,7 @@ std::string ScenarioToYaml(const Scenario& s, const std::string& comment) {
   }
   Writer w(s.dimension);
   w.out() << YAML::BeginMap;
-  w.Key("name");
-  if (NeedsQuotes(s.name)) w.out() << YAML::DoubleQuoted;
-  w.out() << s.name;
-  w.Key("method");
-  w.out() << ToString(s.method);
-  WritePlant(w, s);
-  WriteBounds(w, s.bounds);
-  WriteTask(w, s);
-  WriteTube(w, s.tube);
-  WriteController(w, s.controller);
-  WriteRtStt(w, s);
-  WriteObstacles(w, s.obstacles);
-  WriteSim(w, s.sim);
-  if (s.bridge) WriteBridge(w, *s.bridge);
+  w.Section("", "", s, 0);
   w.out() << YAML::EndMap;
   if (!w.out().good()) {
     throw std::logic_error("yaml-cpp emitter error: " + w.out().GetLastError());

@@ -165,6 +165,45 @@ TEST(EveryShippedScenario, ReadsBackFromItsWrittenFormFieldForField) {
   }
 }
 
+// Every scalar of `file` (a YAML tree) at `path` has its value in `written`: numbers as the
+// same double, other scalars as the same text. The written tree may hold more (defaults).
+void ExpectWrittenAsInTheFile(const YAML::Node& file, const YAML::Node& written,
+                              const std::string& path) {
+  ASSERT_TRUE(written.IsDefined() && !written.IsNull()) << "not written: " << path;
+  if (file.IsMap()) {
+    ASSERT_TRUE(written.IsMap()) << path;
+    for (const auto& entry : file) {
+      const std::string key = entry.first.Scalar();
+      ExpectWrittenAsInTheFile(entry.second, written[key], path.empty() ? key : path + "." + key);
+    }
+  } else if (file.IsSequence()) {
+    ASSERT_TRUE(written.IsSequence()) << path;
+    ASSERT_EQ(file.size(), written.size()) << path;
+    for (std::size_t i = 0; i < file.size(); ++i) {
+      ExpectWrittenAsInTheFile(file[i], written[i], path + "[" + std::to_string(i) + "]");
+    }
+  } else {
+    ASSERT_TRUE(written.IsScalar()) << path;
+    double a = 0.0;
+    double b = 0.0;
+    if (YAML::convert<double>::decode(file, a) && YAML::convert<double>::decode(written, b)) {
+      EXPECT_SAME_DOUBLE(a, b, path);
+    } else {
+      EXPECT_EQ(file.Scalar(), written.Scalar()) << path;
+    }
+  }
+}
+
+// Not only a round trip (which a key bound to the wrong field could pass, written and read the
+// same wrong way): every value of the file is written under its own key.
+TEST(EveryShippedScenario, IsWrittenWithEveryValueOfItsFileUnderItsKey) {
+  for (const fs::path& file : ShippedScenarioFiles()) {
+    SCOPED_TRACE(file.string());
+    const Scenario s = LoadScenario(file.string());
+    ExpectWrittenAsInTheFile(YAML::LoadFile(file.string()), YAML::Load(ScenarioToYaml(s)), "");
+  }
+}
+
 TEST(TheTestScenarioTexts, ReadBackFromTheirWrittenFormFieldForField) {
   for (const std::string* text : {&test::kValid2d, &test::kMinimal2d, &test::kValid3dRtStt}) {
     const Scenario s = ParseScenario(*text);
