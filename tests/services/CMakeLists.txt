@@ -39,7 +39,7 @@ else()
   set(stt_guard)
 endif()
 
-# Participant/profile tests open DDS participants (domains 71, 72): run them in the guard.
+# Participant/profile tests open DDS participants (domains 71, 72, 74): run them in the guard.
 add_executable(stt_dds_profiles_test profiles_test.cpp)
 target_link_libraries(stt_dds_profiles_test PRIVATE stt_dds GTest::gtest GTest::gtest_main
                                                     stt_warnings)

@@ -283,6 +283,40 @@ void TalkToSelf(const std::string& file, int domain) {
   std::exit(0);
 }
 
+// The lossy test transport's repair timing: the reliable endpoints of a participant made while it
+// is on heartbeat every 2 ms and answer at once; without it they keep the profile's (Fast DDS's
+// defaults: heartbeat 3 s). Exit 0 when the QoS is as expected for `lossy`.
+void ReliableTimingFollowsTheLossyTransport(bool lossy, int domain) {
+  try {
+    LoadProfiles(Profile("lossy_udp.xml"), {}, {});
+    ParticipantSetup setup;
+    setup.lossy_udp_drop_percent = lossy ? 0 : -1;
+    SetParticipantSetup(setup);
+    Participant p("stt-profiles-test", domain);
+    const auto writer = p.writer_qos(QosProfileName(kTubeTopic, false, Endpoint::kWriter));
+    const auto reader = p.reader_qos(QosProfileName(kTubeTopic, false, Endpoint::kReader));
+    const auto& heartbeat = writer.reliable_writer_qos().times.heartbeatPeriod;
+    const auto& response = reader.reliable_reader_qos().times.heartbeatResponseDelay;
+    const bool fast = heartbeat.seconds == 0 && heartbeat.nanosec == 2000000 &&
+                      writer.reliable_writer_qos().times.nackResponseDelay.nanosec == 0 &&
+                      response.seconds == 0 && response.nanosec == 0;
+    if (fast != lossy) {
+      std::fprintf(stderr, "heartbeat %d s %u ns, response %d s %u ns\n", heartbeat.seconds,
+                   heartbeat.nanosec, response.seconds, response.nanosec);
+      std::exit(1);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    std::exit(2);
+  }
+  std::exit(0);
+}
+
+TEST_F(Profiles, ReliableEndpointsRepairFastOnlyOverTheLossyTestTransport) {
+  EXPECT_EXIT(ReliableTimingFollowsTheLossyTransport(true, 74), ::testing::ExitedWithCode(0), "");
+  EXPECT_EXIT(ReliableTimingFollowsTheLossyTransport(false, 74), ::testing::ExitedWithCode(0), "");
+}
+
 TEST_F(Profiles, LoopbackParticipantTalksToItself) {
   EXPECT_EXIT(TalkToSelf(Profile("loopback.xml"), 71), ::testing::ExitedWithCode(0), "");
 }

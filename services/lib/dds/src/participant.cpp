@@ -92,6 +92,18 @@ std::string FirstEndpointProfile(const std::string& path) {
   return "";
 }
 
+// The QoS of endpoint profile `profile` (`get`: the publisher's or subscriber's lookup), tuned
+// for the lossy test transport when it is on. Throws ConfigError for an unknown profile.
+template <class Qos, class Get>
+Qos QosOfProfile(Get get, const std::string& profile, const char* end) {
+  Qos qos;
+  if (get(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw ConfigError(std::string(end) + " profile '" + profile + "' is not defined");
+  }
+  TuneForLossyTransport(qos);
+  return qos;
+}
+
 }  // namespace
 
 std::string QosProfileName(const std::string& topic, bool realtime, Endpoint endpoint) {
@@ -328,50 +340,28 @@ fdds::Topic* Participant::topic(const std::string& name,
 }
 
 fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const std::string& profile) {
-  fdds::DataWriterQos qos;
-  fdds::DataWriter* writer = nullptr;
-  if (publisher_->get_datawriter_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) {
-    TuneForLossyTransport(qos);
-    writer = publisher_->create_datawriter(topic, qos);
-  }
-  if (writer == nullptr) {
-    throw DdsError("data writer: could not create the writer of '" + topic->get_name() +
-                   "' from profile '" + profile + "'");
-  }
-  return writer;
+  return create_writer(topic, writer_qos(profile));
 }
 
 fdds::DataReader* Participant::create_reader(fdds::Topic* topic, const std::string& profile,
                                              fdds::DataReaderListener* listener) {
-  fdds::DataReaderQos qos;
-  fdds::DataReader* reader = nullptr;
-  if (subscriber_->get_datareader_qos_from_profile(profile, qos) == ReturnCode_t::RETCODE_OK) {
-    TuneForLossyTransport(qos);
-    reader = subscriber_->create_datareader(topic, qos, listener);
-  }
-  if (reader == nullptr) {
-    throw DdsError("data reader: could not create the reader of '" + topic->get_name() +
-                   "' from profile '" + profile + "'");
-  }
-  return reader;
+  return create_reader(topic, reader_qos(profile), listener);
 }
 
 fdds::DataWriterQos Participant::writer_qos(const std::string& profile) const {
-  fdds::DataWriterQos qos;
-  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw ConfigError("writer profile '" + profile + "' is not defined");
-  }
-  TuneForLossyTransport(qos);
-  return qos;
+  return QosOfProfile<fdds::DataWriterQos>(
+      [this](const std::string& name, fdds::DataWriterQos& qos) {
+        return publisher_->get_datawriter_qos_from_profile(name, qos);
+      },
+      profile, "writer");
 }
 
 fdds::DataReaderQos Participant::reader_qos(const std::string& profile) const {
-  fdds::DataReaderQos qos;
-  if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw ConfigError("reader profile '" + profile + "' is not defined");
-  }
-  TuneForLossyTransport(qos);
-  return qos;
+  return QosOfProfile<fdds::DataReaderQos>(
+      [this](const std::string& name, fdds::DataReaderQos& qos) {
+        return subscriber_->get_datareader_qos_from_profile(name, qos);
+      },
+      profile, "reader");
 }
 
 fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const fdds::DataWriterQos& qos) {

@@ -30,7 +30,7 @@ inline constexpr const char kWorldFrame[] = "world";
 inline constexpr const char kBodyFrame[] = "body";
 inline constexpr const char kNoFrame[] = "";
 
-// The participant profile every profile file must define.
+// The participant profile every transport profile file (--profile) must define.
 inline constexpr const char kParticipantProfile[] = "stt_participant";
 
 enum class Endpoint { kWriter, kReader };
