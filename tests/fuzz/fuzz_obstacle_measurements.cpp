@@ -3,28 +3,21 @@
 #include "stt/stages.hpp"
 #include "stt_msgs/msg/ObstacleMeasurementsPubSubTypes.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace stt::fuzz;
-  static const char* const kTarget = "fuzz_obstacle_measurements";
-  return FuzzMessage<stt_msgs::msg::ObstacleMeasurementsPubSubType>(
-      kTarget, data, size,
-      [](const auto& m, int n, stt::dds::DropCounter& drops) { return FromMsg(m, n, drops); },
-      [](const stt::dds::Received<stt::dds::MeasurementBatch>& r, int n) {
-        const stt::dds::MeasurementBatch& b = r.value;
-        Expect(std::isfinite(b.t), kTarget, "accepted a non-finite t");
-        for (const stt::ObstacleMeasurement& z : b.measurements) {
-          Expect(z.id >= 0 && std::isfinite(z.t) && FiniteOfLength(z.position, n) &&
-                     std::isfinite(z.radius) && z.radius > 0.0,
-                 kTarget, "accepted a measurement with a negative id or non-finite field");
-        }
-        static const stt::TrackerStage planar(ScenarioOfDimension(2)),
-            spatial(ScenarioOfDimension(3));
-        const stt::TrackerStage& tracker = n == 2 ? planar : spatial;
-        const auto result = tracker.Step(stt::TrackerState{}, b.measurements, b.t);
-        for (const stt::Obstacle& o : result.estimates.estimates) {
-          Expect(FiniteOfLength(o.center, n) && FiniteOfLength(o.velocity, n) &&
-                     std::isfinite(o.radius) && o.radius > 0.0,
-                 kTarget, "the tracker made an estimate of the wrong length or a non-finite field");
-        }
-      });
+STT_FUZZ_MESSAGE_TARGET("fuzz_obstacle_measurements", stt_msgs::msg::ObstacleMeasurementsPubSubType,
+                        stt::dds::MeasurementBatch) {
+  const stt::dds::MeasurementBatch& b = r.value;
+  Expect(std::isfinite(b.t), kTarget, "accepted a non-finite t");
+  for (const stt::ObstacleMeasurement& z : b.measurements) {
+    Expect(z.id >= 0 && std::isfinite(z.t) && FiniteOfLength(z.position, n) &&
+               std::isfinite(z.radius) && z.radius > 0.0,
+           kTarget, "accepted a measurement with a negative id or non-finite field");
+  }
+  static const stt::TrackerStage planar(ScenarioOfDimension(2)), spatial(ScenarioOfDimension(3));
+  const stt::TrackerStage& tracker = n == 2 ? planar : spatial;
+  const auto result = tracker.Step(stt::TrackerState{}, b.measurements, b.t);
+  for (const stt::Obstacle& o : result.estimates.estimates) {
+    Expect(FiniteOfLength(o.center, n) && FiniteOfLength(o.velocity, n) &&
+               std::isfinite(o.radius) && o.radius > 0.0,
+           kTarget, "the tracker made an estimate of the wrong length or a non-finite field");
+  }
 }

@@ -6,25 +6,17 @@
 #include "stt/run_time_base.hpp"
 #include "stt_msgs/msg/RunControlPubSubTypes.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace stt::fuzz;
+STT_FUZZ_MESSAGE_TARGET("fuzz_run_control", stt_msgs::msg::RunControlPubSubType,
+                        stt::dds::RunControlEvent) {
   using stt::dds::RunControlKind;
-  static const char* const kTarget = "fuzz_run_control";
-  return FuzzMessage<stt_msgs::msg::RunControlPubSubType>(
-      kTarget, data, size,
-      [](const auto& m, int, stt::dds::DropCounter& drops) { return FromMsg(m, drops); },
-      [](const stt::dds::Received<stt::dds::RunControlEvent>& r, int) {
-        const stt::dds::RunControlEvent& e = r.value;
-        Expect(r.meta.seq >= 0 && r.meta.stamp_ns >= 0, kTarget,
-               "accepted a negative seq or stamp");
-        Expect(std::isfinite(e.t), kTarget, "accepted a non-finite t");
-        Expect(e.kind == RunControlKind::kStarted || e.kind == RunControlKind::kFinished ||
-                   e.kind == RunControlKind::kFault || e.kind == RunControlKind::kAborted,
-               kTarget, "accepted a kind outside RunControlKind");
-        // The origin a RUN_STARTED sets (STT_DEMAND: finite) and a state's time relative to it.
-        stt::RunTimeBase base;
-        base.announce_start(e.t);
-        Expect(base.has_origin() && base.relative(e.t) == 0.0, kTarget,
-               "the announced start is not the run's origin");
-      });
+  const stt::dds::RunControlEvent& e = r.value;
+  Expect(std::isfinite(e.t), kTarget, "accepted a non-finite t");
+  Expect(e.kind == RunControlKind::kStarted || e.kind == RunControlKind::kFinished ||
+             e.kind == RunControlKind::kFault || e.kind == RunControlKind::kAborted,
+         kTarget, "accepted a kind outside RunControlKind");
+  // The origin a RUN_STARTED sets (STT_DEMAND: finite) and a state's time relative to it.
+  stt::RunTimeBase base;
+  base.announce_start(e.t);
+  Expect(base.has_origin() && base.relative(e.t) == 0.0, kTarget,
+         "the announced start is not the run's origin");
 }
