@@ -11,7 +11,8 @@ stt_add_test(core_tests
   diff_drive_test.cpp
   tube_extrapolation_test.cpp
   tube_enclosure_test.cpp)
-target_link_libraries(core_tests PRIVATE stt_core)
+# stt_scenario: the case studies' parameter sets are read from their files (test_parameters.hpp).
+target_link_libraries(core_tests PRIVATE stt_core stt_scenario)
 
 # docs/SCENARIO.md is generated from the parameter table and checked in; this test keeps it so.
 add_executable(stt_scenario_doc scenario_doc/main.cpp)

@@ -1,12 +1,17 @@
 // Parameter sets of the shipped case studies and small value builders, shared by the core tests
-// and tests/benchmarks/bench_core.cpp. Each set is the scenario file it names, copied by hand:
-// when a scenario changes, change its set here (the hand-computed numbers of the tests rest on
-// them, so a silent drift would show up as failing tests, not as wrong figures).
+// and tests/benchmarks/bench_core.cpp. Each set is read from the scenario file it names (the
+// scenario loader is a test dependency only; the core links no YAML): the hand-computed numbers of
+// the tests rest on those files, so a scenario edited shows up as failing tests, not as tests of
+// values no file holds any more.
 #pragma once
+
+#include <map>
+#include <string>
 
 #include "stt/controller.hpp"
 #include "stt/feasibility.hpp"
 #include "stt/rt_stt.hpp"
+#include "stt/scenario.hpp"
 #include "stt/tube.hpp"
 #include "stt/types.hpp"
 
@@ -24,186 +29,62 @@ inline Vec V3(double a, double b, double c) {
   return v;
 }
 
+// The parameter sets of a shipped scenario, loaded once per file.
+inline const Scenario& Shipped(const std::string& file) {
+  static std::map<std::string, Scenario> loaded;
+  auto it = loaded.find(file);
+  if (it == loaded.end()) {
+    it = loaded
+             .emplace(file, LoadScenario(std::string(STT_SOURCE_DIR) + "/deploy/scenarios/" + file))
+             .first;
+  }
+  return it->second;
+}
+
 // --- deploy/scenarios/mobile_robot_2d.yaml (the paper's 2-D case study, Section VI-A) ---------
 
-inline TubeParameters MobileRobot2DTube() {
-  TubeParameters p;
-  p.start = V2(0.0, -0.3);
-  p.target = V2(3.0, 3.0);
-  p.target_radius = 0.8;
-  p.k1 = 0.06;
-  p.k2 = 0.03;
-  p.k3 = 0.03;
-  p.epsilon = 0.1;
-  p.acting_radius = 0.5;
-  p.r_max = 0.45;
-  p.r_min = 0.4;
-  p.nu = 50.0;
-  return p;
-}
-
+inline TubeParameters MobileRobot2DTube() { return Shipped("mobile_robot_2d.yaml").tube; }
 inline ControllerParameters MobileRobot2DController() {
-  ControllerParameters p;
-  p.tau_max = V2(13.0, 13.0);
-  p.v_max = 0.25;
-  p.mu_v = 0.5;
-  p.p_v = V2(0.05, 0.05);
-  p.q_v = V2(0.005, 0.005);
-  p.psi_a = 1.0;
-  return p;
+  return Shipped("mobile_robot_2d.yaml").controller;
 }
+inline PlantBounds MobileRobot2DBounds() { return Shipped("mobile_robot_2d.yaml").bounds; }
 
-inline PlantBounds MobileRobot2DBounds() {
-  PlantBounds b;
-  b.tau_max = V2(13.0, 13.0);
-  b.m_lower = 0.25;
-  b.m_i = 0.25;
-  b.d_max = V2(0.1, 0.1);
-  b.vm_max = V2(0.05, 0.05);
-  return b;
-}
-
-// The whole design of the scenario but its obstacles (stt-check: required tau = 11.82 N).
+// The whole design of the scenario but its obstacles and horizon (stt-check: required tau =
+// 11.82 N).
 inline DesignInputs MobileRobot2DDesign() {
-  DesignInputs d;
-  d.tube = MobileRobot2DTube();
-  d.controller = MobileRobot2DController();
-  d.bounds = MobileRobot2DBounds();
-  d.speed_bound = 0.025;
-  d.initial_set = Ball{V2(0.0, -0.3), 0.8};
-  d.target_set = Ball{V2(3.0, 3.0), 0.8};
-  d.initial_state = PlantState{0.0, V2(0.0, -0.3), V2(0.0, 0.0)};
-  d.sample_period = 0.001;  // sim.dt of the scenario
+  DesignInputs d = DesignFromScenario(Shipped("mobile_robot_2d.yaml"));
+  d.initial_obstacles.clear();
+  d.horizon = 0.0;
   return d;
 }
 
-// --- deploy/scenarios/quadrotor_3d.yaml ---------------------------------------------------------
+// --- deploy/scenarios/quadrotor_3d_paper_gains.yaml (the paper's gains: v_bar = 3.15 m/s) ------
 
-inline TubeParameters Quadrotor3DTube() {
-  TubeParameters p;
-  p.start = V3(1.0, 1.0, 1.0);
-  p.target = V3(8.0, 8.0, 8.0);
-  p.target_radius = 1.0;
-  p.k1 = 0.4;
-  p.k2 = 1.0;
-  p.k3 = 1.0;
-  p.epsilon = 0.3;
-  p.acting_radius = 0.6;
-  p.r_max = 0.54;
-  p.r_min = 0.42;
-  p.nu = 50.0;
-  return p;
-}
-
+inline TubeParameters Quadrotor3DTube() { return Shipped("quadrotor_3d_paper_gains.yaml").tube; }
 inline ControllerParameters Quadrotor3DController() {
-  ControllerParameters p;
-  p.tau_max = V3(10.0, 10.0, 10.0);
-  p.v_max = 3.15;
-  p.mu_v = 0.1;
-  p.p_v = V3(0.1, 0.1, 0.1);
-  p.q_v = V3(0.05, 0.05, 0.05);
-  p.psi_a = 1.0;
-  return p;
+  return Shipped("quadrotor_3d_paper_gains.yaml").controller;
 }
 
 // --- deploy/scenarios/spacecraft_attitude.yaml (Section VI-C, the thin tube the certificate takes)
 
-inline TubeParameters SpacecraftAttitudeTube() {
-  TubeParameters p;
-  p.start = V3(0.0, 0.0, 0.0);
-  p.target = V3(2.5, 2.0, 1.5);
-  p.target_radius = 0.6;
-  p.k1 = 0.003;
-  p.k2 = 0.0015;
-  p.k3 = 0.0015;
-  p.epsilon = 0.1;
-  p.acting_radius = 0.06;
-  p.r_max = 0.05;
-  p.r_min = 0.04;
-  p.nu = 300.0;
-  return p;
-}
-
+inline TubeParameters SpacecraftAttitudeTube() { return Shipped("spacecraft_attitude.yaml").tube; }
 inline ControllerParameters SpacecraftAttitudeController() {
-  ControllerParameters p;
-  p.tau_max = V3(0.075, 0.075, 0.075);
-  p.v_max = 0.008;
-  p.mu_v = 0.5;
-  p.p_v = V3(0.001, 0.001, 0.001);
-  p.q_v = V3(0.0002, 0.0002, 0.0002);
-  p.psi_a = 1.0;
-  return p;
+  return Shipped("spacecraft_attitude.yaml").controller;
 }
+inline PlantBounds SpacecraftAttitudeBounds() { return Shipped("spacecraft_attitude.yaml").bounds; }
 
-inline PlantBounds SpacecraftAttitudeBounds() {
-  PlantBounds b;
-  b.tau_max = V3(0.075, 0.075, 0.075);
-  b.m_lower = 0.5;
-  b.m_i = 1.0;
-  b.d_max = V3(0.0005, 0.0005, 0.0005);
-  b.vm_max = V3(0.0155, 0.0155, 0.00025);
-  b.domain_lower = V3(-1000.0, -1000.0, -1.555);
-  b.domain_upper = V3(1000.0, 1000.0, 1.555);
-  return b;
-}
-
-// The whole design, with its unsafe attitude, body-torque limit and Euler-angle model.
+// The whole design, with its unsafe attitude, body-torque limit, Euler-angle model and horizon.
 inline DesignInputs SpacecraftAttitudeDesign() {
-  DesignInputs d;
-  d.tube = SpacecraftAttitudeTube();
-  d.controller = SpacecraftAttitudeController();
-  d.bounds = SpacecraftAttitudeBounds();
-  d.initial_set = Ball{d.tube.start, 0.6};
-  d.target_set = Ball{d.tube.target, 0.6};
-  d.initial_state = PlantState{0.0, V3(0.0, 0.0, 0.0), V3(0.0, 0.0, 0.0)};
-  Obstacle sun;
-  sun.id = 0;
-  sun.center = V3(1.8, 1.5, 1.0);
-  sun.radius = 0.4;
-  sun.velocity = V3(0.0, 0.0, 0.0);
-  d.initial_obstacles = {sun};
-  d.sample_period = 0.001;  // sim.dt
-  d.horizon = 2500.0;       // sim.duration
-  d.body_torque_max = V3(0.23, 0.23, 0.23);
-  d.spacecraft = SpacecraftModel{0.001};  // plant.damping
-  return d;
+  return DesignFromScenario(Shipped("spacecraft_attitude.yaml"));
 }
 
 // --- deploy/scenarios/comparison_rt_stt.yaml (the Real-Time STT baseline, Section VII-A) -------
 
-inline TubeParameters ComparisonTube() {
-  TubeParameters p;
-  p.start = V2(0.0, 0.0);
-  p.target = V2(4.0, 4.0);
-  p.target_radius = 0.6;
-  p.k1 = 0.05;
-  p.k2 = 0.03;
-  p.k3 = 0.03;
-  p.epsilon = 0.1;
-  p.acting_radius = 0.5;
-  p.r_max = 0.45;
-  p.r_min = 0.42;
-  p.nu = 50.0;
-  return p;
-}
-
+inline TubeParameters ComparisonTube() { return Shipped("comparison_rt_stt.yaml").tube; }
 inline ControllerParameters ComparisonController() {
-  ControllerParameters p;
-  p.tau_max = V2(2.5, 2.5);
-  p.v_max = 0.2;
-  p.mu_v = 0.5;
-  p.p_v = V2(0.04, 0.04);
-  p.q_v = V2(0.004, 0.004);
-  p.psi_a = 1.0;
-  return p;
+  return Shipped("comparison_rt_stt.yaml").controller;
 }
-
-inline RtSttParameters ComparisonRtStt() {
-  RtSttParameters rt;
-  rt.t_c = 200.0;
-  rt.gain = 1.0;
-  return rt;
-}
+inline RtSttParameters ComparisonRtStt() { return *Shipped("comparison_rt_stt.yaml").rt_stt; }
 
 // --- value builders ---------------------------------------------------------------------------
 
