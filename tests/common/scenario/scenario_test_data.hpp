@@ -5,6 +5,24 @@
 
 namespace stt::test {
 
+// The 2-D case study's tube and controller sections, in both 2-D texts below.
+inline const std::string kTubeAndController2d = R"(tube:
+  k1: 0.06
+  k2: 0.03
+  k3: 0.03
+  epsilon: 0.1
+  acting_radius: 0.5
+  r_max: 0.45
+  r_min: 0.4
+  nu: 50.0
+controller:
+  v_max: 0.25
+  mu_v: 0.5
+  p_v: [0.05, 0.05]
+  q_v: [0.005, 0.005]
+  psi_a: 1.0
+)";
+
 // The starting design's example scenario (the paper's 2-D case study), minus the two entries that
 // example shows only to document the schema and that are refused in a real file: plant.inertia
 // (spacecraft only) and rt_stt (only with method: rt_stt). Every other key, optional ones included,
@@ -28,22 +46,7 @@ bounds:
 task:
   initial: {center: [0.0, -0.3], radius: 0.8}
   target:  {center: [3.0, 3.0], radius: 0.8}
-tube:
-  k1: 0.06
-  k2: 0.03
-  k3: 0.03
-  epsilon: 0.1
-  acting_radius: 0.5
-  r_max: 0.45
-  r_min: 0.4
-  nu: 50.0
-controller:
-  v_max: 0.25
-  mu_v: 0.5
-  p_v: [0.05, 0.05]
-  q_v: [0.005, 0.005]
-  psi_a: 1.0
-obstacles:
+)" + kTubeAndController2d + R"(obstacles:
   speed_bound: 0.025
   measurement_noise: 0.002
   measurement_seed: 11
@@ -74,22 +77,7 @@ bounds:
 task:
   initial: {center: [0.0, 0.0], radius: 0.8}
   target: {center: [3.0, 3.0], radius: 0.7}
-tube:
-  k1: 0.06
-  k2: 0.03
-  k3: 0.03
-  epsilon: 0.1
-  acting_radius: 0.5
-  r_max: 0.45
-  r_min: 0.4
-  nu: 50.0
-controller:
-  v_max: 0.25
-  mu_v: 0.5
-  p_v: [0.05, 0.05]
-  q_v: [0.005, 0.005]
-  psi_a: 1.0
-obstacles:
+)" + kTubeAndController2d + R"(obstacles:
   speed_bound: 0.0
 sim:
   dt: 0.01

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -101,33 +102,20 @@ ExplicitObstacle InTheWay(const Scenario& s, double ahead, double radius, std::u
   return o;
 }
 
-TEST(CertificateMonitor, SeesEveryBoundHoldOverManyShortRandom2dRuns) {
-  Scenario base = LoadScenario(ScenarioPath("mobile_robot_2d.yaml"));
-  base.sim.duration = 30.0;
+// Short runs of a shipped case study (`duration` s) with an obstacle in the way (InTheWay(ahead,
+// radius)) and the random obstacles and disturbance reseeded per run from `first_seed` (`count`
+// random obstacles, or the file's), until `wanted` feasible runs or 100 seeds; each must hold the
+// certificate. The feasible runs (a draw too close to the start is not a valid task).
+int CertifiedRandomRuns(const std::string& file, double duration, double ahead, double radius,
+                        std::optional<int> count, std::uint64_t first_seed, int wanted) {
+  Scenario base = LoadScenario(ScenarioPath(file));
+  base.sim.duration = duration;
   int runs = 0;
-  for (std::uint64_t seed = 300; runs < 12 && seed < 400; ++seed) {
+  for (std::uint64_t seed = first_seed; runs < wanted && seed < first_seed + 100; ++seed) {
     Scenario s = base;
-    s.obstacles.list = {InTheWay(s, 1.4, 0.2, seed)};
+    s.obstacles.list = {InTheWay(s, ahead, radius, seed)};
     s.obstacles.random->seed = seed;
-    s.obstacles.random->count = 8;
-    s.plant.disturbance.seed = seed;
-    const FeasibilityReport report = Check(s);
-    if (!report.feasible()) continue;  // a draw too close to the start: not a valid task
-    ++runs;
-    RunRecorder recorder(s, report, "");
-    ExpectCertificateHeld(RunClosedLoop(s, recorder), seed);
-  }
-  EXPECT_GE(runs, 10);
-}
-
-TEST(CertificateMonitor, SeesEveryBoundHoldOverManyShortRandomQuadrotorRuns) {
-  Scenario base = LoadScenario(ScenarioPath("quadrotor_3d.yaml"));
-  base.sim.duration = 15.0;
-  int runs = 0;
-  for (std::uint64_t seed = 500; runs < 8 && seed < 600; ++seed) {
-    Scenario s = base;
-    s.obstacles.list = {InTheWay(s, 2.5, 0.4, seed)};
-    s.obstacles.random->seed = seed;
+    if (count) s.obstacles.random->count = *count;
     s.plant.disturbance.seed = seed;
     const FeasibilityReport report = Check(s);
     if (!report.feasible()) continue;
@@ -135,7 +123,15 @@ TEST(CertificateMonitor, SeesEveryBoundHoldOverManyShortRandomQuadrotorRuns) {
     RunRecorder recorder(s, report, "");
     ExpectCertificateHeld(RunClosedLoop(s, recorder), seed);
   }
-  EXPECT_GE(runs, 6);
+  return runs;
+}
+
+TEST(CertificateMonitor, SeesEveryBoundHoldOverManyShortRandom2dRuns) {
+  EXPECT_GE(CertifiedRandomRuns("mobile_robot_2d.yaml", 30.0, 1.4, 0.2, 8, 300, 12), 10);
+}
+
+TEST(CertificateMonitor, SeesEveryBoundHoldOverManyShortRandomQuadrotorRuns) {
+  EXPECT_GE(CertifiedRandomRuns("quadrotor_3d.yaml", 15.0, 2.5, 0.4, std::nullopt, 500, 8), 6);
 }
 
 TEST(ClosedLoop, IsDeterministicForAScenario) {

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "stt/scenario.hpp"
 
@@ -77,64 +79,54 @@ TEST(ResumeTube, ResumesFromARecentCheckpointWhoseTubeHoldsTheRobot) {
   EXPECT_DOUBLE_EQ(r.state.t, 3.8);
 }
 
-TEST(ResumeTube, FallsBackToTheCentreOnTheRobotWithoutACheckpoint) {
-  const Scenario s = Scenario2d();
-  const TubeStage stage(s);
-  const Vec x = V2(0.45, 0.3);
-  const TubeResume r = ResumeTube(stage, std::nullopt, 3.8, x, TrackerOutput{}, s.sim.dt, 10.0);
+// The case study's generator resuming `checkpoint` at the plant's time t with the robot at x (no
+// obstacles, the scenario's dt, checkpoints at most `limit` s old).
+TubeResume Resume(const std::optional<TubeState>& checkpoint, double t, const Vec& x,
+                  double limit) {
+  static const Scenario s = Scenario2d();
+  static const TubeStage stage(s);
+  return ResumeTube(stage, checkpoint, t, x, TrackerOutput{}, s.sim.dt, limit);
+}
+
+// Refused: the tube restarts centred on the robot, and the refusal says `why`.
+void ExpectRefused(const TubeResume& r, const Vec& x, const std::string& why) {
   EXPECT_FALSE(r.from_checkpoint);
   EXPECT_EQ(r.state.center, x);
-  EXPECT_DOUBLE_EQ(r.state.t, 3.8);
+  EXPECT_NE(r.refusal.find(why), std::string::npos) << r.refusal;
+}
+
+TEST(ResumeTube, FallsBackToTheCentreOnTheRobotWithoutACheckpoint) {
+  const Vec x = V2(0.45, 0.3);
+  const TubeResume r = Resume(std::nullopt, 3.8, x, 10.0);
+  ExpectRefused(r, x, "no checkpoint");
   EXPECT_EQ(r.refusal, "no checkpoint");
+  EXPECT_DOUBLE_EQ(r.state.t, 3.8);
 }
 
 TEST(ResumeTube, RefusesACheckpointLaterThanThePlantsTime) {
-  const Scenario s = Scenario2d();
-  const TubeStage stage(s);
   const Vec x = V2(0.45, 0.3);
-  const TubeResume r =
-      ResumeTube(stage, TubeState{5.0, V2(0.4, 0.3)}, 3.8, x, TrackerOutput{}, s.sim.dt, 10.0);
-  EXPECT_FALSE(r.from_checkpoint);
-  EXPECT_EQ(r.state.center, x);
-  EXPECT_NE(r.refusal.find("later than the plant's"), std::string::npos) << r.refusal;
+  ExpectRefused(Resume(TubeState{5.0, V2(0.4, 0.3)}, 3.8, x, 10.0), x, "later than the plant's");
 }
 
 TEST(ResumeTube, RefusesACheckpointOlderThanTheLimit) {
-  const Scenario s = Scenario2d();
-  const TubeStage stage(s);
   const Vec x = V2(0.45, 0.3);
-  const TubeResume r =
-      ResumeTube(stage, TubeState{1.0, V2(0.4, 0.3)}, 3.8, x, TrackerOutput{}, s.sim.dt, 2.0);
-  EXPECT_FALSE(r.from_checkpoint);
-  EXPECT_NE(r.refusal.find("older than 2"), std::string::npos) << r.refusal;
+  ExpectRefused(Resume(TubeState{1.0, V2(0.4, 0.3)}, 3.8, x, 2.0), x, "older than 2");
 }
 
 TEST(ResumeTube, RefusesACheckpointWhoseAdvancedTubeLeavesTheRobotOutside) {
-  const Scenario s = Scenario2d();
-  const TubeStage stage(s);
-  const Vec x = V2(0.4 + 2.0 * s.tube.r_max, 0.3);
-  const TubeResume r =
-      ResumeTube(stage, TubeState{3.0, V2(0.4, 0.3)}, 3.1, x, TrackerOutput{}, s.sim.dt, 10.0);
-  EXPECT_FALSE(r.from_checkpoint);
-  EXPECT_EQ(r.state.center, x);
-  EXPECT_NE(r.refusal.find("outside its radius"), std::string::npos) << r.refusal;
+  const Vec x = V2(0.4 + 2.0 * Scenario2d().tube.r_max, 0.3);
+  ExpectRefused(Resume(TubeState{3.0, V2(0.4, 0.3)}, 3.1, x, 10.0), x, "outside its radius");
 }
 
 TEST(ResumeTube, RefusesACheckpointOfAnotherDimensionOrNotFinite) {
-  const Scenario s = Scenario2d();
-  const TubeStage stage(s);
   const Vec x = V2(0.45, 0.3);
   Vec three(3);
   three << 0.4, 0.3, 0.0;
-  EXPECT_FALSE(ResumeTube(stage, TubeState{3.0, three}, 3.1, x, TrackerOutput{}, s.sim.dt, 10.0)
-                   .from_checkpoint);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(
-      ResumeTube(stage, TubeState{3.0, V2(nan, 0.3)}, 3.1, x, TrackerOutput{}, s.sim.dt, 10.0)
-          .from_checkpoint);
-  EXPECT_FALSE(
-      ResumeTube(stage, TubeState{nan, V2(0.4, 0.3)}, 3.1, x, TrackerOutput{}, s.sim.dt, 10.0)
-          .from_checkpoint);
+  for (const TubeState& ck :
+       {TubeState{3.0, three}, TubeState{3.0, V2(nan, 0.3)}, TubeState{nan, V2(0.4, 0.3)}}) {
+    EXPECT_FALSE(Resume(ck, 3.1, x, 10.0).from_checkpoint) << ck.t << " " << ck.center.transpose();
+  }
 }
 
 }  // namespace
