@@ -70,8 +70,13 @@ TEST(InputSignal, ReturnsAtOnceWhenANewerGenerationIsThere) {
 
 TEST(InputSignal, TimesOutWithTheSameGenerationWhenNothingArrives) {
   InputSignal signal;
-  signal.notify();
-  EXPECT_EQ(signal.wait(1, std::chrono::steady_clock::duration::zero()), 1u);
+  signal.notify();  // generation 1, seen: nothing new arrives during the wait
+  const auto timeout = std::chrono::milliseconds(50);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(signal.wait(1, timeout), 1u);
+  const auto waited = std::chrono::steady_clock::now() - start;
+  EXPECT_GE(waited, timeout);
+  EXPECT_LT(waited, std::chrono::seconds(5));  // bounded: it did time out, not hang
 }
 
 TEST(InputSignal, WakesAWaiterFromAnotherThread) {
