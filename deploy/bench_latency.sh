@@ -49,9 +49,8 @@
 #   (no-offhost-traffic -- deploy/bench_latency.sh ...) to prove that nothing leaves loopback.
 set -uo pipefail
 
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-repo="$(cd "${here}/.." && pwd)"
-build="$(cd "${1:-${repo}/build}" && pwd)" || exit 2
+source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
+bench_init "${1:-}"
 duration="${2:-30}"
 stack_domain="${STT_BENCH_STACK_DOMAIN:-93}"
 pp_domain="${STT_BENCH_PINGPONG_DOMAIN:-94}"
@@ -60,26 +59,11 @@ rt_priority="${STT_BENCH_RT_PRIORITY:-20}"
 pp_sched=()
 (( rt_priority > 0 )) && pp_sched=(chrt -f "${rt_priority}")
 profile="${repo}/deploy/profiles/loopback.xml"
-py=/usr/bin/python3
-[[ -x "${py}" ]] || py=python3
-[[ "${duration}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "bench_latency.sh: DURATION_S must be a number" >&2; exit 2; }
-for b in stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker stt_dds_pingpong; do
-  [[ -x "${build}/bin/${b}" ]] || { echo "bench_latency.sh: ${build}/bin/${b} missing (build it)" >&2; exit 2; }
-done
-
-if [[ -n "${STT_BENCH_KEEP:-}" ]]; then
-  out_root="${STT_BENCH_KEEP}"
-  mkdir -p "${out_root}"
-else
-  out_root="$(mktemp -d -t stt-bench-latency.XXXXXX)"
-  trap 'rm -rf "${out_root}"' EXIT
-fi
-
+bench_number DURATION_S "${duration}"
+bench_require stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker stt_dds_pingpong
+bench_out_root latency
 scenario="${out_root}/mobile_robot_2d_rt${duration}.yaml"
-settle=$("${py}" -c "print(float('${duration}') + 10.0)")
-sed -e "s/^  duration: .*/  duration: ${duration}\n  settle_time: ${settle}/" \
-  "${repo}/deploy/scenarios/mobile_robot_2d.yaml" >"${scenario}"
-grep -q "^  duration: ${duration}$" "${scenario}" || { echo "bench_latency.sh: could not set the duration" >&2; exit 2; }
+bench_scenario "${scenario}" "${duration}" "$("${py}" -c "print(float('${duration}') + 10.0)")"
 
 echo "== (a) stack, realtime, ${duration} s, domain ${stack_domain}"
 rm -rf "${out_root}/stack"

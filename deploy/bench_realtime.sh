@@ -14,20 +14,12 @@
 #   env as deploy/bench_latency.sh and deploy/bench_stack_rtf.sh; STT_BENCH_KEEP=DIR keeps both.
 # Run it under the loopback guard (no-offhost-traffic -- deploy/bench_realtime.sh ...).
 set -uo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-repo="$(cd "${here}/.." && pwd)"
-build="$(cd "${1:-${repo}/build}" && pwd)" || exit 2
+source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
+bench_init "${1:-}"
 rt_s="${2:-60}"
 ls_s="${3:-10}"
-py=/usr/bin/python3
-[[ -x "${py}" ]] || py=python3
-if [[ -n "${STT_BENCH_KEEP:-}" ]]; then
-  root="${STT_BENCH_KEEP}"
-  mkdir -p "${root}"
-else
-  root="$(mktemp -d -t stt-bench-realtime.XXXXXX)"
-  trap 'rm -rf "${root}"' EXIT
-fi
+bench_out_root realtime
+root="${out_root}"
 echo "== load average before: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
 STT_BENCH_KEEP="${root}/latency" "${here}/bench_latency.sh" "${build}" "${rt_s}" || exit 1
 STT_BENCH_KEEP="${root}/rtf" "${here}/bench_stack_rtf.sh" "${build}" "${ls_s}" || exit 1

@@ -22,17 +22,14 @@
 # bulk-insert ceiling. "headroom" = bulk rate / recorder's sustained rate. The machine is shared:
 # absolute figures are noisy, the ratio within one run is what to compare.
 set -uo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-repo="$(cd "${here}/.." && pwd)"
-build="$(cd "${1:-${repo}/build}" && pwd)" || exit 2
+source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
+bench_init "${1:-}"
 duration="${2:-10}"
 domain="${STT_BENCH_DOMAIN:-96}"
-for b in stt-record stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker; do
-  [[ -x "${build}/bin/${b}" ]] || { echo "bench_record.sh: ${build}/bin/${b} missing" >&2; exit 2; }
-done
+bench_require stt-record stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker
 work=$(mktemp -d /tmp/stt-bench-record.XXXXXX)
 trap '[[ -n ${STT_BENCH_KEEP:-} ]] && cp -r "$work" "$STT_BENCH_KEEP"; rm -rf "$work"' EXIT
-sed -E "s/^(  duration:).*/\1 ${duration}/" "${repo}/deploy/scenarios/mobile_robot_2d.yaml" > "${work}/scenario.yaml"
+bench_scenario "${work}/scenario.yaml" "${duration}"
 STT_BIN_DIR="${build}/bin" "${repo}/deploy/launch.sh" "${work}/scenario.yaml" --realtime \
   --domain "${domain}" --out "${work}/run" --record "${work}/bag" > "${work}/launch.log" 2>&1 &
 launch=$!

@@ -23,24 +23,11 @@
 #   The machine may be shared; single runs are noisy (repeat for medians).
 set -euo pipefail
 
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-repo="$(cd "${here}/.." && pwd)"
-build="${1:-${repo}/build}"
+source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
+bench_init "${1:-}"
+bench_require stt-sim
 sim="${build}/bin/stt-sim"
-py=/usr/bin/python3
-[[ -x "${py}" ]] || py=python3
-if [[ ! -x "${sim}" ]]; then
-  echo "bench_rtf.sh: ${sim} not found or not executable (build the stt-sim target)" >&2
-  exit 2
-fi
-
-if [[ -n "${STT_BENCH_KEEP:-}" ]]; then
-  out_root="${STT_BENCH_KEEP}"
-  mkdir -p "${out_root}"
-else
-  out_root="$(mktemp -d -t stt-bench-rtf.XXXXXX)"
-  trap 'rm -rf "${out_root}"' EXIT
-fi
+bench_out_root rtf
 
 scenarios=(mobile_robot_2d quadrotor_3d spacecraft_attitude comparison_input_constrained
            comparison_rt_stt)

@@ -18,9 +18,8 @@
 # medians of each are compared. The machine may be shared: only the ratios mean something. Run it
 # inside the loopback guard (no-offhost-traffic -- deploy/bench_secure.sh).
 set -uo pipefail
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-repo=$(dirname "$here")
-build=$(cd "${1:-$repo/build}" && pwd) || exit 2
+source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
+bench_init "${1:-}"
 lockstep_s=${2:-6}
 realtime_s=${3:-10}
 repeats=${4:-2}
@@ -31,11 +30,8 @@ keys=$out/keys
 rm -rf "$keys"
 "$here/security/make-keys.sh" "$keys" >"$out/make-keys.log" 2>&1 || { cat "$out/make-keys.log" >&2; exit 1; }
 
-src=$repo/deploy/scenarios/mobile_robot_2d.yaml
-sed -E "s/^  duration: .*/  duration: $lockstep_s/" "$src" >"$out/lockstep.yaml"
-settle=$(python3 -c "print(float('$realtime_s') + 10.0)")
-sed -E "s/^  duration: .*/  duration: $realtime_s\n  settle_time: $settle/" "$src" >"$out/realtime.yaml"
-grep -q "^  duration: $lockstep_s$" "$out/lockstep.yaml" || { echo "bench_secure.sh: could not set the duration" >&2; exit 2; }
+bench_scenario "$out/lockstep.yaml" "$lockstep_s"
+bench_scenario "$out/realtime.yaml" "$realtime_s" "$("$py" -c "print(float('$realtime_s') + 10.0)")"
 
 run() {  # run NAME SCENARIO [ARGS]: one launch.sh run into $out/NAME
   local name=$1 scenario=$2; shift 2

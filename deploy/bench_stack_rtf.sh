@@ -23,30 +23,17 @@
 # compared. Single runs on a shared machine are noisy; use STT_BENCH_REPS for medians.
 set -uo pipefail
 
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-repo="$(cd "${here}/.." && pwd)"
-build="$(cd "${1:-${repo}/build}" && pwd)" || exit 2
+source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
+bench_init "${1:-}"
 duration="${2:-20}"
 domain="${STT_BENCH_DOMAIN:-95}"
 reps="${STT_BENCH_REPS:-1}"
 profile="${repo}/deploy/profiles/loopback.xml"
-py=/usr/bin/python3
-[[ -x "${py}" ]] || py=python3
-[[ "${duration}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "bench_stack_rtf.sh: DURATION_S must be a number" >&2; exit 2; }
-for b in stt-sim stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker; do
-  [[ -x "${build}/bin/${b}" ]] || { echo "bench_stack_rtf.sh: ${build}/bin/${b} missing (build it)" >&2; exit 2; }
-done
-
-if [[ -n "${STT_BENCH_KEEP:-}" ]]; then
-  out_root="${STT_BENCH_KEEP}"
-  mkdir -p "${out_root}"
-else
-  out_root="$(mktemp -d -t stt-bench-stack-rtf.XXXXXX)"
-  trap 'rm -rf "${out_root}"' EXIT
-fi
+bench_number DURATION_S "${duration}"
+bench_require stt-sim stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker
+bench_out_root stack-rtf
 scenario="${out_root}/mobile_robot_2d_${duration}s.yaml"
-sed -e "s/^  duration: .*/  duration: ${duration}/" "${repo}/deploy/scenarios/mobile_robot_2d.yaml" >"${scenario}"
-grep -q "^  duration: ${duration}$" "${scenario}" || { echo "bench_stack_rtf.sh: could not set the duration" >&2; exit 2; }
+bench_scenario "${scenario}" "${duration}"
 
 rows="${out_root}/rows.txt"
 : >"${rows}"
