@@ -41,6 +41,9 @@ stt_add_bag_test(stt_bag_sigkill 111 sigkill.sh 600)
 stt_add_bag_test(stt_bag_unknown_type 112 unknown_type.sh 300)
 # Every bad input of stt-record, stt-bag and stt-replay: its message and exit code.
 stt_add_bag_test(stt_bag_bad_input 113 bad_input.sh 300)
+# stt-replay's --rate, --loop, --remap, --start-offset, --duration and --start-paused, each
+# measured from what it publishes.
+stt_add_bag_test(stt_bag_replay_options 117 replay_options.sh 300)
 # A secured stack (launch.sh --secure --record): the secured recorder stores every step, a
 # secured stt-topic echoes; a recorder and an stt-topic without keys get nothing.
 stt_add_bag_test(stt_bag_secure_record 115 secure_record.sh 600)
