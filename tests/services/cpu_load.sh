@@ -29,4 +29,5 @@ assert s["tube_exits"] == 0 and s["collisions"] == 0 and s["max_tau_ratio"] <= 1
 PY
 degraded_realtime_outcome_ok "$rc" "$WORK/rt/summary.json" ||
   { tail -n 5 "$WORK"/rt/*.log >&2; fail "realtime run under load exited $rc ($(exit_name "$rc"))"; }
+no_command_beyond_bound "$WORK/rt"
 echo "PASS realtime under CPU load (launch.sh exit $rc)"

@@ -61,4 +61,5 @@ print(f"stale: controller brake cycles {brake} ({100.0 * brake / max(published, 
       f"plant steps on stale commands {report['stale_commands']}")
 sys.exit(0 if ok else 1)
 PY
+no_command_beyond_bound "$WORK/rt"
 echo "PASS flood on rt/stt/plant_state"

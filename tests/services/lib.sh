@@ -87,3 +87,69 @@ if ok:
 sys.exit(0 if ok else 1)
 PY
 }
+
+# no_command_beyond_bound DIR: fails unless DIR/stack_report.json says the plant dropped no
+# command beyond the input bound. The realtime plant never applies such a command (it brakes
+# instead), so the summary's max_tau_ratio stays <= 1 even for a controller that broke its bound;
+# this counter is what shows it.
+no_command_beyond_bound() {
+  local report=$1/stack_report.json n
+  [[ -f $report ]] || fail "no $report"
+  n=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["commands_beyond_bound"])' \
+    "$report") || fail "$report has no commands_beyond_bound"
+  (( n == 0 )) || fail "the plant dropped $n commands with |tau| beyond tau_max ($report)"
+  echo "plant: no command beyond tau_max"
+}
+
+# wait_until SECONDS CMD...: runs CMD every 0.05 s until it succeeds (returns 0) or SECONDS pass
+# (returns 124).
+wait_until() {
+  local deadline
+  deadline=$(($(date +%s%N) + $(awk -v s="$1" 'BEGIN { printf "%d", s * 1e9 }')))
+  shift
+  until "$@"; do
+    (( $(date +%s%N) >= deadline )) && return 124
+    sleep 0.05
+  done
+}
+
+# sample_t DOMAIN TOPIC: the `t` (s) of the next sample on TOPIC (stt-topic echo --once), or
+# nothing when none arrives within 5 s.
+sample_t() {
+  timeout 15 "$STT_BIN_DIR/stt-topic" --profile "$PROFILE" --domain "$1" --timeout 5 echo --once \
+    "$2" 2>/dev/null | awk '$1 == "t:" { print $2; exit }'
+}
+
+# sample_t_at_least DOMAIN TOPIC T: true when the next sample on TOPIC has t >= T s (a run's
+# progress in its own time, for wait_until: "mid-run" is then a sim time, not a guess at how
+# long the start takes on a loaded machine).
+sample_t_at_least() {
+  local t
+  t=$(sample_t "$1" "$2")
+  [[ -n $t ]] && awk -v t="$t" -v want="$3" 'BEGIN { exit !(t >= want) }'
+}
+
+# log_count FILE TEXT: lines of FILE holding TEXT (0 without the file). log_grew FILE TEXT N: true
+# once more than N do (with wait_until: a log line that comes after a given moment).
+log_count() { grep -c -- "$2" "$1" 2>/dev/null || true; }
+log_grew() { (( $(log_count "$1" "$2") > $3 )); }
+
+# The hand-started stacks' faults (the caller's $domain, $out and pid[NAME]):
+# at_mid_run T: waits (60 s at most) until the plant state's t >= T s, and the plant still runs.
+at_mid_run() {
+  wait_until 60 sample_t_at_least "$domain" /stt/plant_state "$1" || fail "the run did not reach t = $1 s"
+  kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
+}
+# kill_stage NAME: SIGKILL of pid[NAME], reaped; killed_at: the wall time (s) just before it.
+kill_stage() {
+  killed_at=$(date +%s.%N)
+  kill -KILL "${pid[$1]}"
+  wait "${pid[$1]}" 2>/dev/null
+}
+# stale_tube_reports: the controller's "stale input (tube" lines so far. wait_stale_tube SINCE:
+# waits (20 s at most) for one more than SINCE.
+stale_tube_reports() { log_count "$out/stt-controller.log" "stale input (tube"; }
+wait_stale_tube() {
+  wait_until 20 log_grew "$out/stt-controller.log" "stale input (tube" "$1" ||
+    fail "the controller did not report the tube stale within 20 s"
+}

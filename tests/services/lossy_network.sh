@@ -44,5 +44,6 @@ else
   cat "$WORK/dds/summary.json"
   degraded_realtime_outcome_ok "$rc" "$WORK/dds/summary.json" ||
     { tail -n 5 "$WORK"/dds/*.log >&2; fail "realtime run at $percent% loss exited $rc ($(exit_name "$rc"))"; }
+  no_command_beyond_bound "$WORK/dds"
 fi
 echo "PASS lossy network: $mode at $percent% DATA loss, $((SECONDS - start)) s wall, launch.sh exit $rc"

@@ -45,4 +45,5 @@ if not ok:  # what the stages saw: the stale episodes and faults they reported
 sys.exit(0 if ok else 1)
 PY
 (( rc == EXIT_TASK_MET )) || { tail -n 5 "$WORK"/rt/*.log >&2; fail "realtime run exited $rc ($(exit_name "$rc"))"; }
+no_command_beyond_bound "$WORK/rt"
 echo "PASS realtime run"

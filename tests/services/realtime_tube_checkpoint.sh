@@ -175,4 +175,5 @@ if (( rc_gen != 0 )); then
     fail "restarted tube generator exited $rc_gen ($(exit_name "$rc_gen"))"
   fi
 fi
+no_command_beyond_bound "$out"
 echo "PASS tube checkpoint resume (plant exit $rc)"

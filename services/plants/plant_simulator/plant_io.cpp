@@ -103,6 +103,7 @@ std::optional<ControlOutput> PlantIo::fresh_command(double stale_s, int dimensio
     // Beyond the input bound: the stack never sends it, so it is garbage (contract item 2).
     if ((in->value.control.tau.array().abs() > tau_max.array() * (1.0 + 1e-9)).any()) {
       drops.drop(kCommandTopic, "tau beyond tau_max");
+      ++commands_beyond_bound_;
       log_.warn("dropped a command with tau beyond tau_max (seq {})", in->meta.seq);
       return std::nullopt;
     }
@@ -123,6 +124,7 @@ std::optional<bool> PlantIo::tube_stale(double stale_s, int dimension, TubeSampl
 bool PlantIo::end_run(const RunSummary& summary, StackReport& report, const std::string& out_dir,
                       std::int64_t k, double ack_timeout_s) {
   report.dropped_messages = drops.total();
+  report.commands_beyond_bound = commands_beyond_bound_;
   report.command_deadline_missed = commands.deadline_missed();
   report.tube_deadline_missed = tubes.deadline_missed();
   if (!out_dir.empty()) {

@@ -74,6 +74,8 @@ class PlantIo {
   // The newest command, checked once per sample (fresh_command).
   std::uint64_t last_command_count_ = 0;
   std::int64_t last_state_seq_ = 0;  // the seq of the last state published
+  // Commands dropped for |tau_i| > tau_max_i (also in `drops`): a controller that broke its bound.
+  std::uint64_t commands_beyond_bound_ = 0;
   bool last_command_ok_ = false;
   ControlOutput last_command_;
 };

@@ -70,6 +70,7 @@ void WriteStackReport(const std::string& path, const StackReport& r, const RunSu
   j["faults"] = r.fault_log.size();
   j["fault_log"] = r.fault_log;
   j["dropped_messages"] = r.dropped_messages;
+  j["commands_beyond_bound"] = r.commands_beyond_bound;
   j["stale_commands"] = r.stale_commands;
   j["health_log"] = health.transitions();
   // Requested-deadline misses: this process's readers now, the other processes as of their last

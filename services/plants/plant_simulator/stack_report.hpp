@@ -88,6 +88,9 @@ struct StackReport {
   bool realtime = false;
   std::vector<std::string> fault_log;  // every fault, in order, with its sim time
   std::uint64_t dropped_messages = 0;
+  // Of those, commands with |tau_i| > tau_max_i: the plant applied its brake instead, so a
+  // controller that exceeds its bound shows here, not in the summary's max_tau_ratio.
+  std::uint64_t commands_beyond_bound = 0;
   std::uint64_t stale_commands = 0;
   std::uint64_t command_deadline_missed = 0;  // this process's readers
   std::uint64_t tube_deadline_missed = 0;
