@@ -5,7 +5,8 @@
 #    events are there, and stt-bag info reports the same counts;
 # 2. every recorded plant state decodes (generated types) to the numbers of trace.csv;
 # 3. stt-replay --lockstep into fresh tracker, tube generator and controller processes: their
-#    commands and tubes equal the recorded ones at every step (exit 0).
+#    commands and tubes equal the recorded ones at every step (exit 0);
+# 4. the same replay of the bag with two recorded commands edited: exit 3, naming the first.
 source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 domain=${1:?domain id}
 scenario=${2:?scenario}
@@ -60,18 +61,55 @@ for k, (s, r) in enumerate(zip(states, rows)):
 print(f"plant states: {len(states)} equal to trace.csv")
 PY
 
-# Replay as the plant into fresh stages.
-mkdir -p "$WORK/replay"
-for n in stt-obstacle-tracker stt-tube-generator stt-controller; do
-  spawn "$WORK/replay/$n.console.log" "$STT_BIN_DIR/$n" --scenario "$scenario" --profile "$PROFILE" \
-    --domain "$domain" --out "$WORK/replay"
-done
-spawn "$WORK/replay.log" "$STT_BIN_DIR/stt-replay" "$WORK/bag" --lockstep --domain "$domain" \
-  --profile "$PROFILE"
-rc=0; wait_pid "$SPAWNED_PID" 300 || rc=$?
-cat "$WORK/replay.log"
+# Replay as the plant into fresh stages: replay BAG NAME, the exit code in $rc, output NAME.log.
+replay() {
+  local bag=$1 name=$2 n
+  mkdir -p "$WORK/$name"
+  for n in stt-obstacle-tracker stt-tube-generator stt-controller; do
+    spawn "$WORK/$name/$n.console.log" "$STT_BIN_DIR/$n" --scenario "$scenario" --profile "$PROFILE" \
+      --domain "$domain" --out "$WORK/$name"
+  done
+  spawn "$WORK/$name.log" "$STT_BIN_DIR/stt-replay" "$bag" --lockstep --domain "$domain" \
+    --profile "$PROFILE"
+  rc=0; wait_pid "$SPAWNED_PID" 300 || rc=$?
+  cat "$WORK/$name.log"
+}
+replay "$WORK/bag" replay
 (( rc == 0 )) || fail "stt-replay --lockstep exited with $rc"
 grep -q "EQUAL to the recording at every step" "$WORK/replay.log" || fail "no equality verdict"
 grep -q "^stt-replay: --lockstep: $steps steps replayed of $steps recorded" "$WORK/replay.log" ||
   fail "not every step replayed"
+
+# 4. The same bag with the recorded command of two steps edited (tau_0 + 1e-6, above the 1e-9
+#    tolerance): the replay reports the first of them and exits 3.
+cp -r "$WORK/bag" "$WORK/bag_edited"
+first=$((steps / 2)) second=$((steps / 2 + 7))
+python3 - "$WORK/bag_edited" "$STT_SOURCE_DIR/deploy/lib" "$first" "$second" <<'PY' || fail "editing the bag"
+import glob, sqlite3, struct, sys
+sys.path.insert(0, sys.argv[2])
+import stt_bag
+db = sqlite3.connect(glob.glob(f"{sys.argv[1]}/*.db3")[0])
+wanted, edited = {int(sys.argv[3]), int(sys.argv[4])}, 0
+for mid, data in db.execute("SELECT m.id, m.data FROM messages m JOIN topics t ON t.id = m.topic_id "
+                            "WHERE t.name = '/stt/command'").fetchall():
+    c = stt_bag.Cdr(data)
+    if stt_bag._header(c)["seq"] not in wanted:
+        continue
+    c.float64()  # t
+    assert c.uint32() > 0, "a command without tau"
+    c.pos += (-c.pos) % 8
+    at = 4 + c.pos  # tau_0, after the encapsulation header
+    (tau0,) = struct.unpack_from(c.endian + "d", data, at)
+    data = bytearray(data)
+    struct.pack_into(c.endian + "d", data, at, tau0 + 1e-6)
+    db.execute("UPDATE messages SET data = ? WHERE id = ?", (bytes(data), mid))
+    edited += 1
+db.commit()
+assert edited == 2, f"{edited} commands edited"
+print(f"edited the recorded tau_0 of steps {sorted(wanted)}")
+PY
+replay "$WORK/bag_edited" replay_edited
+(( rc == 3 )) || fail "stt-replay --lockstep of an edited bag exited with $rc, expected 3 (outputs differ)"
+grep -q "^stt-replay: --lockstep: DIFFERENT from the recording, first at step $first (command.tau)$" \
+  "$WORK/replay_edited.log" || fail "the replay does not name step $first (command.tau) as the first difference"
 echo "PASS record and replay-as-plant"
