@@ -2,7 +2,8 @@
 # deploy/plot_run.py reads a ROS 2 bag folder: 2000 plant state, tube, command and obstacle
 # measurement payloads of a lockstep run, captured live with `stt-topic echo --raw` and written
 # into a rosbag2 sqlite3 bag, decode to the plant states of the run's trace.csv (x and v equal to
-# 1e-12 at every captured step, at least 100 of them), and plot_run.py draws the bag into a PNG.
+# 1e-12 at every captured step, at least 100 of them), its commands to the tau and e1 applied
+# there (e1 <= 1: inside the tube), and plot_run.py draws the bag into a PNG.
 #   plot_bag.sh DOMAIN
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
@@ -15,11 +16,8 @@ sed -E 's/^(  duration:).*/\1 120.0/' "$STT_SOURCE_DIR/deploy/scenarios/mobile_r
 spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \
   "$WORK/long.yaml" --out "$WORK/run" --domain "$domain"
 launcher=$SPAWNED_PID
-for _ in $(seq 1 600); do
-  grep -q "all processes matched" "$WORK/launch.log" 2>/dev/null && break
-  sleep 0.1
-done
-grep -q "all processes matched" "$WORK/launch.log" || { cat "$WORK/launch.log" >&2; fail "stack never matched"; }
+wait_until 60 grep -q "all processes matched" "$WORK/launch.log" ||
+  { cat "$WORK/launch.log" >&2; fail "stack never matched"; }
 specs=()
 captures=()
 for entry in "plant_state PlantState" "tube Tube" "command Command" \
@@ -65,11 +63,23 @@ tubes = {m["seq"]: m for _, m in bag["/stt/tube"]}
 commands = {m["seq"]: m for _, m in bag["/stt/command"]}
 for k, m in tubes.items():
     assert m["radius"] > 0 and len(m["center"]) == 2, m
+# Each command is the one the plant applied at its state's time (trace.csv's tau and e1), and the
+# robot stayed inside the tube (e1 <= 1: the lockstep run has no tube exit).
+commands_compared = 0
 for k, m in commands.items():
-    assert len(m["tau"]) == 2 and m["e1"] >= 0 and m["frame_id"] == "world", m
-print("compared %d plant states with trace.csv; %d tubes, %d commands, %d measurement batches"
-      % (compared, len(tubes), len(commands), len(bag["/stt/obstacle_measurements"])))
-assert compared >= 100, compared
+    assert len(m["tau"]) == 2 and m["frame_id"] == "world", m
+    assert 0 <= m["e1"] <= 1, ("e1 outside [0, 1]", m["t"], m["e1"])
+    r = rows.get(m["t"])
+    if r is None:
+        continue
+    for i, tau in enumerate(m["tau"]):
+        assert abs(tau - float(r["tau%d" % i])) <= 1e-12, ("tau", i, m["t"], tau, r["tau%d" % i])
+    assert abs(m["e1"] - float(r["e1"])) <= 1e-12, ("e1", m["t"], m["e1"], r["e1"])
+    commands_compared += 1
+print("compared %d plant states and %d commands with trace.csv; %d tubes, %d commands, "
+      "%d measurement batches" % (compared, commands_compared, len(tubes), len(commands),
+                                  len(bag["/stt/obstacle_measurements"])))
+assert compared >= 100 and commands_compared >= 100, (compared, commands_compared)
 PY
 /usr/bin/python3 "$STT_SOURCE_DIR/deploy/plot_run.py" "$WORK/bag" --scenario "$WORK/long.yaml" \
   --out "$WORK/bag.png" \
