@@ -18,7 +18,8 @@ start() {
 names=(stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-diffdrive-sim stt-diffdrive-bridge)
 for n in "${names[@]}"; do start "$n"; done
 wait_ready "$out" 60 "${names[@]}"
-sleep 6
+# Mid-run: the robot driving for 3 s of its own time (the bridge's plant state).
+wait_until 60 sample_t_at_least "$domain" /stt/plant_state 3.0 || fail "the run did not reach t = 3 s"
 kill -0 "${pid[stt-diffdrive-bridge]}" 2>/dev/null || fail "the run ended before the kill"
 killed_at=$(date +%s.%N)
 kill -KILL "${pid[stt-controller]}"

@@ -23,12 +23,15 @@ start() {
 }
 for n in stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim; do start "$n"; done
 wait_ready "$out" 40 stt-world stt-obstacle-tracker stt-tube-generator stt-controller stt-plant-sim
-sleep 4
-kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
-killed_at=$(date +%s.%N)
-kill -KILL "${pid[stt-tube-generator]}"
-wait "${pid[stt-tube-generator]}" 2>/dev/null
-sleep 2
+at_mid_run 3.0
+stale_reports=$(stale_tube_reports)
+kill_stage stt-tube-generator
+# The outage: until the controller braked on the stale tube and the plant ran 2 s of sim time on.
+t_killed=$(sample_t "$domain" /stt/plant_state)
+[[ -n $t_killed ]] || fail "no plant state after the kill"
+wait_stale_tube "$stale_reports"
+wait_until 60 sample_t_at_least "$domain" /stt/plant_state "$(awk -v t="$t_killed" 'BEGIN { print t + 2 }')" ||
+  fail "the plant did not run 2 s on during the outage"
 kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "plant simulator stopped during the outage"
 restarted_at=$(date +%s.%N)
 rm -f "$out/stt-tube-generator.ready"
@@ -87,4 +90,5 @@ if plant_exit_code != 0:
 assert r["exit_code"] == plant_exit_code and r["task_met"] == (plant_exit_code == 0), "stack report"
 assert r["outcome"] == s["outcome"], "stack report and summary disagree"
 PY
+no_command_beyond_bound "$out"
 echo "PASS kill/restart (plant exit $rc)"

@@ -105,7 +105,7 @@ no_command_beyond_bound() {
 # (returns 124).
 wait_until() {
   local deadline
-  deadline=$(($(date +%s%N) + $(awk -v s="$1" 'BEGIN { printf "%d", s * 1e9 }')))
+  deadline=$(($(date +%s%N) + $(awk -v s="$1" 'BEGIN { printf "%.0f", s * 1e9 }')))
   shift
   until "$@"; do
     (( $(date +%s%N) >= deadline )) && return 124

@@ -28,15 +28,15 @@ for n in "${names[@]}"; do
   pid[$n]=$SPAWNED_PID
 done
 wait_ready "$out" 40 "${names[@]}"
-sleep 3
-kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
-tube_killed=$(date +%s.%N)
-kill -KILL "${pid[stt-tube-generator]}"
-wait "${pid[stt-tube-generator]}" 2>/dev/null
-sleep 1
-plant_killed=$(date +%s.%N)
-kill -KILL "${pid[stt-plant-sim]}"
-wait "${pid[stt-plant-sim]}" 2>/dev/null
+at_mid_run 2.0
+stale_reports=$(stale_tube_reports)
+kill_stage stt-tube-generator
+tube_killed=$killed_at
+# The plant is killed once the controller braked on the stale tube (checked to within the limit
+# below).
+wait_stale_tube "$stale_reports"
+kill_stage stt-plant-sim
+plant_killed=$killed_at
 rc=0; wait_pid "${pid[stt-controller]}" 30 || rc=$?
 controller_exited=$(date +%s.%N)
 (( rc == 124 )) && fail "the controller did not exit after its inputs died"

@@ -28,20 +28,19 @@ for n in "${names[@]}"; do
   pid[$n]=$SPAWNED_PID
 done
 wait_ready "$out" 60 "${names[@]}"
-sleep 3
-kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
-grep -q "inputs fresh: tube published" "$out/stt-tube-generator.log" || fail "no tube before the kill"
-killed=$(date +%s.%N)
-kill -KILL "${pid[stt-obstacle-tracker]}"
-wait "${pid[stt-obstacle-tracker]}" 2>/dev/null
+at_mid_run 2.0
+wait_until 20 grep -q "inputs fresh: tube published" "$out/stt-tube-generator.log" || fail "no tube before the kill"
+stale_reports=$(stale_tube_reports)
+kill_stage stt-obstacle-tracker
+killed=$killed_at
 # The tube generator gives up --stale-fault after its inputs were last fresh; a loaded machine
 # may add seconds (the plant-state gap after the kill, scheduling), never a hang.
 rc=0; wait_pid "${pid[stt-tube-generator]}" 30 || rc=$?
 exited=$(date +%s.%N)
 (( rc == 124 )) && fail "the tube generator did not give up after the tracker died"
 (( rc == EXIT_FAULT )) || { tail -n 5 "$out/stt-tube-generator.log" >&2; fail "tube generator exited $rc ($(exit_name "$rc")), expected $EXIT_FAULT (fault)"; }
-# The controller's tube is gone too: let it report, then end the plant (it owns the outputs).
-sleep 0.5
+# The controller's tube is gone too: once it reported it, end the plant (it owns the outputs).
+wait_stale_tube "$stale_reports"
 kill -TERM "${pid[stt-plant-sim]}" 2>/dev/null
 wait_pid "${pid[stt-plant-sim]}" 30 >/dev/null
 [[ -f $out/stack_report.json ]] || fail "the plant wrote no stack_report.json"
@@ -86,4 +85,5 @@ ages = [(float(m.group(1)), float(m.group(2))) for m in ages if m]
 assert ages and all(u <= l for u, l in ages), f"estimates age at use: {ages}"
 print(f"estimates age at use: max {ages[0][0]} s (limit {ages[0][1]} s)")
 PY
+no_command_beyond_bound "$out"
 echo "PASS realtime tracker loss"

@@ -10,14 +10,20 @@ scenario=${2:-$STT_SOURCE_DIR/deploy/scenarios/mobile_robot_2d_diffdrive.yaml}
 command -v tcpdump >/dev/null || { echo "SKIP: tcpdump missing"; exit 77; }
 command -v tshark >/dev/null || { echo "SKIP: tshark missing"; exit 77; }
 spawn "$WORK/tcpdump.log" tcpdump -i lo -U -w "$WORK/capture.pcap" udp
-sleep 1
+wait_until 20 grep -q "listening on" "$WORK/tcpdump.log" || fail "tcpdump not capturing within 20 s"
 args=(--scenario "$scenario" --profile "$PROFILE" --domain "$domain" --out "$WORK" --realtime)
 spawn "$WORK/sim.console.log" "$STT_BIN_DIR/stt-diffdrive-sim" "${args[@]}"
 spawn "$WORK/bridge.console.log" "$STT_BIN_DIR/stt-diffdrive-bridge" "${args[@]}" --match-timeout 60
-sleep 5
+# The capture so far, read by tshark (-U: tcpdump writes each packet at once), until it shows
+# both endpoints or 60 s pass.
+endpoints() {
+  tshark -r "$WORK/capture.pcap" -Y rtps -T fields -e rtps.param.topicName -e rtps.param.typeName \
+    2>"$WORK/tshark.err" | tr '\t' ' ' | sort -u >"$WORK/endpoints.txt"
+  grep -qx "rt/cmd_vel geometry_msgs::msg::dds_::Twist_" "$WORK/endpoints.txt" &&
+    grep -qx "rt/odom nav_msgs::msg::dds_::Odometry_" "$WORK/endpoints.txt"
+}
+wait_until 60 endpoints
 reap_all
-tshark -r "$WORK/capture.pcap" -Y rtps -T fields -e rtps.param.topicName -e rtps.param.typeName \
-  2>"$WORK/tshark.err" | tr '\t' ' ' | sort -u >"$WORK/endpoints.txt"
 cat "$WORK/endpoints.txt"
 grep -qx "rt/cmd_vel geometry_msgs::msg::dds_::Twist_" "$WORK/endpoints.txt" ||
   fail "no rt/cmd_vel endpoint of type geometry_msgs::msg::dds_::Twist_ in the capture"
