@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../test_vec.hpp"
 #include "stt/controller.hpp"
 #include "stt/obstacle_tracker.hpp"
 #include "stt/rt_stt.hpp"
@@ -17,11 +18,7 @@
 namespace stt {
 namespace {
 
-Vec V2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using test::V2;
 
 TubeParameters Tube2D() {
   TubeParameters p;

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "../test_vec.hpp"
 #include "stt/controller.hpp"
 #include "stt/feasibility.hpp"
 #include "stt/rt_stt.hpp"
@@ -16,18 +17,6 @@
 #include "stt/types.hpp"
 
 namespace stt::test {
-
-inline Vec V2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
-
-inline Vec V3(double a, double b, double c) {
-  Vec v(3);
-  v << a, b, c;
-  return v;
-}
 
 // The parameter sets of a shipped scenario, loaded once per file.
 inline const Scenario& Shipped(const std::string& file) {

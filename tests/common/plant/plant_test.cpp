@@ -10,25 +10,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "../test_vec.hpp"
 #include "stt/plant/plant.hpp"
 
 namespace stt::plant {
 namespace {
 
+using test::V;
+
 constexpr double kG = 9.81;   // m/s^2
 constexpr double kDt = 1e-3;  // s
-
-Vec V(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
-
-Vec V(double a, double b, double c) {
-  Vec v(3);
-  v << a, b, c;
-  return v;
-}
 
 PlantConfig Planar(double mass, double damping = 0.0) {
   PlantConfig c;

@@ -7,23 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "../test_vec.hpp"
 #include "scenario_test_data.hpp"
 #include "stt/scenario.hpp"
 
 namespace stt {
 namespace {
 
-Vec V(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
-
-Vec V(double a, double b, double c) {
-  Vec v(3);
-  v << a, b, c;
-  return v;
-}
+using test::V;
 
 // Exact comparison: the values were written as decimal literals and parse to the same doubles.
 void ExpectVec(const Vec& actual, const Vec& expected) {

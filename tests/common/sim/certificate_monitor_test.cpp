@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_vec.hpp"
 #include "stt/run.hpp"
 #include "stt/run_outputs.hpp"
 
@@ -55,6 +56,8 @@ extern "C" void* malloc(std::size_t size) noexcept {
 namespace stt {
 namespace {
 
+using test::Vec2;
+
 constexpr double kDt = 0.001;  // s
 constexpr double kCBar = 0.1;  // units/s
 constexpr double kRBar = 0.2;  // units/s
@@ -88,12 +91,6 @@ FeasibilityReport TestReport(bool feasible = true) {
     r.conditions.push_back(refused);
   }
   return r;
-}
-
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
 }
 
 // Step k of a tube at rest (radius 0.4) and a command with v_r = 0, all within every bound.

@@ -8,20 +8,17 @@
 #include <optional>
 #include <string>
 
+#include "../test_vec.hpp"
 #include "stt/scenario.hpp"
 
 namespace stt {
 namespace {
 
+using test::V2;
+
 // The 2-D case study (deploy/scenarios/mobile_robot_2d.yaml: k1 = 0.06 m/s, r_max = 0.45 m).
 Scenario Scenario2d() {
   return LoadScenario(STT_SOURCE_DIR "/deploy/scenarios/mobile_robot_2d.yaml");
-}
-
-Vec V2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
 }
 
 // The uninterrupted generator: evaluate, then Euler step by dt, from t0 to t1.
