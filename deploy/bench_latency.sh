@@ -47,8 +47,6 @@
 #   ping-pong's round trip; rtt/2 and the one-way hop are printed beside it.
 #   Single runs on whatever machine this is; run it under the loopback guard
 #   (no-offhost-traffic -- deploy/bench_latency.sh ...) to prove that nothing leaves loopback.
-set -uo pipefail
-
 source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
 bench_init "${1:-}"
 duration="${2:-30}"
@@ -58,7 +56,6 @@ pp_samples="${STT_BENCH_PINGPONG_SAMPLES:-20000}"
 rt_priority="${STT_BENCH_RT_PRIORITY:-20}"
 pp_sched=()
 (( rt_priority > 0 )) && pp_sched=(chrt -f "${rt_priority}")
-profile="${repo}/deploy/profiles/loopback.xml"
 bench_number DURATION_S "${duration}"
 bench_require stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker stt_dds_pingpong
 bench_out_root latency
@@ -103,26 +100,23 @@ if [[ ! -f "${report}" ]]; then
 fi
 grep -h "requested-deadline" "${out_root}/stack/stt-controller.log" 2>/dev/null | sed 's/^/controller log: /'
 
+# pingpong NAME [ARGS...]: stt_dds_pingpong with ARGS into ${out_root}/NAME.json; exits on failure.
+pingpong() {
+  local name=$1 rc
+  shift
+  "${pp_sched[@]}" "${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
+    --samples "${pp_samples}" "$@" --json "${out_root}/${name}.json" 2>"${out_root}/${name}.err"
+  rc=$?
+  if [[ ${rc} -ne 0 || ! -f "${out_root}/${name}.json" ]]; then
+    echo "bench_latency.sh: stt_dds_pingpong $* failed (${rc}):" >&2
+    sed 's/^/    /' "${out_root}/${name}.err" >&2
+    exit 1
+  fi
+}
 echo "== (b) stt_dds_pingpong, ${pp_samples} round trips at 1 kHz, domain ${pp_domain}"
-"${pp_sched[@]}" "${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
-  --samples "${pp_samples}" --json "${out_root}/pingpong.json" 2>"${out_root}/pingpong.err"
-pp_rc=$?
-if [[ ${pp_rc} -ne 0 || ! -f "${out_root}/pingpong.json" ]]; then
-  echo "bench_latency.sh: stt_dds_pingpong failed (${pp_rc}):" >&2
-  sed 's/^/    /' "${out_root}/pingpong.err" >&2
-  exit 1
-fi
-
+pingpong pingpong
 echo "== (c) stt_dds_pingpong --delivery datasharing, ${pp_samples} round trips at 1 kHz"
-"${pp_sched[@]}" "${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
-  --samples "${pp_samples}" --delivery datasharing --json "${out_root}/pingpong_datasharing.json" \
-  2>"${out_root}/pingpong_datasharing.err"
-ds_rc=$?
-if [[ ${ds_rc} -ne 0 || ! -f "${out_root}/pingpong_datasharing.json" ]]; then
-  echo "bench_latency.sh: stt_dds_pingpong --delivery datasharing failed (${ds_rc}):" >&2
-  sed 's/^/    /' "${out_root}/pingpong_datasharing.err" >&2
-  exit 1
-fi
+pingpong pingpong_datasharing --delivery datasharing
 
 echo "== side by side (us)"
 "${py}" - "${report}" "${out_root}/pingpong.json" "${out_root}/pingpong_datasharing.json" \

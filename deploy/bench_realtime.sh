@@ -13,7 +13,6 @@
 # Usage: deploy/bench_realtime.sh [BUILD_DIR] [REALTIME_S] [LOCKSTEP_S]   (defaults build 60 10)
 #   env as deploy/bench_latency.sh and deploy/bench_stack_rtf.sh; STT_BENCH_KEEP=DIR keeps both.
 # Run it under the loopback guard (no-offhost-traffic -- deploy/bench_realtime.sh ...).
-set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
 bench_init "${1:-}"
 rt_s="${2:-60}"

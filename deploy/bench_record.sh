@@ -21,7 +21,6 @@
 # schema and journal settings (WAL, synchronous=NORMAL) in one transaction, timed: SQLite's own
 # bulk-insert ceiling. "headroom" = bulk rate / recorder's sustained rate. The machine is shared:
 # absolute figures are noisy, the ratio within one run is what to compare.
-set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
 bench_init "${1:-}"
 duration="${2:-10}"

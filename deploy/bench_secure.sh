@@ -17,7 +17,6 @@
 # when the plant reports it. Pairs run one after the other (plain, secured, plain, ...); the
 # medians of each are compared. The machine may be shared: only the ratios mean something. Run it
 # inside the loopback guard (no-offhost-traffic -- deploy/bench_secure.sh).
-set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
 bench_init "${1:-}"
 lockstep_s=${2:-6}

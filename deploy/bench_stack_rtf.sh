@@ -21,14 +21,11 @@
 # RTF = sim_time / wall; "ratio" = stack wall / stt-sim wall. Both runs also must give the same
 # trace (the lockstep_equality test checks that bit for bit); here only sim_time and steps are
 # compared. Single runs on a shared machine are noisy; use STT_BENCH_REPS for medians.
-set -uo pipefail
-
 source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
 bench_init "${1:-}"
 duration="${2:-20}"
 domain="${STT_BENCH_DOMAIN:-95}"
 reps="${STT_BENCH_REPS:-1}"
-profile="${repo}/deploy/profiles/loopback.xml"
 bench_number DURATION_S "${duration}"
 bench_require stt-sim stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker
 bench_out_root stack-rtf

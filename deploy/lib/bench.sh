@@ -2,7 +2,9 @@
 # arguments and binaries, the output folder and the truncated copy of the 2-D case study.
 #   source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"; bench_init "${1:-}"
 # bench_init sets bench (the script's name, for messages), here (deploy/), repo, build (absolute;
-# exit 2 when BUILD_DIR is not a folder) and py.
+# exit 2 when BUILD_DIR is not a folder), py and profile (the loopback profile). Sourcing it sets
+# -u and pipefail (bench_rtf.sh adds -e).
+set -uo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 repo="$(cd "${here}/.." && pwd)"
@@ -13,6 +15,7 @@ bench_init() {
   build="$(cd "${1:-${repo}/build}" && pwd)" || { echo "${bench}: no build folder ${1:-${repo}/build}" >&2; exit 2; }
   py=/usr/bin/python3
   [[ -x "${py}" ]] || py=python3
+  profile="${repo}/deploy/profiles/loopback.xml"
 }
 
 # bench_require BIN...: exits 2 naming the first of build/bin/BIN that is missing.
