@@ -153,3 +153,12 @@ wait_stale_tube() {
   wait_until 20 log_grew "$out/stt-controller.log" "stale input (tube" "$1" ||
     fail "the controller did not report the tube stale within 20 s"
 }
+# wait_stage_exit NAME SECONDS CODE: waits for pid[NAME]; exited_at: the wall time (s) it was seen
+# gone; fails when it runs on after SECONDS or exits other than CODE (the tail of its log).
+wait_stage_exit() {
+  local rc=0
+  wait_pid "${pid[$1]}" "$2" || rc=$?
+  exited_at=$(date +%s.%N)
+  (( rc == 124 )) && fail "$1 did not exit within $2 s"
+  (( rc == $3 )) || { tail -n 5 "$out/$1.log" >&2; fail "$1 exited $rc ($(exit_name "$rc")), expected $3 ($(exit_name "$3"))"; }
+}

@@ -37,10 +37,8 @@ tube_killed=$killed_at
 wait_stale_tube "$stale_reports"
 kill_stage stt-plant-sim
 plant_killed=$killed_at
-rc=0; wait_pid "${pid[stt-controller]}" 30 || rc=$?
-controller_exited=$(date +%s.%N)
-(( rc == 124 )) && fail "the controller did not exit after its inputs died"
-(( rc == EXIT_FAULT )) || { tail -n 5 "$out/stt-controller.log" >&2; fail "controller exited $rc ($(exit_name "$rc")), expected $EXIT_FAULT (fault)"; }
+wait_stage_exit stt-controller 30 "$EXIT_FAULT"  # after its inputs died
+controller_exited=$exited_at
 python3 - "$out/stt-controller.log" "$tube_killed" "$plant_killed" "$controller_exited" \
   "$stale" "$slack" "$stale_fault" <<'PY' || fail "controller reaction"
 import datetime, sys

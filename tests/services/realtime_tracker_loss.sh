@@ -35,10 +35,8 @@ kill_stage stt-obstacle-tracker
 killed=$killed_at
 # The tube generator gives up --stale-fault after its inputs were last fresh; a loaded machine
 # may add seconds (the plant-state gap after the kill, scheduling), never a hang.
-rc=0; wait_pid "${pid[stt-tube-generator]}" 30 || rc=$?
-exited=$(date +%s.%N)
-(( rc == 124 )) && fail "the tube generator did not give up after the tracker died"
-(( rc == EXIT_FAULT )) || { tail -n 5 "$out/stt-tube-generator.log" >&2; fail "tube generator exited $rc ($(exit_name "$rc")), expected $EXIT_FAULT (fault)"; }
+wait_stage_exit stt-tube-generator 30 "$EXIT_FAULT"  # gave up after the tracker died
+exited=$exited_at
 # The controller's tube is gone too: once it reported it, end the plant (it owns the outputs).
 wait_stale_tube "$stale_reports"
 kill -TERM "${pid[stt-plant-sim]}" 2>/dev/null
