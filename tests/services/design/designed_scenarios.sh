@@ -4,12 +4,7 @@
 # draws where the scenario has random obstacles, else the disturbance) every run stays in its
 # tube without a collision or an input above tau_max. Reach times are printed, not judged: the
 # design was tuned for the shipped draw.   designed_scenarios.sh STT_CHECK STT_SIM SOURCE_DIR
-set -uo pipefail
-check=$1 sim=$2 src=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/../tool_test_lib.sh" "$@"
 
 # name: the seeds to try besides the shipped one
 declare -A seeds=(

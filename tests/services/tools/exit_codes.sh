@@ -3,12 +3,7 @@
 # scenario (stt-check: 0 feasible, 1 infeasible with the failing condition; --bound sound|paper),
 # and stt-sim's refusal of an infeasible design (exit 1) unless --allow-infeasible.
 #   exit_codes.sh STT_CHECK STT_SIM SOURCE_DIR
-set -uo pipefail
-check=$1 sim=$2 src=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/../tool_test_lib.sh" "$@"
 
 expect() {  # expect CODE KEY CMD...: exit code CODE and KEY on stderr
   local code=$1 key=$2; shift 2
