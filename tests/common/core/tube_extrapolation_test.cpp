@@ -16,6 +16,18 @@ using test::MakeObstacle;
 using test::MobileRobot2DTube;
 using test::V2;
 
+// A tube sample at time t: centre, centre rate, radius and radius rate.
+TubeSample Sample(double t, const Vec& center, const Vec& center_rate, double radius,
+                  double radius_rate = 0.0) {
+  TubeSample s;
+  s.t = t;
+  s.center = center;
+  s.center_rate = center_rate;
+  s.radius = radius;
+  s.radius_rate = radius_rate;
+  return s;
+}
+
 Vec RandomVector(std::mt19937_64& rng, int n, double max_norm) {
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -25,12 +37,7 @@ Vec RandomVector(std::mt19937_64& rng, int n, double max_norm) {
 }
 
 TEST(ExtrapolateTube, MovesTheCentreAndRadiusAlongTheirRatesToTheStateTime) {
-  TubeSample s;
-  s.t = 1.0;
-  s.center = V2(1.0, 2.0);
-  s.center_rate = V2(0.1, -0.2);
-  s.radius = 0.4;
-  s.radius_rate = -0.05;
+  TubeSample s = Sample(1.0, V2(1.0, 2.0), V2(0.1, -0.2), 0.4, -0.05);
   const TubeAtTime out = ExtrapolateTube(s, 1.01, 0.05, 0.1);
   ASSERT_TRUE(out.fresh);
   EXPECT_DOUBLE_EQ(out.age_s, 1.01 - 1.0);
@@ -42,23 +49,14 @@ TEST(ExtrapolateTube, MovesTheCentreAndRadiusAlongTheirRatesToTheStateTime) {
 }
 
 TEST(ExtrapolateTube, KeepsTheRadiusAtItsFloor) {
-  TubeSample s;
-  s.t = 0.0;
-  s.center = V2(0.0, 0.0);
-  s.center_rate = V2(0.0, 0.0);
-  s.radius = 0.2;
-  s.radius_rate = -10.0;
+  TubeSample s = Sample(0.0, V2(0.0, 0.0), V2(0.0, 0.0), 0.2, -10.0);
   const TubeAtTime out = ExtrapolateTube(s, 0.05, 0.05, 0.15);
   ASSERT_TRUE(out.fresh);
   EXPECT_DOUBLE_EQ(out.sample.radius, 0.15);
 }
 
 TEST(ExtrapolateTube, AnOlderSampleThanTheAgeLimitIsNotFresh) {
-  TubeSample s;
-  s.t = 0.0;
-  s.center = V2(0.0, 0.0);
-  s.center_rate = V2(1.0, 0.0);
-  s.radius = 0.2;
+  TubeSample s = Sample(0.0, V2(0.0, 0.0), V2(1.0, 0.0), 0.2);
   EXPECT_TRUE(ExtrapolateTube(s, 0.05, 0.05, 0.1).fresh);
   EXPECT_FALSE(ExtrapolateTube(s, 0.0501, 0.05, 0.1).fresh);
   EXPECT_FALSE(ExtrapolateTube(s, -0.0501, 0.05, 0.1).fresh);  // a sample from the future too
@@ -68,11 +66,7 @@ TEST(ExtrapolateTube, AnOlderSampleThanTheAgeLimitIsNotFresh) {
 }
 
 TEST(ExtrapolateTube, ANonFiniteSampleIsNotFresh) {
-  TubeSample s;
-  s.t = 0.0;
-  s.center = V2(0.0, 0.0);
-  s.center_rate = V2(std::numeric_limits<double>::quiet_NaN(), 0.0);
-  s.radius = 0.2;
+  TubeSample s = Sample(0.0, V2(0.0, 0.0), V2(std::numeric_limits<double>::quiet_NaN(), 0.0), 0.2);
   EXPECT_FALSE(ExtrapolateTube(s, 0.001, 0.05, 0.1).fresh);
   s.center_rate = V2(0.0, 0.0);
   s.radius_rate = std::numeric_limits<double>::infinity();
