@@ -97,10 +97,16 @@ TEST(AgeEstimates, RefusesANegativeOrNonFiniteAgeOrSpeedBound) {
                std::invalid_argument);
 }
 
-// Grown by the limit's worth of motion, not the age's: the balls stay constant per batch.
-TEST(EstimatesAt, UsesEstimatesWithinTheAgeLimitEitherSideGrownByTheLimitsMotion) {
+// One estimate (id 2, one member) at rest at (1, 0), radius 0.3.
+TrackerOutput OneEstimateAtRest() {
   TrackerOutput made;
   made.estimates = {Obstacle{2, V2(1.0, 0.0), V2(0.0, 0.0), 0.3, 1}};
+  return made;
+}
+
+// Grown by the limit's worth of motion, not the age's: the balls stay constant per batch.
+TEST(EstimatesAt, UsesEstimatesWithinTheAgeLimitEitherSideGrownByTheLimitsMotion) {
+  const TrackerOutput made = OneEstimateAtRest();
   const EstimatesAtTime older = EstimatesAt(made, 4.0, 4.03, 0.05, 0.1);
   EXPECT_TRUE(older.fresh);
   EXPECT_NEAR(older.age_s, 0.03, 1e-12);
@@ -119,8 +125,7 @@ TEST(EstimatesAt, UsesEstimatesWithinTheAgeLimitEitherSideGrownByTheLimitsMotion
 }
 
 TEST(EstimatesAt, RefusesEstimatesBeyondTheAgeLimitOrOfANonFiniteTime) {
-  TrackerOutput made;
-  made.estimates = {Obstacle{2, V2(1.0, 0.0), V2(0.0, 0.0), 0.3, 1}};
+  const TrackerOutput made = OneEstimateAtRest();
   const EstimatesAtTime stale = EstimatesAt(made, 4.0, 4.0501, 0.05, 0.1);
   EXPECT_FALSE(stale.fresh);
   EXPECT_NEAR(stale.age_s, 0.0501, 1e-12);
