@@ -47,11 +47,8 @@
 #   ping-pong's round trip; rtt/2 and the one-way hop are printed beside it.
 #   Single runs on whatever machine this is; run it under the loopback guard
 #   (no-offhost-traffic -- deploy/bench_latency.sh ...) to prove that nothing leaves loopback.
-set -uo pipefail
-
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-repo="$(cd "${here}/.." && pwd)"
-build="$(cd "${1:-${repo}/build}" && pwd)" || exit 2
+source "$(dirname "${BASH_SOURCE[0]}")/lib/bench.sh"
+bench_init "${1:-}"
 duration="${2:-30}"
 stack_domain="${STT_BENCH_STACK_DOMAIN:-93}"
 pp_domain="${STT_BENCH_PINGPONG_DOMAIN:-94}"
@@ -59,27 +56,11 @@ pp_samples="${STT_BENCH_PINGPONG_SAMPLES:-20000}"
 rt_priority="${STT_BENCH_RT_PRIORITY:-20}"
 pp_sched=()
 (( rt_priority > 0 )) && pp_sched=(chrt -f "${rt_priority}")
-profile="${repo}/deploy/profiles/loopback.xml"
-py=/usr/bin/python3
-[[ -x "${py}" ]] || py=python3
-[[ "${duration}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "bench_latency.sh: DURATION_S must be a number" >&2; exit 2; }
-for b in stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker stt_dds_pingpong; do
-  [[ -x "${build}/bin/${b}" ]] || { echo "bench_latency.sh: ${build}/bin/${b} missing (build it)" >&2; exit 2; }
-done
-
-if [[ -n "${STT_BENCH_KEEP:-}" ]]; then
-  out_root="${STT_BENCH_KEEP}"
-  mkdir -p "${out_root}"
-else
-  out_root="$(mktemp -d -t stt-bench-latency.XXXXXX)"
-  trap 'rm -rf "${out_root}"' EXIT
-fi
-
+bench_number DURATION_S "${duration}"
+bench_require stt-world stt-plant-sim stt-controller stt-tube-generator stt-obstacle-tracker stt_dds_pingpong
+bench_out_root latency
 scenario="${out_root}/mobile_robot_2d_rt${duration}.yaml"
-settle=$("${py}" -c "print(float('${duration}') + 10.0)")
-sed -e "s/^  duration: .*/  duration: ${duration}\n  settle_time: ${settle}/" \
-  "${repo}/deploy/scenarios/mobile_robot_2d.yaml" >"${scenario}"
-grep -q "^  duration: ${duration}$" "${scenario}" || { echo "bench_latency.sh: could not set the duration" >&2; exit 2; }
+bench_scenario "${scenario}" "${duration}" "$("${py}" -c "print(float('${duration}') + 10.0)")"
 
 echo "== (a) stack, realtime, ${duration} s, domain ${stack_domain}"
 rm -rf "${out_root}/stack"
@@ -119,26 +100,23 @@ if [[ ! -f "${report}" ]]; then
 fi
 grep -h "requested-deadline" "${out_root}/stack/stt-controller.log" 2>/dev/null | sed 's/^/controller log: /'
 
+# pingpong NAME [ARGS...]: stt_dds_pingpong with ARGS into ${out_root}/NAME.json; exits on failure.
+pingpong() {
+  local name=$1 rc
+  shift
+  "${pp_sched[@]}" "${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
+    --samples "${pp_samples}" "$@" --json "${out_root}/${name}.json" 2>"${out_root}/${name}.err"
+  rc=$?
+  if [[ ${rc} -ne 0 || ! -f "${out_root}/${name}.json" ]]; then
+    echo "bench_latency.sh: stt_dds_pingpong $* failed (${rc}):" >&2
+    sed 's/^/    /' "${out_root}/${name}.err" >&2
+    exit 1
+  fi
+}
 echo "== (b) stt_dds_pingpong, ${pp_samples} round trips at 1 kHz, domain ${pp_domain}"
-"${pp_sched[@]}" "${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
-  --samples "${pp_samples}" --json "${out_root}/pingpong.json" 2>"${out_root}/pingpong.err"
-pp_rc=$?
-if [[ ${pp_rc} -ne 0 || ! -f "${out_root}/pingpong.json" ]]; then
-  echo "bench_latency.sh: stt_dds_pingpong failed (${pp_rc}):" >&2
-  sed 's/^/    /' "${out_root}/pingpong.err" >&2
-  exit 1
-fi
-
+pingpong pingpong
 echo "== (c) stt_dds_pingpong --delivery datasharing, ${pp_samples} round trips at 1 kHz"
-"${pp_sched[@]}" "${build}/bin/stt_dds_pingpong" --profile "${profile}" --domain "${pp_domain}" \
-  --samples "${pp_samples}" --delivery datasharing --json "${out_root}/pingpong_datasharing.json" \
-  2>"${out_root}/pingpong_datasharing.err"
-ds_rc=$?
-if [[ ${ds_rc} -ne 0 || ! -f "${out_root}/pingpong_datasharing.json" ]]; then
-  echo "bench_latency.sh: stt_dds_pingpong --delivery datasharing failed (${ds_rc}):" >&2
-  sed 's/^/    /' "${out_root}/pingpong_datasharing.err" >&2
-  exit 1
-fi
+pingpong pingpong_datasharing --delivery datasharing
 
 echo "== side by side (us)"
 "${py}" - "${report}" "${out_root}/pingpong.json" "${out_root}/pingpong_datasharing.json" \

@@ -28,19 +28,17 @@ for n in "${names[@]}"; do
   pid[$n]=$SPAWNED_PID
 done
 wait_ready "$out" 40 "${names[@]}"
-sleep 3
-kill -0 "${pid[stt-plant-sim]}" 2>/dev/null || fail "the run ended before the kill"
-tube_killed=$(date +%s.%N)
-kill -KILL "${pid[stt-tube-generator]}"
-wait "${pid[stt-tube-generator]}" 2>/dev/null
-sleep 1
-plant_killed=$(date +%s.%N)
-kill -KILL "${pid[stt-plant-sim]}"
-wait "${pid[stt-plant-sim]}" 2>/dev/null
-rc=0; wait_pid "${pid[stt-controller]}" 30 || rc=$?
-controller_exited=$(date +%s.%N)
-(( rc == 124 )) && fail "the controller did not exit after its inputs died"
-(( rc == EXIT_FAULT )) || { tail -n 5 "$out/stt-controller.log" >&2; fail "controller exited $rc ($(exit_name "$rc")), expected $EXIT_FAULT (fault)"; }
+at_mid_run 2.0
+stale_reports=$(stale_tube_reports)
+kill_stage stt-tube-generator
+tube_killed=$killed_at
+# The plant is killed once the controller braked on the stale tube (checked to within the limit
+# below).
+wait_stale_tube "$stale_reports"
+kill_stage stt-plant-sim
+plant_killed=$killed_at
+wait_stage_exit stt-controller 30 "$EXIT_FAULT"  # after its inputs died
+controller_exited=$exited_at
 python3 - "$out/stt-controller.log" "$tube_killed" "$plant_killed" "$controller_exited" \
   "$stale" "$slack" "$stale_fault" <<'PY' || fail "controller reaction"
 import datetime, sys
