@@ -31,9 +31,13 @@ using Kind = Applies::Kind;
       }
 
 // An optional section held in a std::optional member.
-#define STT_OPTIONAL(binding, member)                                       \
-  binding.present = [](const Scenario& s) { return s.member.has_value(); }; \
-  binding.create = [](Scenario& s) { s.member.emplace(); }
+#define STT_OPTIONAL(binding, member)                                           \
+  binding.present = [](const Scenario& s) { return s.member.has_value(); };     \
+  binding.create = [](Scenario& s) {                                            \
+    /* assigned, not emplace()d: clang 14 takes a nested struct with member */  \
+    /* initializers for not default-constructible inside its enclosing class */ \
+    s.member = std::decay_t<decltype(*s.member)>{};                             \
+  }
 
 Applies Required(std::string why) { return {Kind::kRequired, std::move(why), true}; }
 Applies Refused(std::string why, bool after_value = true) {
