@@ -7,7 +7,8 @@ add_library(stt_core
   src/rt_stt.cpp
   src/obstacle_tracker.cpp
   src/parameters.cpp
-  src/diff_drive.cpp)
+  src/diff_drive.cpp
+  src/input_bound.cpp)
 target_include_directories(stt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stt_core PUBLIC Eigen3::Eigen PRIVATE stt_warnings)
 set_target_properties(stt_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

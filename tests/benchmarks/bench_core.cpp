@@ -34,6 +34,10 @@ stt::TubeParameters TubeParams(int n) {
   return n == 2 ? stt::test::MobileRobot2DTube() : stt::test::Quadrotor3DTube();
 }
 
+stt::Vec TauMax(int n) {
+  return n == 2 ? stt::test::MobileRobot2DTauMax() : stt::test::Quadrotor3DTauMax();
+}
+
 stt::ControllerParameters ControllerParams(int n) {
   return n == 2 ? stt::test::MobileRobot2DController() : stt::test::Quadrotor3DController();
 }
@@ -163,21 +167,21 @@ void BM_ControllerOnlyProposed(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const stt::TubeParameters tp = TubeParams(n);
   RunControllerOnly(state, stt::TubeGenerator(tp),
-                    stt::InputConstrainedController(ControllerParams(n)), tp);
+                    stt::InputConstrainedController(ControllerParams(n), TauMax(n)), tp);
 }
 
 void BM_ControllerOnlyRtSttBaseline(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const stt::TubeParameters tp = TubeParams(n);
   RunControllerOnly(state, stt::RtSttTubeGenerator(tp, RtParams()),
-                    stt::RtSttController(ControllerParams(n), RtParams()), tp);
+                    stt::RtSttController(ControllerParams(n), TauMax(n), RtParams()), tp);
 }
 
 void BM_Proposed(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const stt::TubeParameters tp = TubeParams(n);
   const stt::TubeGenerator tube(tp);
-  const stt::InputConstrainedController controller(ControllerParams(n));
+  const stt::InputConstrainedController controller(ControllerParams(n), TauMax(n));
   RunStep(state, tube, controller, tp);
 }
 
@@ -185,7 +189,7 @@ void BM_RtSttBaseline(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const stt::TubeParameters tp = TubeParams(n);
   const stt::RtSttTubeGenerator tube(tp, RtParams());
-  const stt::RtSttController controller(ControllerParams(n), RtParams());
+  const stt::RtSttController controller(ControllerParams(n), TauMax(n), RtParams());
   RunStep(state, tube, controller, tp);
 }
 

@@ -29,7 +29,7 @@ inline const ControllerFixture& Controller(int n) {
 
 inline void ExpectWithinInputBound(const char* target, const Vec& tau, const ControllerFixture& f,
                                    const char* what) {
-  const Vec& tau_max = f.scenario.controller.tau_max;
+  const Vec& tau_max = f.scenario.bounds.tau_max;
   Expect(FiniteOfLength(tau, static_cast<int>(tau_max.size())), target,
          std::string(what) + ": tau is not finite of length n");
   for (Eigen::Index i = 0; i < tau.size(); ++i) {

@@ -9,7 +9,7 @@
 namespace stt {
 
 ControlOutput ZeroControlOutput(const ControllerParameters& p) {
-  const Eigen::Index n = p.tau_max.size();
+  const Eigen::Index n = p.p_v.size();
   ControlOutput out;
   out.tau = Vec::Zero(n);
   out.v_r = Vec::Zero(n);
@@ -27,9 +27,9 @@ namespace {
 
 // Checked before the transformation is built from psi_a, so that a bad exponent is reported under
 // its scenario key.
-ControllerParameters Checked(ControllerParameters p) {
+ControllerParameters Checked(ControllerParameters p, const Vec& tau_max) {
   using namespace detail;
-  const Eigen::Index n = RequireDimensionVector("bounds.tau_max", p.tau_max);
+  const Eigen::Index n = RequireDimensionVector("bounds.tau_max", tau_max);
   Require("controller.v_max", p.v_max);
   Require("controller.mu_v", p.mu_v);
   RequireVector("controller.p_v", p.p_v, n);
@@ -43,23 +43,23 @@ ControllerParameters Checked(ControllerParameters p) {
 
 }  // namespace
 
-InputConstrainedController::InputConstrainedController(ControllerParameters p)
-    : p_(Checked(std::move(p))), psi_(p_.psi_a) {}
+InputConstrainedController::InputConstrainedController(ControllerParameters p, Vec tau_max)
+    : p_(Checked(std::move(p), tau_max)), tau_max_(std::move(tau_max)), psi_(p_.psi_a) {}
 
 Vec InputConstrainedController::brake(const Vec& v) const {
-  const Eigen::Index n = p_.tau_max.size();
+  const Eigen::Index n = tau_max_.size();
   Vec tau = Vec::Zero(n);
   if (v.size() != n || !v.allFinite()) return tau;
   for (Eigen::Index i = 0; i < n; ++i) {
-    tau[i] = -psi_.value(v[i] / p_.p_v[i]) * p_.tau_max[i];
-    STT_DEMAND(std::fabs(tau[i]) <= p_.tau_max[i]);  // |Psi| <= 1
+    tau[i] = -psi_.value(v[i] / p_.p_v[i]) * tau_max_[i];
+    STT_DEMAND(std::fabs(tau[i]) <= tau_max_[i]);  // |Psi| <= 1
   }
   return tau;
 }
 
 ControlOutput InputConstrainedController::compute(const PlantState& state,
                                                   const TubeSample& tube) const {
-  const Eigen::Index n = p_.tau_max.size();
+  const Eigen::Index n = tau_max_.size();
   ControlOutput out = ZeroControlOutput(p_);
 
   if (state.x.size() != n || state.v.size() != n) {
@@ -92,9 +92,9 @@ ControlOutput InputConstrainedController::compute(const PlantState& state,
   out.e_v = state.v - out.v_r;
   out.eps_v = out.e_v.cwiseQuotient(out.rho_v);
   for (Eigen::Index i = 0; i < n; ++i) {
-    out.tau[i] = -psi_.value(out.eps_v[i]) * p_.tau_max[i];
+    out.tau[i] = -psi_.value(out.eps_v[i]) * tau_max_[i];
     // The input bound is the method's point: |Psi| <= 1 everywhere (NaN maps to 0).
-    STT_DEMAND(std::fabs(out.tau[i]) <= p_.tau_max[i]);
+    STT_DEMAND(std::fabs(out.tau[i]) <= tau_max_[i]);
     if (std::fabs(out.eps_v[i]) >= 1.0) out.flags |= kControlOutsideFunnel;
   }
   return out;

@@ -86,27 +86,6 @@ double BrakingDistance(double v, const DiffDriveLimits& limits) {
   return v * v / (2.0 * limits.a_max);
 }
 
-CommandCheck CheckCommand(const Vec& tau, const Vec& tau_max) {
-  if (tau.size() != tau_max.size()) return CommandCheck::kWrongLength;
-  if (!tau.allFinite()) return CommandCheck::kNonFinite;
-  if ((tau.array().abs() > tau_max.array() * (1.0 + 1e-9)).any()) return CommandCheck::kOutOfRange;
-  return CommandCheck::kOk;
-}
-
-const char* ToString(CommandCheck c) {
-  switch (c) {
-    case CommandCheck::kOk:
-      return "ok";
-    case CommandCheck::kWrongLength:
-      return "wrong length";
-    case CommandCheck::kNonFinite:
-      return "non-finite";
-    case CommandCheck::kOutOfRange:
-      return "beyond tau_max";
-  }
-  return "?";
-}
-
 OdometryCheck CheckOdometry(const OdometrySample& sample,
                             const std::optional<OdometrySample>& previous,
                             const DiffDriveParameters& p) {

@@ -48,7 +48,7 @@ AccelerationBoundFigures Figures(AccelerationBound bound, double radius, double 
                                  const DesignInputs& design) {
   const ControllerParameters& ctl = design.controller;
   const PlantBounds& b = design.bounds;
-  const Eigen::Index n = ctl.tau_max.size();
+  const Eigen::Index n = design.bounds.tau_max.size();
   AccelerationBoundFigures f;
   f.bound = bound;
   f.radius = radius;
@@ -58,7 +58,7 @@ AccelerationBoundFigures Figures(AccelerationBound bound, double radius, double 
   for (Eigen::Index i = 0; i < n; ++i) {
     f.required_tau[i] =
         (b.vm_max[i] + b.m_i * b.d_max[i] + ctl.mu_v * (ctl.p_v[i] - ctl.q_v[i]) + a_r) / b.m_lower;
-    f.tau_holds = f.tau_holds && ctl.tau_max[i] >= f.required_tau[i];
+    f.tau_holds = f.tau_holds && design.bounds.tau_max[i] >= f.required_tau[i];
   }
   return f;
 }
@@ -71,12 +71,12 @@ AccelerationBoundFigures Figures(AccelerationBound bound, double radius, double 
 void AddStartConditions(FeasibilityReport& r, const DesignInputs& design) {
   const TubeParameters& tube = design.tube;
   const ControllerParameters& ctl = design.controller;
-  const Eigen::Index n = ctl.tau_max.size();
+  const Eigen::Index n = design.bounds.tau_max.size();
   const Vec& x0 = design.initial_state.x;
   const PlantState start{0.0, x0, design.initial_state.v};
   try {
     const TubeGenerator tube_law(tube);
-    const InputConstrainedController controller(ctl);
+    const InputConstrainedController controller(ctl, design.bounds.tau_max);
     const TubeSample at_r0 = tube_law.evaluate(tube_law.initial_state(), design.initial_obstacles);
     r.initial_radius = at_r0.radius;
     TubeSample at_lo = at_r0;
@@ -153,7 +153,7 @@ SampledDataFunnelFigures ComputeSampledDataFunnel(const DesignInputs& design,
                                                   double guaranteed_radius) {
   const ControllerParameters& ctl = design.controller;
   const PlantBounds& b = design.bounds;
-  const Eigen::Index n = ctl.tau_max.size();
+  const Eigen::Index n = design.bounds.tau_max.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double dt = design.sample_period;
   SampledDataFunnelFigures f;
@@ -177,7 +177,7 @@ SampledDataFunnelFigures ComputeSampledDataFunnel(const DesignInputs& design,
   // v_bar (alpha + theta) dt A / r_lo on top of a_r.
   Vec acceleration(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    acceleration[i] = b.m_i * ctl.tau_max[i] + b.vm_max[i] + b.m_i * b.d_max[i];
+    acceleration[i] = b.m_i * design.bounds.tau_max[i] + b.vm_max[i] + b.m_i * b.d_max[i];
   }
   f.reference_acceleration_step =
       guaranteed_radius > 0.0
@@ -187,8 +187,8 @@ SampledDataFunnelFigures ComputeSampledDataFunnel(const DesignInputs& design,
   f.holds = true;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double q_v = ctl.q_v[i];
-    const double k_hi = dt * b.m_i * ctl.tau_max[i] / q_v;
-    const double k_lo = dt * b.m_lower * ctl.tau_max[i] / q_v;
+    const double k_hi = dt * b.m_i * design.bounds.tau_max[i] / q_v;
+    const double k_lo = dt * b.m_lower * design.bounds.tau_max[i] / q_v;
     double over_grid = 0.0;
     double under_grid = 0.0;
     const double over = CellBoundOnUnitInterval(psi, k_hi, true, over_grid);
@@ -352,7 +352,7 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design, AccelerationBound
                                    TimeModel time_model) {
   const TubeParameters& tube = design.tube;
   const ControllerParameters& ctl = design.controller;
-  const Eigen::Index n = ctl.tau_max.size();
+  const Eigen::Index n = design.bounds.tau_max.size();
 
   FeasibilityReport r;
   r.bound = bound;
@@ -380,7 +380,7 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design, AccelerationBound
         std::string(kTauDescription) + (bound == AccelerationBound::kSound
                                             ? " (a_r: sound bound)"
                                             : " (a_r: the paper's statement)"),
-        r.required_tau[i], ctl.tau_max[i], false);
+        r.required_tau[i], design.bounds.tau_max[i], false);
   }
   // r_lo > 0 needs e^{-nu r_max} + e^{-nu r_min} < 1; nu > ln 2 / min(r_max, r_min) ensures it
   // (the paper's ln 2 / r_min only when r_max >= r_min).
@@ -418,7 +418,8 @@ FeasibilityReport CheckFeasibility(const DesignInputs& design, AccelerationBound
   if (design.body_torque_max.size() > 0) {
     // 1/m_i <= J_k <= 1/m_lower (Assumption 2 and the m_i bound for M = J), so J_i / J_k <= m_i /
     // m_lower; the attitude is not restricted.
-    r.body_torque_bound = SpacecraftBodyTorqueBound(ctl.tau_max, InertiaRatioBound(design.bounds));
+    r.body_torque_bound =
+        SpacecraftBodyTorqueBound(design.bounds.tau_max, InertiaRatioBound(design.bounds));
     for (Eigen::Index i = 0; i < design.body_torque_max.size(); ++i) {
       Add(r, Indexed("body_torque", i),
           "spacecraft allocation J T(q) J^-1 tau over every attitude and J_i/J_k <= m_i/m_lower "

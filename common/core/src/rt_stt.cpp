@@ -54,14 +54,15 @@ TubeSample RtSttTubeGenerator::evaluate(const TubeState& state,
   return out;
 }
 
-RtSttController::RtSttController(ControllerParameters parameters, RtSttParameters rt)
+RtSttController::RtSttController(ControllerParameters parameters, const Vec& tau_max,
+                                 RtSttParameters rt)
     : p_(std::move(parameters)), rt_(rt) {
-  InputConstrainedController validate(p_);
+  InputConstrainedController validate(p_, tau_max);
   detail::Require("rt_stt.gain", rt_.gain);
 }
 
 ControlOutput RtSttController::compute(const PlantState& state, const TubeSample& tube) const {
-  const Eigen::Index n = p_.tau_max.size();
+  const Eigen::Index n = p_.p_v.size();
   ControlOutput out = ZeroControlOutput(p_);
   if (state.x.size() != n || state.v.size() != n) {
     out.flags |= kControlDimensionMismatch;

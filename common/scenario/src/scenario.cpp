@@ -498,7 +498,6 @@ void Parser::ParseTube(const Field& f, Scenario& s) const {
 void Parser::ParseController(const Field& f, Scenario& s) const {
   const MapView controller(*this, f);
   ControllerParameters& c = s.controller;
-  c.tau_max = s.bounds.tau_max;
   c.v_max = Number(controller.Required("v_max"));
   c.mu_v = Number(controller.Required("mu_v"));
   c.p_v = Vector(controller.Required("p_v"));

@@ -109,7 +109,7 @@ std::string CertificateOneLine(const CertificateReport& report) {
 CertificateMonitor::CertificateMonitor(const Scenario& scenario, const FeasibilityReport& report)
     : dimension_(scenario.dimension),
       realtime_(scenario.sim.clock == ClockMode::kRealtime),
-      tau_max_(scenario.controller.tau_max),
+      tau_max_(scenario.bounds.tau_max),
       center_(Vec::Zero(scenario.dimension)),
       v_r_(Vec::Zero(scenario.dimension)) {
   report_.certified = report.feasible() && scenario.method == Method::kInputConstrained;
@@ -184,14 +184,9 @@ void CertificateMonitor::add(const StepRecord& r) {
   if (lawful && r.control.eps_v.size() > 0) {
     measure(CertifiedQuantity::kFunnel, r.control.eps_v.cwiseAbs().maxCoeff(), 0.0, t, outside);
   }
-  if (r.control.tau.size() == tau_max_.size()) {
-    double input = 0.0;
-    for (Eigen::Index i = 0; i < tau_max_.size(); ++i) {
-      const double share = std::fabs(r.control.tau[i]) / tau_max_[i];
-      if (!(share <= input)) input = share;  // NaN wins: std::max would drop it
-    }
-    measure(CertifiedQuantity::kInput, input, 0.0, t, outside);
-  }
+  // The one ratio (NaN for a non-finite or wrong-length command); against the bound 1 the slack
+  // kRelativeTolerance is WithinInputBound's.
+  measure(CertifiedQuantity::kInput, TauRatio(r.control.tau, tau_max_), 0.0, t, outside);
   if (report_.body_torque.present && r.control.tau.size() == 3 && r.state.x.size() == 3) {
     BodyTorqueCheck& b = report_.body_torque;
     const double before = b.samples > 0 ? b.ratio() : -1.0;

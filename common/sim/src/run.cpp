@@ -34,14 +34,25 @@ const char* ToString(RunOutcome outcome) {
   return "?";
 }
 
-std::vector<std::string> UnmetCriteria(const RunSummary& s) {
-  std::vector<std::string> unmet;
-  if (!s.reached) unmet.push_back("not reached");
-  if (s.tube_exits > 0) unmet.push_back("left the tube");
-  if (s.collisions > 0) unmet.push_back("collision");
+TaskCriteria JudgeTask(const RunSummary& s) {
+  TaskCriteria c;
+  c.reached = s.reached;
+  c.stayed_in_tube = s.tube_exits == 0;
+  c.collision_free = s.collisions == 0;
   // The input bound is part of the task for every method: the baseline's excess fails it too.
-  if (!(s.max_tau_ratio <= 1.0)) unmet.push_back("|tau| > tau_max");
-  for (std::string& exceeded : s.certificate.exceeded()) unmet.push_back(std::move(exceeded));
+  c.within_input_bound = WithinInputBound(s.max_tau_ratio);
+  c.certificate_exceeded = s.certificate.exceeded();
+  return c;
+}
+
+std::vector<std::string> UnmetCriteria(const RunSummary& s) {
+  TaskCriteria c = JudgeTask(s);
+  std::vector<std::string> unmet;
+  if (!c.reached) unmet.push_back("not reached");
+  if (!c.stayed_in_tube) unmet.push_back("left the tube");
+  if (!c.collision_free) unmet.push_back("collision");
+  if (!c.within_input_bound) unmet.push_back("|tau| > tau_max");
+  for (std::string& exceeded : c.certificate_exceeded) unmet.push_back(std::move(exceeded));
   return unmet;
 }
 
@@ -53,6 +64,11 @@ void JudgeRun(RunSummary& s, const std::string& fault) {
   }
   s.unmet = UnmetCriteria(s);
   s.outcome = s.unmet.empty() ? RunOutcome::kTaskMet : RunOutcome::kTaskNotMet;
+}
+
+std::optional<Vec> PlantInputBound(const Scenario& scenario) {
+  if (scenario.method == Method::kRtStt) return std::nullopt;
+  return scenario.bounds.tau_max;
 }
 
 std::int64_t LastStep(const Scenario& scenario) {
@@ -67,7 +83,7 @@ SummaryAccumulator::SummaryAccumulator(const Scenario& scenario, const Feasibili
   s_.required_v = report.required_v;
   s_.v_max = scenario.controller.v_max;
   s_.required_tau = report.required_tau;
-  s_.tau_max = scenario.controller.tau_max;
+  s_.tau_max = scenario.bounds.tau_max;
   s_.min_clearance = std::numeric_limits<double>::infinity();
   s_.min_radius = std::numeric_limits<double>::infinity();
 }
@@ -76,9 +92,7 @@ void SummaryAccumulator::add(const StepRecord& r) {
   const double t = r.state.t;
   ++s_.steps;
   s_.sim_time = t;
-  for (Eigen::Index i = 0; i < r.control.tau.size(); ++i) {
-    s_.max_tau_ratio = std::max(s_.max_tau_ratio, std::fabs(r.control.tau[i]) / s_.tau_max[i]);
-  }
+  s_.max_tau_ratio = WorseTauRatio(s_.max_tau_ratio, TauRatio(r.control.tau, s_.tau_max));
   if (r.control.eps_v.size() > 0) {
     s_.max_funnel_ratio = std::max(s_.max_funnel_ratio, r.control.eps_v.cwiseAbs().maxCoeff());
   }

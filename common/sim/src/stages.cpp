@@ -17,9 +17,9 @@ std::unique_ptr<TubeLaw> MakeTubeLaw(const Scenario& s) {
 std::unique_ptr<ControlLaw> MakeControlLaw(const Scenario& s) {
   if (s.method == Method::kRtStt) {
     if (!s.rt_stt) throw std::invalid_argument("rt_stt: required with method rt_stt");
-    return std::make_unique<RtSttController>(s.controller, *s.rt_stt);
+    return std::make_unique<RtSttController>(s.controller, s.bounds.tau_max, *s.rt_stt);
   }
-  return std::make_unique<InputConstrainedController>(s.controller);
+  return std::make_unique<InputConstrainedController>(s.controller, s.bounds.tau_max);
 }
 
 TrackerParameters TrackerParametersFromScenario(const Scenario& s) {
@@ -60,7 +60,7 @@ TubeSample TubeStage::Evaluate(const TubeState& state, double t_s,
 }
 
 ControllerStage::ControllerStage(const Scenario& scenario)
-    : law_(MakeControlLaw(scenario)), brake_(scenario.controller) {}
+    : law_(MakeControlLaw(scenario)), brake_(scenario.controller, scenario.bounds.tau_max) {}
 
 ControlOutput ControllerStage::BrakeOutput(const Vec& v) const {
   const Eigen::Index n = v.size();

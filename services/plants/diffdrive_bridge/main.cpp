@@ -12,8 +12,9 @@
 // It also reads the tube (optional) to count the control point's tube exits. Realtime only. The
 // run ends (RUN_FINISHED, then a stop within the limits) once the point and the tube have been in
 // the target for sim.settle_time, or sim.duration after the first odometry sample (reached when
-// the point is then inside the target, as stt-sim judges it); the counts go
-// to <out>/stt-diffdrive-bridge.json. Exit 0 when reached without a tube exit, 3 otherwise.
+// the point is then inside the target, as stt-sim judges it); the counts and the verdict go
+// to <out>/stt-diffdrive-bridge.json. The verdict is the run's (stt/run.hpp JudgeRun: reached, no
+// tube exit, |tau| within tau_max): exit 0 when met, 3 otherwise.
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -21,11 +22,14 @@
 #include <optional>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "geometry_msgs/msg/TwistPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
 #include "stt/diff_drive.hpp"
+#include "stt/input_bound.hpp"
 #include "stt_msgs/msg/CommandPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
 #include "stt_msgs/msg/TubePubSubTypes.h"
@@ -46,6 +50,7 @@ struct BridgeCounters {
   std::uint64_t tube_exits = 0, tubes_checked = 0;
   double max_tracking_error = 0.0;  // m/s
   double max_e1 = 0.0;              // 1, max ||p - c|| / r over the checked tube samples
+  double max_tau_ratio = 0.0;       // TauRatio of the controller's commands, refused ones too
   bool reached = false;
 };
 
@@ -62,7 +67,7 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
     log.error("{}", e.what());
     return kExitConfig;
   }
-  const stt::Vec tau_max = scenario.controller.tau_max;
+  const stt::Vec tau_max = scenario.bounds.tau_max;
   const double dt = 1.0 / scenario.bridge->command_rate_hz;
   const double max_point_speed = stt::MaxPointSpeed(robot.limits, robot.offset);
 
@@ -216,14 +221,18 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
         ++n.foreign_commands;
         drops.drop(kCommandTopic, "from '" + in->meta.source + "', not " + opt.controller);
         log.warn("command from an unexpected writer '{}' rejected", in->meta.source);
-      } else if (const stt::CommandCheck c = stt::CheckCommand(in->value.control.tau, tau_max);
-                 c != stt::CommandCheck::kOk) {
-        ++n.commands_rejected;
-        drops.drop(kCommandTopic, stt::ToString(c));
-        log.warn("command rejected: {}", stt::ToString(c));
       } else {
-        tau = in->value.control.tau;
-        last_valid_command = latest->arrival;
+        const stt::Vec& commanded = in->value.control.tau;
+        n.max_tau_ratio = stt::WorseTauRatio(n.max_tau_ratio, stt::TauRatio(commanded, tau_max));
+        if (const stt::CommandCheck c = stt::CheckCommand(commanded, tau_max);
+            c != stt::CommandCheck::kOk) {
+          ++n.commands_rejected;
+          drops.drop(kCommandTopic, stt::ToString(c));
+          log.warn("command rejected: {}", stt::ToString(c));
+        } else {
+          tau = commanded;
+          last_valid_command = latest->arrival;
+        }
       }
     }
 
@@ -321,19 +330,32 @@ int Run(const stt::Scenario& scenario, const ServiceOptions& o, const BridgeOpti
       "{}; max tracking error {:.4f} m/s; reached {}, tube exits {} of {} checked samples "
       "(max e1 {:.3f})",
       report.detail, n.max_tracking_error, n.reached, n.tube_exits, n.tubes_checked, n.max_e1);
+  // The one verdict (stt/run.hpp JudgeRun) on what the bridge measures: reached, the control
+  // point's tube exits, the controller's |tau|/tau_max; no collision test here (the robot's).
+  stt::RunSummary verdict;
+  verdict.reached = n.reached;
+  verdict.tube_exits = static_cast<std::int64_t>(n.tube_exits);
+  verdict.max_tau_ratio = n.max_tau_ratio;
+  stt::JudgeRun(verdict, "");
   if (!o.out.empty()) {
-    std::ofstream(o.out + "/stt-diffdrive-bridge.json")
-        << "{\"reached\": " << (n.reached ? "true" : "false")
-        << ", \"tube_exits\": " << n.tube_exits << ", \"tubes_checked\": " << n.tubes_checked
-        << ", \"max_e1\": " << n.max_e1 << ", \"tracking_exceedances\": " << n.tracking_exceedances
-        << ", \"max_tracking_error\": " << n.max_tracking_error
-        << ", \"watchdog_brakes\": " << n.watchdog_brakes
-        << ", \"odom_rejected\": " << n.odom_rejected
-        << ", \"commands_rejected\": " << n.commands_rejected
-        << ", \"foreign_commands\": " << n.foreign_commands << "}\n";
+    nlohmann::ordered_json j;
+    j["reached"] = n.reached;
+    j["tube_exits"] = n.tube_exits;
+    j["tubes_checked"] = n.tubes_checked;
+    j["max_e1"] = n.max_e1;
+    j["max_tau_ratio"] = n.max_tau_ratio;  // NaN is written as null
+    j["tracking_exceedances"] = n.tracking_exceedances;
+    j["max_tracking_error"] = n.max_tracking_error;
+    j["watchdog_brakes"] = n.watchdog_brakes;
+    j["odom_rejected"] = n.odom_rejected;
+    j["commands_rejected"] = n.commands_rejected;
+    j["foreign_commands"] = n.foreign_commands;
+    j["outcome"] = stt::ToString(verdict.outcome);
+    j["unmet"] = verdict.unmet;
+    std::ofstream(o.out + "/stt-diffdrive-bridge.json") << j.dump(2) << "\n";
   }
   if (StopRequested()) return code;
-  return n.reached && n.tube_exits == 0 ? kExitOk : stt::ExitCode(stt::RunOutcome::kTaskNotMet);
+  return stt::ExitCode(verdict.outcome);
 }
 
 }  // namespace

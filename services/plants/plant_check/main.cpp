@@ -84,7 +84,7 @@ class Checker {
     // 2. Applies commands: push towards the target at 30 % of tau_max.
     stt::Vec dir = s_.target_set.center - last_.x;
     dir /= std::max(dir.norm(), 1e-9);
-    const stt::Vec push = (0.3 * s_.controller.tau_max.array() * dir.array()).matrix();
+    const stt::Vec push = (0.3 * s_.bounds.tau_max.array() * dir.array()).matrix();
     send_for(1.5, push, kControllerNode);
     const double along = last_.v.dot(dir);
     item(along > 0.01, true,
@@ -99,10 +99,10 @@ class Checker {
     };
     stt::Vec nan = push;
     nan[0] = std::nan("");
-    const stt::Vec big = (against.array() * 3.0 * s_.controller.tau_max.array()).matrix();
+    const stt::Vec big = (against.array() * 3.0 * s_.bounds.tau_max.array()).matrix();
     stt::Vec longer = stt::Vec::Zero(n == 2 ? 3 : 2);
     const stt::Vec strong_against =
-        (against.array() * s_.controller.tau_max.array()).matrix();  // valid, but foreign
+        (against.array() * s_.bounds.tau_max.array()).matrix();  // valid, but foreign
     const Garbage cases[] = {
         {"non-finite", nan, kControllerNode, true},
         {"beyond tau_max (3 tau_max against the motion)", big, kControllerNode, true},

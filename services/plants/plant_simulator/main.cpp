@@ -36,6 +36,7 @@ class PlantSimulator {
         log_(log),
         io_(o, log),
         brake_(s),
+        input_bound_(stt::PlantInputBound(s)),
         plant_(stt::plant::MakePlant(s.plant, s.dimension)),
         initial_(stt::InitialObstacles(s)),
         recorder_(s, feasibility, o.out, opt.outputs) {
@@ -115,7 +116,14 @@ class PlantSimulator {
                        " within " + std::to_string(o_.timeout) + " s");
         }
       }
-      if (!act(state, in->second.value, in->first.value.control, truth)) return;
+      // As in realtime (fresh_command): a command beyond the input bound is dropped, counted and
+      // replaced by the bounded brake for this step (stale_commands); the run goes on.
+      stt::ControlOutput control = in->first.value.control;
+      if (io_.refuses(control, input_bound_, in->first.meta.seq)) {
+        control = brake_.BrakeOutput(state.v);
+        ++stack_.stale_commands;
+      }
+      if (!act(state, in->second.value, control, truth)) return;
     }
   }
 
@@ -150,7 +158,7 @@ class PlantSimulator {
       const std::vector<stt::Obstacle> truth = sense(state);
       // Read the newest command and tube (zero-order hold; never blocks).
       std::optional<stt::ControlOutput> control =
-          io_.fresh_command(o_.stale, s_.dimension, s_.controller.tau_max);
+          io_.fresh_command(o_.stale, s_.dimension, input_bound_);
       io_.note_staleness(stack_, command_stale_, !control, "command",
                          "plant applies the bounded brake", o_.stale, k_, state.t);
       if (!control) {
@@ -182,7 +190,8 @@ class PlantSimulator {
   const ServiceOptions& o_;
   spdlog::logger& log_;
   PlantIo io_;
-  const stt::ControllerStage brake_;  // its bounded brake stands in for stale commands
+  const stt::ControllerStage brake_;           // its bounded brake stands in for stale commands
+  const std::optional<stt::Vec> input_bound_;  // commands beyond it are refused (both modes)
   std::unique_ptr<stt::plant::Plant> plant_;
   const std::vector<stt::Obstacle> initial_;
   stt::RunRecorder recorder_;

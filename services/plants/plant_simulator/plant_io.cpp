@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "stt/dds/topics.hpp"
+#include "stt/input_bound.hpp"
 
 namespace stt::dds {
 namespace {
@@ -87,8 +88,18 @@ void PlantIo::note_staleness(StackReport& report, bool& was, bool stale, const c
       std::string(input) + " stale (older than " + std::to_string(stale_s) + " s): " + consequence);
 }
 
+bool PlantIo::refuses(const ControlOutput& command, const std::optional<Vec>& bound,
+                      std::int64_t seq) {
+  if (!bound) return false;
+  const CommandCheck check = CheckCommand(command.tau, *bound);
+  if (check == CommandCheck::kOk) return false;
+  drops.drop(kCommandTopic, ToString(check));
+  log_.warn("dropped a command: {} (seq {})", ToString(check), seq);
+  return true;
+}
+
 std::optional<ControlOutput> PlantIo::fresh_command(double stale_s, int dimension,
-                                                    const Vec& tau_max) {
+                                                    const std::optional<Vec>& bound) {
   const Latest<stt_msgs::msg::Command>* c = commands.latest();
   if (c == nullptr) return std::nullopt;
   const auto now = std::chrono::steady_clock::now();
@@ -101,11 +112,7 @@ std::optional<ControlOutput> PlantIo::fresh_command(double stale_s, int dimensio
     auto in = FromMsg(c->msg, dimension, drops);
     if (!in) return std::nullopt;
     // Beyond the input bound: the stack never sends it, so it is garbage (contract item 2).
-    if ((in->value.control.tau.array().abs() > tau_max.array() * (1.0 + 1e-9)).any()) {
-      drops.drop(kCommandTopic, "tau beyond tau_max");
-      log_.warn("dropped a command with tau beyond tau_max (seq {})", in->meta.seq);
-      return std::nullopt;
-    }
+    if (refuses(in->value.control, bound, in->meta.seq)) return std::nullopt;
     last_command_ = in->value.control;
     last_command_ok_ = true;
   }

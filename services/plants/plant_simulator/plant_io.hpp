@@ -47,9 +47,14 @@ class PlantIo {
   void note_staleness(StackReport& report, bool& was, bool stale, const char* input,
                       const char* consequence, double stale_s, std::int64_t k, double t);
   // Realtime read (never blocks): the newest command when it is at most `stale_s` old and
-  // valid (finite, of length `dimension`, |tau_i| <= tau_max_i; otherwise dropped and counted:
-  // docs/BRIDGE.md); samples the sense-to-act latency.
-  std::optional<ControlOutput> fresh_command(double stale_s, int dimension, const Vec& tau_max);
+  // valid (finite, of length `dimension`, not refused by `refuses`; otherwise dropped and
+  // counted: docs/BRIDGE.md); samples the sense-to-act latency.
+  std::optional<ControlOutput> fresh_command(double stale_s, int dimension,
+                                             const std::optional<Vec>& bound);
+  // Both clock modes: whether a received command breaks the plant's input bound (stt/run.hpp
+  // PlantInputBound; none: never), by CheckCommand (stt/input_bound.hpp); a refused command is
+  // dropped, counted and logged with its seq.
+  bool refuses(const ControlOutput& command, const std::optional<Vec>& bound, std::int64_t seq);
   // Realtime read: updates `tube` to the newest valid sample; whether the newest one is older
   // than `stale_s` (nullopt before the first).
   std::optional<bool> tube_stale(double stale_s, int dimension, TubeSample& tube);

@@ -152,9 +152,11 @@ RunResult RunOne(const CampaignOptions& options, std::int64_t index) {
   r.max_abs_psi = run.max_abs_psi;
   r.final_center_distance = run.final_center_distance;
   r.final_center_speed = run.final_center_speed;
-  r.tube_exit = r.summary.tube_exits > 0;
-  r.collision = r.summary.collisions > 0;
-  r.input_excess = !(r.summary.max_tau_ratio <= 1.0);
+  // The task's own criteria (stt/run.hpp JudgeTask); the funnel is the campaign's addition.
+  const TaskCriteria task = JudgeTask(r.summary);
+  r.tube_exit = !task.stayed_in_tube;
+  r.collision = !task.collision_free;
+  r.input_excess = !task.within_input_bound;
   r.funnel_exit = !(r.summary.max_funnel_ratio < 1.0);
   const double psi_limit = RangesFor(options.plant).psi_limit;
   r.premise_breach = psi_limit > 0.0 && r.max_abs_psi > psi_limit;
@@ -216,7 +218,7 @@ CampaignTotals Summarize(const std::vector<RunResult>& results) {
     t.merged_runs += r.summary.merged_steps > 0;
     t.clamped_runs += r.summary.clamped_steps > 0;
     t.total_steps += r.summary.steps;
-    t.max_tau_ratio = std::max(t.max_tau_ratio, r.summary.max_tau_ratio);
+    t.max_tau_ratio = WorseTauRatio(t.max_tau_ratio, r.summary.max_tau_ratio);
     t.max_funnel_ratio = std::max(t.max_funnel_ratio, r.summary.max_funnel_ratio);
     t.min_clearance = std::min(t.min_clearance, r.summary.min_clearance);
     t.min_radius = std::min(t.min_radius, r.summary.min_radius);

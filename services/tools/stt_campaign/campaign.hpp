@@ -43,7 +43,7 @@ struct RunResult {
   // Certificate violations: any of these makes the campaign fail.
   bool tube_exit = false;       // ||x - c|| > r in some step
   bool collision = false;       // clearance <= 0 in some step
-  bool input_excess = false;    // max |tau_i| / tau_max_i > 1
+  bool input_excess = false;    // !WithinInputBound(max |tau_i| / tau_max_i)
   bool funnel_exit = false;     // max |e_v,i| / rho_v,i >= 1 (Theorem 2's second invariant)
   bool premise_breach = false;  // the plant left the set where the stated V_M^max holds
   bool violation() const {

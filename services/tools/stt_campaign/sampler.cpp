@@ -289,7 +289,6 @@ std::optional<Scenario> DrawScenario(Draws& draws, CampaignPlant plant, const Sa
       if (plant == CampaignPlant::kQuadrotor && i == 2) b.vm_max(i) += kGravity;
     }
   }
-  c.tau_max = b.tau_max;
 
   p.model = spacecraft ? PlantModel::kSpacecraft
                        : (plant == CampaignPlant::kPlanar ? PlantModel::kPlanarBody
@@ -392,7 +391,6 @@ CampaignDraw DrawCertifiedScenario(CampaignPlant plant, std::uint64_t campaign_s
       continue;
     }
     s->bounds.tau_max = first.required_tau.cwiseProduct(draw.tau_margin);
-    s->controller.tau_max = s->bounds.tau_max;
     FeasibilityReport report = CheckScenarioFeasibility(*s, time_model);
     if (!report.feasible()) {
       ++draw.refusals["certificate: " + report.first_failure()->name];

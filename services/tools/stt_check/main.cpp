@@ -44,7 +44,7 @@ void PrintBounds(const stt::FeasibilityReport& r, const stt::Vec& tau_max) {
 // body_torque[i] rows use) and, for information, for this plant's J.
 void PrintSpacecraftAllocation(const stt::Scenario& scenario, const stt::FeasibilityReport& r) {
   if (scenario.plant.model != stt::PlantModel::kSpacecraft) return;
-  const stt::Vec& tau = scenario.controller.tau_max;
+  const stt::Vec& tau = scenario.bounds.tau_max;
   const stt::Vec& j = scenario.plant.inertia;
   const double plant_ratio = j.maxCoeff() / j.minCoeff();
   const double designer_ratio = scenario.bounds.m_i / scenario.bounds.m_lower;
@@ -93,7 +93,7 @@ void PrintReport(const stt::Scenario& scenario, const stt::FeasibilityReport& r)
               r.psi.alpha, r.psi.beta, r.psi.theta);
   std::printf("Lemma 2: c_bar = %.6g  r_bar = %.6g   Theorem 1 (iii): r(t) >= %.6g   r(0) = %.6g\n",
               r.rates.center_rate, r.rates.radius_rate, r.minimum_radius, r.initial_radius);
-  PrintBounds(r, scenario.controller.tau_max);
+  PrintBounds(r, scenario.bounds.tau_max);
   PrintSampledData(r);
   PrintSpacecraftAllocation(scenario, r);
   std::printf("%-18s %14s %14s %14s  %-6s %s\n", "condition", "required", "available", "margin",

@@ -9,6 +9,7 @@ stt_add_test(core_tests
   demand_test.cpp
   run_time_base_test.cpp
   diff_drive_test.cpp
+  input_bound_test.cpp
   tube_extrapolation_test.cpp
   tube_enclosure_test.cpp)
 target_link_libraries(core_tests PRIVATE stt_core)

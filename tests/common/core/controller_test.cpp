@@ -13,6 +13,7 @@ namespace stt {
 namespace {
 
 using test::MobileRobot2DController;
+using test::MobileRobot2DTauMax;
 using test::Quadrotor3DController;
 using test::TubeAt;
 using test::V2;
@@ -35,7 +36,7 @@ TEST(FunnelWidth, DecaysFromPvToQv) {
 //   Psi(eps_v) = (0.23783468913473361, -0.46489947100695898)
 //   tau = -13 Psi(eps_v) = (-3.0918509587515369, 6.0436931230904668) N
 TEST(InputConstrainedController, MatchesBothStagesOfTheControlLawByHandInsideTheFunnel) {
-  const InputConstrainedController ctl(MobileRobot2DController());
+  const InputConstrainedController ctl(MobileRobot2DController(), MobileRobot2DTauMax());
   const ControlOutput out =
       ctl.compute(PlantState{1.0, V2(0.3, 0.4), V2(-0.08, -0.13)}, TubeAt(V2(0.0, 0.0), 1.0));
   EXPECT_DOUBLE_EQ(out.e1, 0.5);
@@ -64,9 +65,8 @@ TEST(InputConstrainedController, MatchesBothStagesOfTheControlLawByHandInsideThe
 //   tau = -(10, 6, 3) Psi_2(eps_v) = (-9.8605823276538193, 4.5170465215709088, -2.2585232607854544)
 TEST(InputConstrainedController, UsesTheExponentAndEachAxisOwnBoundByHandIn3D) {
   ControllerParameters p = Quadrotor3DController();
-  p.tau_max = V3(10.0, 6.0, 3.0);
   p.psi_a = 2.0;
-  const InputConstrainedController ctl(p);
+  const InputConstrainedController ctl(p, V3(10.0, 6.0, 3.0));
   const ControlOutput out = ctl.compute(PlantState{2.0, V3(1.1, 0.8, 1.2), V3(-0.94, 1.95, -1.95)},
                                         TubeAt(V3(1.0, 1.0, 1.0), 0.6));
   EXPECT_NEAR(out.e1, 0.5, 1e-15);
@@ -87,7 +87,7 @@ TEST(InputConstrainedController, UsesTheExponentAndEachAxisOwnBoundByHandIn3D) {
 //   The 2-D state above with v = (0.01, -0.02): eps_v = (3.0165914639607566,
 //   2.9899346255459777) > 1, so tau = -13 (1, 1) N exactly.
 TEST(InputConstrainedController, CommandsTheFullBoundWhenTheVelocityErrorLeavesTheFunnel) {
-  const InputConstrainedController ctl(MobileRobot2DController());
+  const InputConstrainedController ctl(MobileRobot2DController(), MobileRobot2DTauMax());
   const ControlOutput out =
       ctl.compute(PlantState{1.0, V2(0.3, 0.4), V2(0.01, -0.02)}, TubeAt(V2(0.0, 0.0), 1.0));
   EXPECT_NEAR(out.eps_v[0], 3.0165914639607566, 1e-12);
@@ -98,7 +98,7 @@ TEST(InputConstrainedController, CommandsTheFullBoundWhenTheVelocityErrorLeavesT
 }
 
 TEST(InputConstrainedController, CommandsZeroAtTheTubeCentreAtRest) {
-  const InputConstrainedController ctl(MobileRobot2DController());
+  const InputConstrainedController ctl(MobileRobot2DController(), MobileRobot2DTauMax());
   const ControlOutput out =
       ctl.compute(PlantState{0.0, V2(1.0, 2.0), V2(0.0, 0.0)}, TubeAt(V2(1.0, 2.0), 0.4));
   EXPECT_EQ(out.tau.norm(), 0.0);
@@ -131,11 +131,11 @@ TEST(InputConstrainedController, NeverExceedsTauMaxOrReturnsNaNForAnyOfAMillionR
   for (int i = 0; i < 1000000; ++i) {
     const int n = 2 + (i / 500000);
     ControllerParameters p;
-    p.tau_max = Vec(n);
+    Vec tau_max(n);
     p.p_v = Vec(n);
     p.q_v = Vec(n);
     for (int k = 0; k < n; ++k) {
-      p.tau_max[k] = 1e-3 + 20.0 * u(rng);
+      tau_max[k] = 1e-3 + 20.0 * u(rng);
       p.p_v[k] = 1e-3 + u(rng);
       p.q_v[k] = p.p_v[k] * (0.01 + 0.98 * u(rng));
     }
@@ -145,7 +145,7 @@ TEST(InputConstrainedController, NeverExceedsTauMaxOrReturnsNaNForAnyOfAMillionR
     // Reuse a controller for most draws so the test stays fast (construction computes the Psi
     // constants numerically); draw new parameters every 1000 inputs.
     auto& ctl = controllers[n - 2];
-    if (!ctl || i % 1000 == 0) ctl = std::make_unique<InputConstrainedController>(p);
+    if (!ctl || i % 1000 == 0) ctl = std::make_unique<InputConstrainedController>(p, tau_max);
     PlantState s;
     s.t = i % 7 == 0 ? Wild(rng) : 100.0 * u(rng);
     s.x = Vec(n);
@@ -157,11 +157,11 @@ TEST(InputConstrainedController, NeverExceedsTauMaxOrReturnsNaNForAnyOfAMillionR
       tube.center[k] = i % 11 == 0 ? Wild(rng) : u(rng);
     }
     const ControlOutput out = ctl->compute(s, tube);
-    const Vec& tau_max = ctl->parameters().tau_max;
+    const Vec& bound = ctl->tau_max();
     ASSERT_EQ(out.tau.size(), n);
     for (int k = 0; k < n; ++k) {
       ASSERT_TRUE(std::isfinite(out.tau[k])) << "draw " << i;
-      ASSERT_LE(std::fabs(out.tau[k]), tau_max[k]) << "draw " << i;
+      ASSERT_LE(std::fabs(out.tau[k]), bound[k]) << "draw " << i;
     }
     if (!s.x.allFinite() || !s.v.allFinite() || !std::isfinite(s.t)) {
       ASSERT_TRUE(out.flags & kControlNonFiniteState);
@@ -172,7 +172,7 @@ TEST(InputConstrainedController, NeverExceedsTauMaxOrReturnsNaNForAnyOfAMillionR
 // The brake tau_i = -Psi(v_i / p_v,i) tau_max_i by hand: v / p_v = (4, -0.2), Psi(4) = 1 and
 // Psi(-0.2) = -0.20537067595698340 (a = 1), so tau = (-13, 2.6698187874407842) N.
 TEST(InputConstrainedController, BrakesWithinTheBoundWhenTheTubeIsUnusable) {
-  const InputConstrainedController ctl(MobileRobot2DController());
+  const InputConstrainedController ctl(MobileRobot2DController(), MobileRobot2DTauMax());
   const PlantState s{1.0, V2(0.0, 0.0), V2(0.2, -0.01)};
   const ControlOutput out = ctl.compute(s, TubeAt(V2(0.0, 0.0), std::nan("")));
   EXPECT_EQ(out.flags, kControlNonFiniteTube);
@@ -184,7 +184,7 @@ TEST(InputConstrainedController, BrakesWithinTheBoundWhenTheTubeIsUnusable) {
 }
 
 TEST(InputConstrainedController, ReportsADimensionMismatchWithZeroOutput) {
-  const InputConstrainedController ctl(MobileRobot2DController());
+  const InputConstrainedController ctl(MobileRobot2DController(), MobileRobot2DTauMax());
   Vec x3(3);
   x3 << 1, 2, 3;
   const ControlOutput out = ctl.compute(PlantState{0.0, x3, x3}, TubeAt(V2(0.0, 0.0), 0.4));
@@ -197,7 +197,7 @@ TEST(InputConstrainedController, RefusesQvNotBelowPvNamingBothValues) {
   ControllerParameters p = MobileRobot2DController();
   p.q_v = V2(0.05, 0.001);
   try {
-    InputConstrainedController ctl(p);
+    InputConstrainedController ctl(p, MobileRobot2DTauMax());
     FAIL();
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();

@@ -134,18 +134,6 @@ TEST(DiffDrive, TheBrakeStopsFromFullSpeedWithinTheBrakingDistanceAtTheLimits) {
   EXPECT_NEAR(BrakingDistance(0.5, lim), 0.125, 1e-12);
 }
 
-TEST(DiffDrive, CommandsThatAreNonFiniteOfTheWrongLengthOrBeyondTauMaxAreRejected) {
-  const Vec tau_max = Vec2(13.0, 13.0);
-  EXPECT_EQ(CheckCommand(Vec2(13.0, -13.0), tau_max), CommandCheck::kOk);
-  EXPECT_EQ(CheckCommand(Vec2(13.1, 0.0), tau_max), CommandCheck::kOutOfRange);
-  EXPECT_EQ(CheckCommand(Vec2(std::numeric_limits<double>::quiet_NaN(), 0.0), tau_max),
-            CommandCheck::kNonFinite);
-  EXPECT_EQ(CheckCommand(Vec2(std::numeric_limits<double>::infinity(), 0.0), tau_max),
-            CommandCheck::kNonFinite);
-  const Vec three = Vec::Zero(3);
-  EXPECT_EQ(CheckCommand(three, tau_max), CommandCheck::kWrongLength);
-}
-
 TEST(DiffDrive, OdometryGoingBackInTimeOrJumpingIsRejected) {
   const DiffDriveParameters p = Params();
   const OdometrySample first{10.0, UnicyclePose{0, 0, 0}, UnicycleTwist{}};

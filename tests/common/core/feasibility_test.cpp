@@ -166,7 +166,7 @@ DesignInputs QuadrotorPaperGains() {
   DesignInputs d;
   d.tube = test::Quadrotor3DTube();
   d.controller = test::Quadrotor3DController();
-  d.bounds.tau_max = d.controller.tau_max;
+  d.bounds.tau_max = test::Quadrotor3DTauMax();
   d.bounds.m_lower = 4.8;
   d.bounds.m_i = 5.2;
   d.bounds.d_max = V3(0.05, 0.05, 0.05);
@@ -230,7 +230,8 @@ TEST(CheckFeasibility, ChecksTheInitialFunnelAtTheRadiusTheRunStartsFrom) {
   // What the run does at step 0, with the same tube and controller.
   const TubeGenerator tube(d.tube);
   const TubeSample s0 = tube.evaluate(tube.initial_state(), {});
-  const ControlOutput u0 = InputConstrainedController(d.controller).compute(d.initial_state, s0);
+  const ControlOutput u0 =
+      InputConstrainedController(d.controller, d.bounds.tau_max).compute(d.initial_state, s0);
   EXPECT_GT(std::fabs(u0.eps_v[0]), 1.0);
   EXPECT_NEAR(Find(r, "|e_v(0)|<p_v[0]").required, std::fabs(u0.e_v[0]), 1e-15);
 }
@@ -268,7 +269,7 @@ TEST(CheckFeasibility, TakesTheInitialRadiusFromTheTubeAtTheUnsafeSetsOfTimeZero
 
 TEST(CheckFeasibility, RefusesTooLittleTorqueNamingTheAxisAndTheNumbers) {
   DesignInputs d = MobileRobot2DDesign();
-  d.controller.tau_max = V2(13.0, 3.0);
+  d.bounds.tau_max = V2(13.0, 3.0);
   const FeasibilityReport r = CheckFeasibility(d);
   ASSERT_FALSE(r.feasible());
   EXPECT_EQ(r.first_failure()->name, "tau_bar[1]");
@@ -336,23 +337,22 @@ TEST(SampledDataFunnel, IsTheWorstOneStepExcursionPlusTheDriftInFunnelWidths) {
   DesignInputs d = MobileRobot2DDesign();
   d.sample_period = 0.002;
   d.controller.psi_a = 1.5;
-  d.controller.tau_max = V2(40.0, 13.0);
-  d.bounds.tau_max = d.controller.tau_max;
+  d.bounds.tau_max = V2(40.0, 13.0);
   d.controller.q_v = V2(0.01, 0.02);
   const FeasibilityReport r = CheckFeasibility(d);
   const BoundedTransform psi(1.5);
   const PlantBounds& b = d.bounds;
   const ControllerParameters& c = d.controller;
   // a_r,step: a_r plus v_bar (alpha + theta) dt ||m_i tau_bar + V_M^max + m_i d_bar|| / r_lo.
-  const Vec accel = b.m_i * c.tau_max + b.vm_max + b.m_i * b.d_max;
+  const Vec accel = b.m_i * b.tau_max + b.vm_max + b.m_i * b.d_max;
   const double a_step = r.reference_acceleration + c.v_max * (r.psi.alpha + r.psi.theta) *
                                                        d.sample_period * accel.norm() /
                                                        r.minimum_radius;
   EXPECT_NEAR(r.sampled.reference_acceleration_step, a_step, 1e-12 * a_step);
   for (int i = 0; i < 2; ++i) {
     const double dt = d.sample_period;
-    const double k_hi = dt * b.m_i * c.tau_max[i] / c.q_v[i];
-    const double k_lo = dt * b.m_lower * c.tau_max[i] / c.q_v[i];
+    const double k_hi = dt * b.m_i * b.tau_max[i] / c.q_v[i];
+    const double k_lo = dt * b.m_lower * b.tau_max[i] / c.q_v[i];
     const double drift =
         dt * (b.vm_max[i] + b.m_i * b.d_max[i] + c.mu_v * (c.p_v[i] - c.q_v[i]) + a_step) /
         c.q_v[i];
@@ -390,13 +390,11 @@ TEST(SampledDataFunnel, NeedsTauBarAboveTheOneStepRequirementAsDtShrinks) {
   ASSERT_TRUE(r.feasible()) << r.failure_message();
   EXPECT_LT(r.sampled.index.maxCoeff(), 1.0);
   EXPECT_GT(r.sampled.index.maxCoeff(), 0.95);
-  d.controller.tau_max = r.required_tau;
   d.bounds.tau_max = r.required_tau;
   r = CheckFeasibility(d);
   EXPECT_TRUE(r.sound.feasible);  // continuous time: tau_bar = required passes
   EXPECT_FALSE(r.sampled.holds);
-  d.controller.tau_max *= 1.001;
-  d.bounds.tau_max = d.controller.tau_max;
+  d.bounds.tau_max *= 1.001;
   EXPECT_TRUE(CheckFeasibility(d).feasible()) << CheckFeasibility(d).failure_message();
 }
 

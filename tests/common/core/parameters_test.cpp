@@ -39,9 +39,10 @@ TubeParameters Tube2D() {
   return p;
 }
 
+const Vec kTauMax2D = V2(13.0, 13.0);
+
 ControllerParameters Controller2D() {
   ControllerParameters p;
-  p.tau_max = V2(13.0, 13.0);
   p.v_max = 0.25;
   p.mu_v = 0.5;
   p.p_v = V2(0.05, 0.05);
@@ -164,18 +165,19 @@ TEST(TubeGenerator, ChecksTheCrossKeyRulesOfTheTable) {
 }
 
 TEST(InputConstrainedController, NamesTheInputBoundBoundsTauMax) {
-  ControllerParameters p = Controller2D();
-  p.tau_max = V2(13.0, 0.0);
-  EXPECT_EQ(MessageOf([&] { InputConstrainedController c(p); }),
+  const ControllerParameters p = Controller2D();
+  EXPECT_EQ(MessageOf([&] { InputConstrainedController c(p, V2(13.0, 0.0)); }),
             "bounds.tau_max[1] = 0 is out of range: must be > 0");
-  p.tau_max = Vec::Zero(1);
-  EXPECT_EQ(MessageOf([&] { InputConstrainedController c(p); }).rfind("bounds.tau_max = ", 0), 0u);
+  EXPECT_EQ(MessageOf([&] {
+              InputConstrainedController c(p, Vec::Zero(1));
+            }).rfind("bounds.tau_max = ", 0),
+            0u);
 }
 
 TEST(InputConstrainedController, RefusesABadExponentUnderItsScenarioKey) {
   ControllerParameters p = Controller2D();
   p.psi_a = 0.0;
-  EXPECT_EQ(MessageOf([&] { InputConstrainedController c(p); }),
+  EXPECT_EQ(MessageOf([&] { InputConstrainedController c(p, kTauMax2D); }),
             "controller.psi_a = 0 is out of range: must be > 0");
 }
 
@@ -185,7 +187,7 @@ TEST(RtSttLaws, RefuseTheirParametersUnderTheirScenarioKeys) {
             }),
             "rt_stt.t_c = 0 is out of range: must be > 0");
   EXPECT_EQ(MessageOf([] {
-              RtSttController c(Controller2D(), RtSttParameters{200.0, -1.0});
+              RtSttController c(Controller2D(), kTauMax2D, RtSttParameters{200.0, -1.0});
             }),
             "rt_stt.gain = -1 is out of range: must be > 0");
 }

@@ -30,7 +30,7 @@ TEST(RtSttTubeGenerator, PullsWithAPrescribedTimeGainThatGrowsTowardsTc) {
 }
 
 TEST(RtSttController, ExceedsTheInputBoundForLargeErrorsBecauseItIsUnbounded) {
-  const RtSttController ctl(ComparisonController(), ComparisonRtStt());
+  const RtSttController ctl(ComparisonController(), test::ComparisonTauMax(), ComparisonRtStt());
   const TubeSample tube = TubeAt(V2(0.0, 0.0), 0.4);
   const ControlOutput out = ctl.compute(PlantState{0.0, V2(0.39, 0.0), V2(0.0, 0.0)}, tube);
   EXPECT_GT(std::fabs(out.tau[0]), 2.5);
@@ -52,7 +52,7 @@ TEST(RtSttController, ExceedsTheInputBoundForLargeErrorsBecauseItIsUnbounded) {
 TEST(RtSttController, IsTheLogBarrierLawForSmallErrors) {
   RtSttParameters rt = ComparisonRtStt();
   rt.gain = 2.0;
-  const RtSttController ctl(ComparisonController(), rt);
+  const RtSttController ctl(ComparisonController(), test::ComparisonTauMax(), rt);
   const ControlOutput out =
       ctl.compute(PlantState{1.0, V2(0.06, -0.08), V2(-0.23, 0.31)}, TubeAt(V2(0.0, 0.0), 1.0));
   EXPECT_NEAR(out.e1, 0.1, 1e-15);

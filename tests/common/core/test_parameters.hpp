@@ -42,9 +42,11 @@ inline TubeParameters MobileRobot2DTube() {
   return p;
 }
 
+// bounds.tau_max, the plant's input bound the controller is constructed with.
+inline Vec MobileRobot2DTauMax() { return V2(13.0, 13.0); }
+
 inline ControllerParameters MobileRobot2DController() {
   ControllerParameters p;
-  p.tau_max = V2(13.0, 13.0);
   p.v_max = 0.25;
   p.mu_v = 0.5;
   p.p_v = V2(0.05, 0.05);
@@ -55,7 +57,7 @@ inline ControllerParameters MobileRobot2DController() {
 
 inline PlantBounds MobileRobot2DBounds() {
   PlantBounds b;
-  b.tau_max = V2(13.0, 13.0);
+  b.tau_max = MobileRobot2DTauMax();
   b.m_lower = 0.25;
   b.m_i = 0.25;
   b.d_max = V2(0.1, 0.1);
@@ -95,9 +97,11 @@ inline TubeParameters Quadrotor3DTube() {
   return p;
 }
 
+// bounds.tau_max, the plant's input bound the controller is constructed with.
+inline Vec Quadrotor3DTauMax() { return V3(10.0, 10.0, 10.0); }
+
 inline ControllerParameters Quadrotor3DController() {
   ControllerParameters p;
-  p.tau_max = V3(10.0, 10.0, 10.0);
   p.v_max = 3.15;
   p.mu_v = 0.1;
   p.p_v = V3(0.1, 0.1, 0.1);
@@ -124,9 +128,11 @@ inline TubeParameters SpacecraftAttitudeTube() {
   return p;
 }
 
+// bounds.tau_max, the plant's input bound the controller is constructed with.
+inline Vec SpacecraftAttitudeTauMax() { return V3(0.075, 0.075, 0.075); }
+
 inline ControllerParameters SpacecraftAttitudeController() {
   ControllerParameters p;
-  p.tau_max = V3(0.075, 0.075, 0.075);
   p.v_max = 0.008;
   p.mu_v = 0.5;
   p.p_v = V3(0.001, 0.001, 0.001);
@@ -137,7 +143,7 @@ inline ControllerParameters SpacecraftAttitudeController() {
 
 inline PlantBounds SpacecraftAttitudeBounds() {
   PlantBounds b;
-  b.tau_max = V3(0.075, 0.075, 0.075);
+  b.tau_max = SpacecraftAttitudeTauMax();
   b.m_lower = 0.5;
   b.m_i = 1.0;
   b.d_max = V3(0.0005, 0.0005, 0.0005);
@@ -187,9 +193,11 @@ inline TubeParameters ComparisonTube() {
   return p;
 }
 
+// bounds.tau_max, the plant's input bound the controller is constructed with.
+inline Vec ComparisonTauMax() { return V2(2.5, 2.5); }
+
 inline ControllerParameters ComparisonController() {
   ControllerParameters p;
-  p.tau_max = V2(2.5, 2.5);
   p.v_max = 0.2;
   p.mu_v = 0.5;
   p.p_v = V2(0.04, 0.04);

@@ -394,13 +394,12 @@ DesignInputs Assumption4Design() {
   d.tube.r_max = 0.45;
   d.tube.r_min = 0.4;
   d.tube.nu = 50.0;
-  d.controller.tau_max = V2(4.0, 4.0);
   d.controller.v_max = 0.5;
   d.controller.mu_v = 0.5;
   d.controller.p_v = V2(0.05, 0.05);
   d.controller.q_v = V2(0.01, 0.01);
   d.controller.psi_a = 1.0;
-  d.bounds.tau_max = d.controller.tau_max;
+  d.bounds.tau_max = V2(4.0, 4.0);
   d.bounds.m_lower = 1.0;
   d.bounds.m_i = 1.0;
   d.bounds.d_max = V2(0.0, 0.0);
@@ -416,7 +415,7 @@ DesignInputs Assumption4Design() {
 LoopStats RunDoubleIntegrator(const DesignInputs& d, const std::vector<Obstacle>& obstacles,
                               double duration) {
   const TubeGenerator tube(d.tube);
-  const InputConstrainedController controller(d.controller);
+  const InputConstrainedController controller(d.controller, d.bounds.tau_max);
   const double dt = 1e-3;
   TubeState s = tube.initial_state();
   PlantState x = d.initial_state;
@@ -436,7 +435,7 @@ LoopStats RunDoubleIntegrator(const DesignInputs& d, const std::vector<Obstacle>
     out.tube_exits += (x.x - sample.center).norm() > sample.radius;
     out.max_eps = std::max(out.max_eps, u.eps_v.cwiseAbs().maxCoeff());
     out.max_tau =
-        std::max(out.max_tau, u.tau.cwiseQuotient(d.controller.tau_max).cwiseAbs().maxCoeff());
+        std::max(out.max_tau, u.tau.cwiseQuotient(d.bounds.tau_max).cwiseAbs().maxCoeff());
     for (const Obstacle& o : now) {
       out.min_margin =
           std::min(out.min_margin, (sample.center - o.center).norm() - o.radius - d.tube.r_min);

@@ -338,10 +338,12 @@ struct CoreCase {
 };
 
 void Tube(const Scenario& s) { TubeGenerator tube(s.tube); }
-void Controller(const Scenario& s) { InputConstrainedController controller(s.controller); }
+void Controller(const Scenario& s) {
+  InputConstrainedController controller(s.controller, s.bounds.tau_max);
+}
 void RtStt(const Scenario& s) {
   RtSttTubeGenerator tube(s.tube, *s.rt_stt);
-  RtSttController controller(s.controller, *s.rt_stt);
+  RtSttController controller(s.controller, s.bounds.tau_max, *s.rt_stt);
 }
 void Tracker(const Scenario& s) {
   TrackerParameters p;
@@ -361,7 +363,7 @@ const CoreCase kCoreCases[] = {
     {"tube.r_max", [](Scenario& s, double v) { s.tube.r_max = v; }, Tube},
     {"tube.r_min", [](Scenario& s, double v) { s.tube.r_min = v; }, Tube},
     {"tube.nu", [](Scenario& s, double v) { s.tube.nu = v; }, Tube},
-    {"bounds.tau_max", [](Scenario& s, double v) { s.controller.tau_max(0) = v; }, Controller},
+    {"bounds.tau_max", [](Scenario& s, double v) { s.bounds.tau_max(0) = v; }, Controller},
     {"controller.v_max", [](Scenario& s, double v) { s.controller.v_max = v; }, Controller},
     {"controller.mu_v", [](Scenario& s, double v) { s.controller.mu_v = v; }, Controller},
     {"controller.p_v", [](Scenario& s, double v) { s.controller.p_v(0) = v; }, Controller},
@@ -437,9 +439,9 @@ INSTANTIATE_TEST_SUITE_P(CoreChecked, AScenarioKey, ::testing::ValuesIn(kCoreCas
 
 TEST(TheInputBound, HasOneNameInTheLoaderAndTheCore) {
   Scenario s = ParseScenario(test::kValid2d, "valid");
-  s.controller.tau_max = Vec::Zero(1);
+  s.bounds.tau_max = Vec::Zero(1);
   try {
-    InputConstrainedController controller(s.controller);
+    InputConstrainedController controller(s.controller, s.bounds.tau_max);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()).rfind("bounds.tau_max = ", 0), 0u) << e.what();

@@ -71,7 +71,6 @@ TEST(ACompleteScenarioFile, LoadsWithEveryFieldAsWritten) {
   EXPECT_EQ(s.tube.r_min, 0.4);
   EXPECT_EQ(s.tube.nu, 50.0);
 
-  ExpectVec(s.controller.tau_max, V(13.0, 13.0));
   EXPECT_EQ(s.controller.v_max, 0.25);
   EXPECT_EQ(s.controller.mu_v, 0.5);
   ExpectVec(s.controller.p_v, V(0.05, 0.05));
@@ -198,7 +197,6 @@ TEST(DesignFromScenario, CopiesTheDesignersKnowledgeAndTheInitialState) {
   ExpectVec(d.tube.target, s.target_set.center);
   EXPECT_EQ(d.tube.nu, s.tube.nu);
   EXPECT_EQ(d.tube.r_min, s.tube.r_min);
-  ExpectVec(d.controller.tau_max, s.bounds.tau_max);
   ExpectVec(d.controller.q_v, s.controller.q_v);
   EXPECT_EQ(d.controller.psi_a, 1.0);
   ExpectVec(d.bounds.tau_max, V(13.0, 13.0));

@@ -88,7 +88,6 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
 
   const ControllerParameters& ca = a.controller;
   const ControllerParameters& cb = b.controller;
-  ExpectSameVec(ca.tau_max, cb.tau_max, "controller.tau_max");
   EXPECT_SAME_DOUBLE(ca.v_max, cb.v_max, "controller.v_max");
   EXPECT_SAME_DOUBLE(ca.mu_v, cb.mu_v, "controller.mu_v");
   ExpectSameVec(ca.p_v, cb.p_v, "controller.p_v");
@@ -270,7 +269,6 @@ class RandomScenarioMaker {
     t.nu = std::log(2.0) / t.r_min * (1.0 + Positive());
 
     ControllerParameters& c = s.controller;
-    c.tau_max = s.bounds.tau_max;
     c.v_max = Positive();
     c.mu_v = Positive();
     c.p_v = VectorOf(n, &RandomScenarioMaker::Positive);

@@ -36,8 +36,7 @@ TEST(BodyTorque, TheConditionRefusesATauMaxWhoseAllocationCanExceedTheLimitWithI
   ASSERT_TRUE(shipped.feasible()) << shipped.failure_message();
   // rho = m_i / m_lower = 2: axis 1 needs tau_1 + 2 tau_0 <= 0.23, so 0.08 N m is too much.
   EXPECT_DOUBLE_EQ(s.bounds.m_i / s.bounds.m_lower, 2.0);
-  s.controller.tau_max = Vec::Constant(3, 0.08);
-  s.bounds.tau_max = s.controller.tau_max;
+  s.bounds.tau_max = Vec::Constant(3, 0.08);
   const FeasibilityReport r = CheckScenarioFeasibility(s);
   EXPECT_FALSE(r.feasible());
   ASSERT_NE(r.first_failure(), nullptr);

@@ -68,7 +68,7 @@ Scenario TestScenario() {
   s.name = "monitor_test";
   s.dimension = 2;
   s.method = Method::kInputConstrained;
-  s.controller.tau_max = Vec::Constant(2, 2.0);
+  s.bounds.tau_max = Vec::Constant(2, 2.0);
   s.sim.dt = kDt;
   s.sim.clock = ClockMode::kLockstep;
   s.target_set = Ball{Vec::Constant(2, 3.0), 0.5};

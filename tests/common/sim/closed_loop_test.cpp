@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -40,7 +41,7 @@ TEST(ClosedLoop, KeepsEveryGuaranteeAtEveryStepOverRandomObstacleFields) {
     callbacks.on_step = [&](const StepRecord& r, const std::vector<Obstacle>&) {
       ++steps;
       for (Eigen::Index i = 0; i < r.control.tau.size(); ++i) {
-        ASSERT_LE(std::fabs(r.control.tau[i]), s.controller.tau_max[i]) << "seed " << seed;
+        ASSERT_LE(std::fabs(r.control.tau[i]), s.bounds.tau_max[i]) << "seed " << seed;
       }
       ASSERT_GT(r.tube.radius, 0.0) << "seed " << seed << " t " << r.state.t;
       ASSERT_LE((r.state.x - r.tube.center).norm(), r.tube.radius)
@@ -218,6 +219,30 @@ TEST(SummaryAccumulator, CountsTubeExitsCollisionsAndTheFirstTimeFromWhichTheSta
   EXPECT_DOUBLE_EQ(out.max_tau_ratio, 1.0);
   EXPECT_TRUE(out.reached);
   EXPECT_DOUBLE_EQ(out.reach_time, 3.0);
+}
+
+// A NaN command anywhere in the run makes the run's ratio NaN (std::max dropped it when the NaN
+// came first), and the verdict counts it beyond the bound.
+TEST(SummaryAccumulator, KeepsANaNCommandInTheInputRatio) {
+  Scenario s = LoadScenario(ScenarioPath("mobile_robot_2d.yaml"));
+  const FeasibilityReport report = Check(s);
+  SummaryAccumulator acc(s, report);
+  for (const double tau0 : {1.0, std::nan(""), 2.0}) {
+    StepRecord rec;
+    rec.state.x = Vec::Zero(2);
+    rec.state.v = Vec::Zero(2);
+    rec.tube.center = Vec::Zero(2);
+    rec.tube.radius = 0.4;
+    rec.control.tau = Vec::Zero(2);
+    rec.control.tau[0] = tau0;
+    rec.control.eps_v = Vec::Zero(2);
+    rec.clearance = 1.0;
+    acc.add(rec);
+  }
+  RunSummary out = acc.finish(0.1);
+  EXPECT_TRUE(std::isnan(out.max_tau_ratio));
+  JudgeRun(out, "");
+  EXPECT_NE(std::find(out.unmet.begin(), out.unmet.end(), "|tau| > tau_max"), out.unmet.end());
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -51,6 +52,33 @@ TEST(RunVerdict, FailsTheBaselineWhoseInputExceedsTheBoundWhateverTheMethod) {
   s.max_tau_ratio = 1.0;  // at the bound is within it
   JudgeRun(s, "");
   EXPECT_EQ(s.outcome, RunOutcome::kTaskMet);
+}
+
+// The verdict's input criterion is the plant's (stt/input_bound.hpp): the same relative
+// tolerance, and a NaN ratio (a NaN command somewhere in the run) is beyond the bound.
+TEST(RunVerdict, JudgesTheInputBoundWithThePlantsToleranceAndNaNAsBeyondIt) {
+  RunSummary s = MetSummary();
+  s.max_tau_ratio = 1.0 + 0.5 * kInputBoundTolerance;
+  EXPECT_TRUE(JudgeTask(s).within_input_bound);
+  JudgeRun(s, "");
+  EXPECT_EQ(s.outcome, RunOutcome::kTaskMet);
+  s.max_tau_ratio = 1.0 + 2.0 * kInputBoundTolerance;
+  EXPECT_FALSE(JudgeTask(s).within_input_bound);
+  JudgeRun(s, "");
+  EXPECT_EQ(s.unmet, std::vector<std::string>{"|tau| > tau_max"});
+  s.max_tau_ratio = std::numeric_limits<double>::quiet_NaN();
+  JudgeRun(s, "");
+  EXPECT_EQ(s.unmet, std::vector<std::string>{"|tau| > tau_max"});
+}
+
+TEST(PlantInputBound, IsTheScenariosBoundButNoneForTheUnboundedBaseline) {
+  Scenario s;
+  s.method = Method::kInputConstrained;
+  s.bounds.tau_max = Vec::Constant(2, 13.0);
+  ASSERT_TRUE(PlantInputBound(s).has_value());
+  EXPECT_EQ(*PlantInputBound(s), s.bounds.tau_max);
+  s.method = Method::kRtStt;
+  EXPECT_FALSE(PlantInputBound(s).has_value());
 }
 
 TEST(RunVerdict, IsAFaultWhenTheRunWasAbortedEvenIfTheNumbersLookFine) {

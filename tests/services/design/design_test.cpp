@@ -66,7 +66,7 @@ TEST(DesignYaml, ReplacesTheTunedKeysAndKeepsEveryOtherKey) {
   EXPECT_EQ(back.psi_a, t.psi_a);
   EXPECT_EQ(out.name, "renamed");
   // Untouched: the bounds, the task, the obstacles, the plant, the rest of the tube, sim.
-  EXPECT_EQ(out.controller.tau_max, input.controller.tau_max);
+  EXPECT_EQ(out.bounds.tau_max, input.bounds.tau_max);
   EXPECT_EQ(out.bounds.m_lower, input.bounds.m_lower);
   EXPECT_EQ(out.bounds.vm_max, input.bounds.vm_max);
   EXPECT_EQ(out.target_set.center, input.target_set.center);

@@ -9,8 +9,9 @@
 
 namespace stt {
 
+// The input bound \bar tau is not here: it is the plant's (PlantBounds::tau_max, scenario key
+// bounds.tau_max), stored there alone and passed to the control law when it is constructed.
 struct ControllerParameters {
-  Vec tau_max;         // \bar tau, per axis (N or N m), all > 0
   double v_max = 0.0;  // \bar v, magnitude of the stage-1 velocity reference (units/s)
   double mu_v = 0.0;   // funnel decay rate (1/s)
   Vec p_v;             // initial funnel width per axis (units/s)
@@ -47,7 +48,7 @@ class ControlLaw {
 };
 
 // The defined safe output both control laws start from and return on unusable inputs: tau = 0
-// and zero diagnostics of the parameters' dimension, rho_v = p_v, no flags.
+// and zero diagnostics of the parameters' dimension (that of p_v), rho_v = p_v, no flags.
 ControlOutput ZeroControlOutput(const ControllerParameters& p);
 
 // rho_v(t) = e^{-mu_v t} (p_v - q_v) + q_v.
@@ -57,8 +58,10 @@ class InputConstrainedController final : public ControlLaw {
  public:
   // Throws std::invalid_argument naming the scenario key (bounds.tau_max for tau_max, ...) when
   // a parameter breaks its rule in the parameter table (docs/SCENARIO.md).
-  explicit InputConstrainedController(ControllerParameters parameters);
+  // tau_max: \bar tau per axis (N or N m), all > 0, the plant's bound (PlantBounds::tau_max).
+  InputConstrainedController(ControllerParameters parameters, Vec tau_max);
   const ControllerParameters& parameters() const { return p_; }
+  const Vec& tau_max() const { return tau_max_; }
   const BoundedTransform& psi() const { return psi_; }
   ControlOutput compute(const PlantState& state, const TubeSample& tube) const override;
   // tau_i = -Psi(v_i / p_v,i) tau_max_i: drives the velocity to zero within the input bound.
@@ -67,6 +70,7 @@ class InputConstrainedController final : public ControlLaw {
 
  private:
   ControllerParameters p_;
+  Vec tau_max_;
   BoundedTransform psi_;
 };
 

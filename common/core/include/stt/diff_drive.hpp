@@ -74,12 +74,6 @@ UnicycleTwist BrakeTwist(const UnicycleTwist& previous, double dt, const DiffDri
 // m: the distance the brake needs from forward speed v (v^2 / (2 a_max)).
 double BrakingDistance(double v, const DiffDriveLimits& limits);
 
-enum class CommandCheck { kOk, kWrongLength, kNonFinite, kOutOfRange };
-// A command tau against the input bound (n = tau_max.size(); out of range: |tau_i| > tau_max_i
-// beyond a relative 1e-9).
-CommandCheck CheckCommand(const Vec& tau, const Vec& tau_max);
-const char* ToString(CommandCheck c);
-
 struct OdometrySample {
   double t = 0.0;  // s, robot clock
   UnicyclePose pose;

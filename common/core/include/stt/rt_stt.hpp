@@ -37,8 +37,9 @@ class RtSttTubeGenerator final : public TubeLaw {
 // are evaluated at 1 - 1e-12 so the output stays finite.
 class RtSttController final : public ControlLaw {
  public:
-  // Throws std::invalid_argument naming the scenario key, as InputConstrainedController.
-  RtSttController(ControllerParameters parameters, RtSttParameters rt);
+  // Throws std::invalid_argument naming the scenario key, as InputConstrainedController (tau_max
+  // is checked as there, not applied).
+  RtSttController(ControllerParameters parameters, const Vec& tau_max, RtSttParameters rt);
   ControlOutput compute(const PlantState& state, const TubeSample& tube) const override;
 
  private:

@@ -15,11 +15,11 @@ namespace stt {
 // their values (defaults included), so the file does not depend on the table's defaults; explicit
 // obstacles as listed, a random block as its parameters (count, seed, radius, region, min_gap),
 // not as the obstacles it draws. Fields the schema has no key for are not written: source_path,
-// the derived tube.start / target / target_radius and controller.tau_max (taken from task and
-// bounds by the loader), plant.mass of a spacecraft and plant.inertia of the other models, and
-// rt_stt unless the method is rt_stt. `comment` (may hold several lines) is written first as YAML
-// comment lines. Throws std::invalid_argument naming the key for a value no file can hold: a
-// non-finite number, or a vector whose length is not the scenario's dimension.
+// the derived tube.start / target / target_radius (taken from the task by the loader), plant.mass
+// of a spacecraft and plant.inertia of the other models, and rt_stt unless the method is rt_stt.
+// `comment` (may hold several lines) is written first as YAML comment lines. Throws
+// std::invalid_argument naming the key for a value no file can hold: a non-finite number, or a
+// vector whose length is not the scenario's dimension.
 std::string ScenarioToYaml(const Scenario& scenario, const std::string& comment = "");
 
 // Writes ScenarioToYaml(scenario, comment) to `path` (replacing the file). Throws

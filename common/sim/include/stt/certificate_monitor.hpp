@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "stt/feasibility.hpp"
+#include "stt/input_bound.hpp"
 #include "stt/scenario.hpp"
 #include "stt/types.hpp"
 
@@ -131,7 +132,7 @@ class CertificateMonitor {
  public:
   // Relative tolerance of every comparison (see docs/CERTIFICATE.md): far above the rounding of
   // the few dozen operations behind each value, far below any physical effect.
-  static constexpr double kRelativeTolerance = 1e-9;
+  static constexpr double kRelativeTolerance = kInputBoundTolerance;  // the input's bound is 1
 
   CertificateMonitor(const Scenario& scenario, const FeasibilityReport& report);
   // Records step `record`; steps come in order, one per call.

@@ -5,12 +5,14 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "stt/certificate_monitor.hpp"
 #include "stt/controller.hpp"
 #include "stt/feasibility.hpp"
+#include "stt/input_bound.hpp"
 #include "stt/scenario.hpp"
 #include "stt/tube.hpp"
 
@@ -86,13 +88,30 @@ struct RunSummary {
   std::vector<std::string> unmet;  // the task criteria the run missed, or the fault
 };
 
-// The task criteria of a finished run: "not reached", "left the tube", "collision",
-// "|tau| > tau_max", then "certificate exceeded: <name>" for every bound of a certified run the
-// monitor saw exceeded (CertificateReport::exceeded). Empty when the task was met.
+// The task's criteria of a finished run, each judged here only (the one verdict: stt-sim, the
+// plant simulator, the diff-drive bridge and stt-campaign read it).
+struct TaskCriteria {
+  bool reached = false;             // ends in T ("not reached")
+  bool stayed_in_tube = false;      // tube_exits == 0 ("left the tube")
+  bool collision_free = false;      // collisions == 0 ("collision")
+  bool within_input_bound = false;  // WithinInputBound(max_tau_ratio) ("|tau| > tau_max")
+  // "certificate exceeded: <name>" for every bound of a certified run the monitor saw exceeded
+  // (CertificateReport::exceeded).
+  std::vector<std::string> certificate_exceeded;
+};
+TaskCriteria JudgeTask(const RunSummary& summary);
+// The names of the criteria a finished run missed, in the order above: "not reached", "left the
+// tube", "collision", "|tau| > tau_max", then the certificate's. Empty when the task was met.
 std::vector<std::string> UnmetCriteria(const RunSummary& summary);
 // Sets summary.outcome and summary.unmet: kFault with the fault when `fault` is not empty,
 // otherwise kTaskMet or kTaskNotMet from UnmetCriteria.
 void JudgeRun(RunSummary& summary, const std::string& fault);
+
+// The input bound a plant enforces on the commands it receives (stt-plant-sim in both clock
+// modes: a command beyond it is dropped, counted and replaced by the bounded brake):
+// bounds.tau_max, or none for the RT-STT baseline, which has no input bound by design and whose
+// excess the run measures and judges (the comparison's point; stt-sim applies it as well).
+std::optional<Vec> PlantInputBound(const Scenario& scenario);
 
 // The index of the last step: ceil(duration / dt).
 std::int64_t LastStep(const Scenario& scenario);
