@@ -1,3 +1,4 @@
+add_subdirectory(exit_codes)
 add_subdirectory(core)
 add_subdirectory(scenario)
 add_subdirectory(plant)

@@ -16,6 +16,7 @@ function(stt_add_test name)
 endfunction()
 
 add_subdirectory(common/core)
+add_subdirectory(common/exit_codes)
 add_subdirectory(common/scenario)
 add_subdirectory(common/plant)
 add_subdirectory(common/sim)

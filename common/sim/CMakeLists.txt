@@ -10,7 +10,8 @@ set_target_properties(stt_stages PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(stt_run src/certificate_monitor.cpp src/run.cpp src/run_outputs.cpp src/world.cpp)
 target_include_directories(stt_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(stt_run PUBLIC stt_core stt_scenario nlohmann_json::nlohmann_json
+target_link_libraries(stt_run PUBLIC stt_core stt_scenario stt_exit_codes
+                              nlohmann_json::nlohmann_json
                               PRIVATE stt_warnings)
 set_target_properties(stt_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

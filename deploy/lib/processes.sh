@@ -5,12 +5,14 @@
 # appeared in /dev/shm after `shm_snapshot` and that no live process holds any more (a killed
 # participant leaves its segments and lock files behind).
 
-# --- exit codes of stt-sim, stt-plant-sim and deploy/launch.sh (the plant simulator's) ---------
-EXIT_TASK_MET=0        # the run met the task
+# --- exit codes of every tool (common/exit_codes/include/stt/exit_codes.hpp, the one table; --
+# tests/common/exit_codes checks these names and values against it) --------------------------
+EXIT_TASK_MET=0        # the run met the task (every tool: success)
 EXIT_INFEASIBLE=1      # infeasible design refused (stt-check: design infeasible)
 EXIT_CONFIG=2          # malformed scenario, options or DDS profile
-EXIT_TASK_NOT_MET=3    # the run finished without meeting the task
+EXIT_TASK_NOT_MET=3    # the run finished without meeting the task (stt-replay: runs differ)
 EXIT_FAULT=4           # stage timeout, DDS error, I/O error, stopped by a signal
+EXIT_BAD_BAG=5         # stt-bag, stt-replay: the bag cannot be read
 EXIT_INTERRUPTED=130   # deploy/launch.sh stopped by SIGINT/SIGTERM (128 + SIGINT)
 
 # --- SCHED_FIFO priorities of a realtime stack (launch.sh --rt-priority P) --------------------

@@ -58,6 +58,7 @@ exit_name() {
     "$EXIT_CONFIG") echo "malformed scenario/options/profile" ;;
     "$EXIT_TASK_NOT_MET") echo "task not met" ;;
     "$EXIT_FAULT") echo "fault" ;;
+    "$EXIT_BAD_BAG") echo "bad bag" ;;
     "$EXIT_INTERRUPTED") echo "interrupted" ;;
     124) echo "timed out" ;;
     *) echo "unexpected" ;;

@@ -8,10 +8,12 @@
 #include <CLI/CLI.hpp>
 
 #include "stt/bag/bag.hpp"
+#include "stt/exit_codes.hpp"
 
 namespace {
 
-constexpr int kExitConfig = 2, kExitBadBag = 5;
+constexpr int kExitConfig = stt::Code(stt::ToolExit::kBadInput);
+constexpr int kExitBadBag = stt::Code(stt::ToolExit::kBadBag);
 
 std::string Size(std::uint64_t bytes) {
   char buf[64];

@@ -38,6 +38,7 @@
 #include "stt/dds/participant.hpp"
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
+#include "stt/exit_codes.hpp"
 #include "stt_msgs/msg/CommandPubSubTypes.h"
 #include "stt_msgs/msg/ObstacleMeasurementsPubSubTypes.h"
 #include "stt_msgs/msg/PlantStatePubSubTypes.h"
@@ -52,7 +53,8 @@ using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 using stt::dds::kExitConfig;
 using stt::dds::kExitFault;
 using stt::dds::kExitOk;
-constexpr int kExitDiffer = 3, kExitBadBag = 5;
+constexpr int kExitDiffer = stt::Code(stt::ToolExit::kNotMet);
+constexpr int kExitBadBag = stt::Code(stt::ToolExit::kBadBag);
 // The process's DDS-Security identity (DIR/stt-replay with --secure) and participant name.
 constexpr const char* kNode = "stt-replay";
 
@@ -453,8 +455,8 @@ class Replayer {
       std::cerr << "stt-replay: could not create the command/tube readers\n";
       return kExitFault;
     }
-    // The plant simulator's start condition (services/plants/plant_simulator): its state matched by the
-    // tube generator and the controller, every other topic by a stage, the command and the tube
+    // The plant simulator's start condition (services/plants/plant_simulator): its state matched by
+    // the tube generator and the controller, every other topic by a stage, the command and the tube
     // writers found; then a moment for the remaining matches of the topics read by several.
     const auto start = Clock::now();
     for (;;) {

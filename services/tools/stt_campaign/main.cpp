@@ -20,16 +20,17 @@
 #include <vector>
 
 #include "campaign.hpp"
+#include "stt/exit_codes.hpp"
 
 namespace {
 
 using stt::campaign::CampaignOptions;
 using stt::campaign::RunResult;
 
-constexpr int kExitClean = 0;
-constexpr int kExitBadOptions = 2;
-constexpr int kExitViolations = 3;
-constexpr int kExitError = 4;
+constexpr int kExitClean = stt::Code(stt::ToolExit::kOk);
+constexpr int kExitBadOptions = stt::Code(stt::ToolExit::kBadInput);
+constexpr int kExitViolations = stt::Code(stt::ToolExit::kNotMet);
+constexpr int kExitError = stt::Code(stt::ToolExit::kFault);
 
 std::string Duration(double seconds) {
   if (!(seconds >= 0.0) || seconds > 1e7) return "?";

@@ -3,13 +3,15 @@
 // and as the paper states it side by side, and the sampled-data funnel condition at sim.dt (on by
 // default; the paper's certificate is continuous-time) beside the continuous-time verdict
 // (docs/CERTIFICATE.md).
-// Exit 0 feasible, 1 infeasible (the failing condition and its numbers on stderr), 2 malformed.
+// Exit 0 feasible, 1 infeasible (the failing condition and its numbers on stderr), 2 malformed
+// (stt/exit_codes.hpp).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
 
+#include "stt/exit_codes.hpp"
 #include "stt/feasibility.hpp"
 #include "stt/scenario.hpp"
 
@@ -109,6 +111,8 @@ void PrintReport(const stt::Scenario& scenario, const stt::FeasibilityReport& r)
 }  // namespace
 
 int main(int argc, char** argv) {
+  using stt::Code;
+  using stt::ToolExit;
   CLI::App app{"Offline feasibility check of an input-constrained STT design"};
   std::string path;
   std::string bound_name = "sound";
@@ -124,7 +128,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? Code(ToolExit::kOk) : Code(ToolExit::kBadInput);
   }
   stt::Scenario scenario;
   stt::FeasibilityReport report;
@@ -137,13 +141,13 @@ int main(int argc, char** argv) {
         continuous_time ? stt::TimeModel::kContinuous : stt::TimeModel::kSampled);
   } catch (const std::exception& e) {  // ScenarioError names the key, value and range
     std::cerr << "stt-check: " << path << ": " << e.what() << "\n";
-    return 2;
+    return Code(ToolExit::kBadInput);
   }
   PrintReport(scenario, report);
   if (!report.feasible()) {
     std::cerr << "stt-check: infeasible design (" << stt::ToString(report.bound) << " bound, "
               << stt::ToString(report.time_model) << " time): " << report.failure_message() << "\n";
-    return 1;
+    return Code(ToolExit::kRefused);
   }
-  return 0;
+  return Code(ToolExit::kOk);
 }

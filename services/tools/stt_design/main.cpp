@@ -17,13 +17,14 @@
 #include <vector>
 
 #include "design.hpp"
+#include "stt/exit_codes.hpp"
 
 namespace {
 
-constexpr int kWritten = 0;
-constexpr int kRefused = 1;
-constexpr int kBadInput = 2;
-constexpr int kFault = 4;
+constexpr int kWritten = stt::Code(stt::ToolExit::kOk);
+constexpr int kRefused = stt::Code(stt::ToolExit::kRefused);  // no certified design found
+constexpr int kBadInput = stt::Code(stt::ToolExit::kBadInput);
+constexpr int kFault = stt::Code(stt::ToolExit::kFault);
 
 std::string BaseName(const std::string& path) {
   const auto slash = path.find_last_of('/');

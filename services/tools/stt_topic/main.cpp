@@ -41,6 +41,7 @@
 #include "stt/dds/participant.hpp"
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
+#include "stt/exit_codes.hpp"
 
 namespace {
 
@@ -49,7 +50,7 @@ namespace rtps = eprosima::fastrtps::rtps;
 using eprosima::fastrtps::types::ReturnCode_t;
 using Clock = std::chrono::steady_clock;
 
-constexpr int kExitUnknownTopic = 1;
+constexpr int kExitUnknownTopic = stt::Code(stt::ToolExit::kRefused);
 // The process's DDS-Security identity (DIR/stt-topic with --secure) and participant name.
 constexpr const char* kNode = "stt-topic";
 

@@ -11,6 +11,7 @@
 
 #include "stt/certificate_monitor.hpp"
 #include "stt/controller.hpp"
+#include "stt/exit_codes.hpp"
 #include "stt/feasibility.hpp"
 #include "stt/input_bound.hpp"
 #include "stt/scenario.hpp"
@@ -19,13 +20,14 @@
 namespace stt {
 
 // How a run ended, and the process exit code of every tool that runs one (stt-sim,
-// stt-plant-sim and therefore deploy/launch.sh). One table: RunOutcomeTable().
+// stt-plant-sim and therefore deploy/launch.sh): the codes 0 to 4 of the one exit-code table
+// (stt/exit_codes.hpp). RunOutcomeTable() names them for summary.json.
 enum class RunOutcome : int {
-  kTaskMet = 0,     // reached T, never left the tube, no collision, |tau_i| <= tau_max_i
-  kInfeasible = 1,  // the feasibility check refused the design; nothing ran
-  kBadInput = 2,    // malformed scenario, option or DDS profile; nothing ran
-  kTaskNotMet = 3,  // the run finished without meeting the task
-  kFault = 4,       // the run was aborted: a stage stopped answering, DDS or I/O error, signal
+  kTaskMet = Code(ToolExit::kOk),  // reached T, never left the tube, no collision, |tau| in bound
+  kInfeasible = Code(ToolExit::kRefused),  // the feasibility check refused the design; nothing ran
+  kBadInput = Code(ToolExit::kBadInput),   // malformed scenario, option or DDS profile; nothing ran
+  kTaskNotMet = Code(ToolExit::kNotMet),   // the run finished without meeting the task
+  kFault = Code(ToolExit::kFault),  // aborted: a stage stopped answering, DDS or I/O error, signal
 };
 
 struct RunOutcomeInfo {

@@ -1,0 +1,2 @@
+stt_add_test(exit_codes_test exit_codes_test.cpp)
+target_link_libraries(exit_codes_test PRIVATE stt_run)
