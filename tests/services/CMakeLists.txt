@@ -75,6 +75,9 @@ stt_add_stack_test(stt_dds_lockstep_equality_comparison_rt_stt 68 lockstep_equal
                    ${PROJECT_SOURCE_DIR}/deploy/scenarios/comparison_rt_stt.yaml 4.0)
 # Same verdict and exit code in-process and through the stack, every shipped scenario.
 stt_add_stack_test(stt_dds_verdict_equality 73 verdict_equality.sh 1200)
+# The lockstep plant refuses a command beyond its input bound (its own scenario copy has a
+# smaller bounds.tau_max than the stages').
+stt_add_stack_test(stt_dds_lockstep_refuses_beyond_bound 76 lockstep_refuses_beyond_bound.sh 300)
 stt_add_stack_test(stt_dds_bad_config 62 bad_config.sh 300)
 stt_add_stack_test(stt_dds_realtime_2d 63 realtime_run.sh 1000)
 set_tests_properties(stt_dds_realtime_2d PROPERTIES LABELS long)
