@@ -29,6 +29,9 @@ print("bridge:", b); print("robot:", s)
 assert b["reached"], "not reached"
 assert b["tubes_checked"] > 100, "too few tube samples checked"
 assert b["tube_exits"] == 0, "control point left the tube"
+# The bridge's verdict is the run's (stt/run.hpp JudgeRun), written by nlohmann-json.
+assert b["outcome"] == "task_met" and b["unmet"] == [], f"bridge verdict {b['outcome']}: {b['unmet']}"
+assert 0 < b["max_tau_ratio"] <= 1 + 1e-9, "controller's |tau|/tau_max out of (0, 1]"
 assert s["contacts"] == 0, "chassis touched an obstacle"
 back = log.count("odometry rejected (time not after the previous sample)")
 jumps = log.count("odometry rejected (position jump)")

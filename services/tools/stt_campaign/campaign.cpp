@@ -433,7 +433,8 @@ void WriteReports(const CampaignOptions& o, const std::vector<RunResult>& result
   md << "| **violations** (any of the below) | **" << t.violation_runs << "** |\n";
   md << "| - left the tube | " << t.tube_exit_runs << " |\n";
   md << "| - collision | " << t.collision_runs << " |\n";
-  md << "| - input violation (max abs(tau_i)/tau_max_i > 1) | " << t.input_excess_runs << " |\n";
+  md << "| - input violation (max abs(tau_i)/tau_max_i > 1 + 1e-9) | " << t.input_excess_runs
+     << " |\n";
   md << "| - left the velocity funnel | " << t.funnel_exit_runs << " |\n";
   md << "| - fault | " << t.fault_runs << " |\n\n";
   md << "Unmet task criteria by reason:";
