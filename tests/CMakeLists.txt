@@ -30,6 +30,7 @@ function(stt_test_resources)
 endfunction()
 
 add_subdirectory(common/core)
+add_subdirectory(common/exit_codes)
 add_subdirectory(common/scenario)
 add_subdirectory(common/plant)
 add_subdirectory(common/sim)

@@ -554,12 +554,10 @@ void Parser::ParseSection(const Field& f, Scenario& s, std::size_t index) {
 Scenario Parser::Parse(const YAML::Node& root) {
   Scenario s;
   ParseSection(Field{root, "", "", root.Mark()}, s, 0);
-  // Derived fields (no keys of their own): the tube runs from S's centre to T, and the controller
-  // holds the input bound.
+  // Derived fields (no keys of their own): the tube runs from S's centre to T.
   s.tube.start = s.initial_set.center;
   s.tube.target = s.target_set.center;
   s.tube.target_radius = s.target_set.radius;
-  s.controller.tau_max = s.bounds.tau_max;
   return s;
 }
 

@@ -120,13 +120,13 @@ class Checker {
     if (states_seen_ == 0) return kExitFault;
     // 2. Applies commands: push towards the target at 30 % of tau_max.
     const stt::Vec dir = UnitTowards(last_.x, s_.target_set.center);
-    const stt::Vec push = (0.3 * s_.controller.tau_max.array() * dir.array()).matrix();
+    const stt::Vec push = (0.3 * s_.bounds.tau_max.array() * dir.array()).matrix();
     send_for(1.5, push, kControllerNode);
     const double along = last_.v.dot(dir);
     item(along > 0.01, true,
          "applies rt/stt/command: velocity along the push " + std::to_string(along) + " m/s");
     // 3-6. Garbage; between items, valid pushes keep the watchdog quiet.
-    for (const GarbageCommand& g : GarbageCommands(s_.controller.tau_max, dir, push)) {
+    for (const GarbageCommand& g : GarbageCommands(s_.bounds.tau_max, dir, push)) {
       send_for(0.5, push, kControllerNode);
       const std::uint64_t dropped_before = plant_dropped();
       send_for(0.3, g.tau, g.source.c_str());

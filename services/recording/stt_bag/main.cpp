@@ -11,7 +11,7 @@
 
 namespace {
 
-constexpr int kExitConfig = 2;
+constexpr int kExitConfig = stt::Code(stt::ToolExit::kBadInput);
 using stt::bag::kExitBadBag;
 
 }  // namespace

@@ -13,11 +13,12 @@
 #include <vector>
 
 #include "stt/dds/service.hpp"
+#include "stt/exit_codes.hpp"
 
 namespace stt::topic {
 
 // Exit code: nothing of the topic was discovered within --timeout.
-inline constexpr int kExitUnknownTopic = 1;
+inline constexpr int kExitUnknownTopic = Code(ToolExit::kRefused);  // no such topic
 // The process's DDS-Security identity (DIR/stt-topic with --secure) and participant name.
 inline constexpr const char* kTopicNode = "stt-topic";
 

@@ -37,6 +37,8 @@ inline ControllerParameters MobileRobot2DController() {
   return Shipped("mobile_robot_2d.yaml").controller;
 }
 inline PlantBounds MobileRobot2DBounds() { return Shipped("mobile_robot_2d.yaml").bounds; }
+// bounds.tau_max, the plant's input bound the controller is constructed with.
+inline Vec MobileRobot2DTauMax() { return MobileRobot2DBounds().tau_max; }
 
 // The whole design of the scenario but its obstacles and horizon (stt-check: required tau =
 // 11.82 N).
@@ -53,6 +55,7 @@ inline TubeParameters Quadrotor3DTube() { return Shipped("quadrotor_3d_paper_gai
 inline ControllerParameters Quadrotor3DController() {
   return Shipped("quadrotor_3d_paper_gains.yaml").controller;
 }
+inline Vec Quadrotor3DTauMax() { return Shipped("quadrotor_3d_paper_gains.yaml").bounds.tau_max; }
 
 // --- deploy/scenarios/spacecraft_attitude.yaml (Section VI-C, the thin tube the certificate takes)
 
@@ -61,6 +64,7 @@ inline ControllerParameters SpacecraftAttitudeController() {
   return Shipped("spacecraft_attitude.yaml").controller;
 }
 inline PlantBounds SpacecraftAttitudeBounds() { return Shipped("spacecraft_attitude.yaml").bounds; }
+inline Vec SpacecraftAttitudeTauMax() { return SpacecraftAttitudeBounds().tau_max; }
 
 // The whole design, with its unsafe attitude, body-torque limit, Euler-angle model and horizon.
 inline DesignInputs SpacecraftAttitudeDesign() {
@@ -74,6 +78,7 @@ inline ControllerParameters ComparisonController() {
   return Shipped("comparison_rt_stt.yaml").controller;
 }
 inline RtSttParameters ComparisonRtStt() { return *Shipped("comparison_rt_stt.yaml").rt_stt; }
+inline Vec ComparisonTauMax() { return Shipped("comparison_rt_stt.yaml").bounds.tau_max; }
 
 // --- value builders ---------------------------------------------------------------------------
 

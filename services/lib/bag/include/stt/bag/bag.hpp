@@ -17,13 +17,14 @@
 #include <vector>
 
 struct sqlite3;
+#include "stt/exit_codes.hpp"
+
 struct sqlite3_stmt;
 
 namespace stt::bag {
 
-// The exit code of the bag tools (stt-bag, stt-replay) when the bag cannot be read; the codes
-// below it are the run's (stt/run.hpp).
-inline constexpr int kExitBadBag = 5;
+// The exit code of the bag tools (stt-bag, stt-replay) when the bag cannot be read.
+inline constexpr int kExitBadBag = Code(ToolExit::kBadBag);
 
 // A bag that cannot be read or written: the message names the file and what is wrong.
 class BagError : public std::runtime_error {
