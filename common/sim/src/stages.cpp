@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
+#include "stt/feasibility.hpp"
 #include "stt/rt_stt.hpp"
+#include "stt/tube_extrapolation.hpp"
 
 namespace stt {
 
@@ -60,7 +62,18 @@ TubeSample TubeStage::Evaluate(const TubeState& state, double t_s,
 }
 
 ControllerStage::ControllerStage(const Scenario& scenario)
-    : law_(MakeControlLaw(scenario)), brake_(scenario.controller) {}
+    : law_(MakeControlLaw(scenario)),
+      brake_(scenario.controller),
+      r_lo_(GuaranteedTubeRadius(scenario.tube.r_max, scenario.tube.r_min, scenario.tube.nu)) {}
+
+std::optional<ControlOutput> ControllerStage::StepOnHeldTube(const PlantState& state,
+                                                             const TubeSample& held,
+                                                             double t_state_s,
+                                                             double max_age_s) const {
+  const TubeAtTime at = ExtrapolateTube(held, t_state_s, max_age_s, TubeRadiusFloor(held));
+  if (!at.fresh) return std::nullopt;
+  return Step(state, at.sample);
+}
 
 ControlOutput ControllerStage::BrakeOutput(const Vec& v) const {
   const Eigen::Index n = v.size();

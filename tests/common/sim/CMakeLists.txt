@@ -10,3 +10,7 @@ target_link_libraries(case_study_tests PRIVATE stt_sim)
 # The restarted tube generator's resume from its checkpoint (stages only, no Bullet).
 stt_add_test(tube_resume_tests tube_resume_test.cpp)
 target_link_libraries(tube_resume_tests PRIVATE stt_stages)
+
+# The controller stage's command from a tube sample of another instant (stages only, no Bullet).
+stt_add_test(controller_stage_tests controller_stage_test.cpp)
+target_link_libraries(controller_stage_tests PRIVATE stt_stages)

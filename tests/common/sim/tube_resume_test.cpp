@@ -6,21 +6,10 @@
 #include <cmath>
 #include <limits>
 
-#include "stt/scenario.hpp"
+#include "stage_scenarios.hpp"
 
 namespace stt {
 namespace {
-
-// The 2-D case study (deploy/scenarios/mobile_robot_2d.yaml: k1 = 0.06 m/s, r_max = 0.45 m).
-Scenario Scenario2d() {
-  return LoadScenario(STT_SOURCE_DIR "/deploy/scenarios/mobile_robot_2d.yaml");
-}
-
-Vec V2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
 
 // The uninterrupted generator: evaluate, then Euler step by dt, from t0 to t1.
 TubeState Uninterrupted(const TubeStage& stage, TubeState state, double t1, double dt,

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "stt/controller.hpp"
@@ -59,6 +60,19 @@ class ControllerStage {
   ControlOutput Step(const PlantState& state, const TubeSample& tube) const {
     return law_->compute(state, tube);
   }
+  // The command for `state` from `held`, a tube sample of another instant (realtime: the newest
+  // tube when the state arrives): the sample extrapolated to `t_state_s`, the state's time on
+  // the sample's clock (ExtrapolateTube within `max_age_s`, the radius kept >= TubeRadiusFloor),
+  // then Step. nullopt when the sample is not usable at that time (older than max_age_s, or not
+  // finite): the caller commands BrakeOutput.
+  std::optional<ControlOutput> StepOnHeldTube(const PlantState& state, const TubeSample& held,
+                                              double t_state_s, double max_age_s) const;
+  // The radius floor of that extrapolation: the guaranteed radius r_lo (Theorem 1 (iii)) when
+  // the sample is at or above it, otherwise half the sample's own radius (> 0 for a sample of
+  // positive radius), so that the floor never raises the radius above what the sample holds.
+  double TubeRadiusFloor(const TubeSample& held) const {
+    return r_lo_ > 0.0 && held.radius >= r_lo_ ? r_lo_ : 0.5 * held.radius;
+  }
   // The bounded brake InputConstrainedController::brake(v) (|tau_i| <= tau_max_i whatever the
   // method) that replaces a command computed from stale or missing inputs.
   Vec BrakeTau(const Vec& v) const { return brake_.brake(v); }
@@ -68,6 +82,7 @@ class ControllerStage {
  private:
   std::unique_ptr<ControlLaw> law_;
   InputConstrainedController brake_;
+  double r_lo_;  // GuaranteedTubeRadius of the scenario's tube
 };
 
 }  // namespace stt
