@@ -19,6 +19,9 @@ stt_add_test(stt_dds_skeleton_test seq_join_test.cpp realtime_buffer_test.cpp in
              latency_histogram_test.cpp)
 target_include_directories(stt_dds_skeleton_test PRIVATE ${PROJECT_SOURCE_DIR}/services/lib/dds/include)
 target_link_libraries(stt_dds_skeleton_test PRIVATE Threads::Threads)
+# The loop every stage runs (StageLoop), driven by a fake stage.
+stt_add_test(stt_dds_skeleton_stage_loop_test stage_loop_test.cpp)
+target_link_libraries(stt_dds_skeleton_stage_loop_test PRIVATE stt_dds)
 target_link_libraries(stt_dds_adapters_test PRIVATE stt_dds)
 # The participant options the services and the tools share (AddParticipantOptions).
 stt_add_test(stt_dds_participant_options_test participant_options_test.cpp)

@@ -17,7 +17,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=${1:?domain id}
 flood=${2:?stt_flood_plant_state binary}
 scenario=${3:-$STT_SOURCE_DIR/tests/services/data/realtime_2d.yaml}
-rate_hz=1000  # the controller's default --rate-hz
+rate_hz=1000  # the plant's step rate (1 / sim.dt of realtime_2d.yaml): one command per state
 
 partition=stt-flood-$$  # the run's partition, which the flooder joins
 spawn "$WORK/launch.log" env STT_BIN_DIR="$STT_BIN_DIR" "$STT_SOURCE_DIR/deploy/launch.sh" \

@@ -7,7 +7,8 @@ add_library(stt_dds
   src/adapters.cpp
   src/participant.cpp
   src/security.cpp
-  src/service.cpp)
+  src/service.cpp
+  src/stage_loop.cpp)
 target_include_directories(stt_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stt_dds PUBLIC stt_msgs stt_core stt_scenario stt_run fastrtps spdlog::spdlog
                                      CLI11::CLI11 Threads::Threads

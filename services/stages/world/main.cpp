@@ -7,7 +7,8 @@
 // batch for each new plant state. Both event-driven, on the state's arrival, made on the state
 // reader's listener thread (stt::dds::StepOnArrival; the loop's thread only when it held the step);
 // a state its adapter refuses never reaches the mailbox, so a writer of garbage on
-// rt/stt/plant_state neither displaces the plant's newest state nor runs a step.
+// rt/stt/plant_state neither displaces the plant's newest state nor runs a step. The loop and its
+// supervision are the stages' (stt::dds::RunStage).
 // The obstacles move from the run's time origin (stt::RunTimeBase: any epoch of the plant's
 // clock); the noise of a batch is keyed by its seq, as stt-sim keys it by the step k.
 #include <chrono>
@@ -23,121 +24,116 @@ namespace {
 using namespace stt::dds;
 namespace msg = stt_msgs::msg;
 
-using WorldOptions = StageOptions;
-
-int Run(const stt::Scenario& scenario, const ServiceOptions& o, const WorldOptions& opt,
-        spdlog::logger& log) {
-  const bool rt = o.realtime;
-  const int n = scenario.dimension;
+class World final : public ServiceStage {
   using StateReader = Reader<msg::PlantState, msg::PlantStatePubSubType>;
-  Participant participant(kWorldNode, o.domain);
-  InputSignal wake;        // wakes the loop when the listener could not step
-  StepOnArrival on_state;  // the state listener measures on arrival (set below)
-  StateReader states(participant, kPlantStateTopic,
-                     QosProfileName(kPlantStateTopic, rt, Endpoint::kReader),
-                     rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue, &wake,
-                     AcceptedByAdapter<msg::PlantState>(n), &on_state);
-  Writer<msg::ObstacleMeasurements, msg::ObstacleMeasurementsPubSubType> measurements(
-      participant, kObstacleMeasurementsTopic,
-      QosProfileName(kObstacleMeasurementsTopic, rt, Endpoint::kWriter));
-  StageCommon common(participant, kWorldNode, o);
-  if (!common.join({{&states, 1}, {&measurements, 1}}, "plant state, measurements (tracker)", log))
-    return common.failed_start_code();
 
-  const std::vector<stt::Obstacle> initial = stt::InitialObstacles(scenario);
-  const double sigma = scenario.obstacles.measurement_noise;
-  const std::uint64_t seed = scenario.obstacles.measurement_seed;
-  stt::RunTimeBase time_base;
-  IdleWatchdog idle(opt.idle_timeout_s);
-  std::uint64_t last_count = 0;
-  std::int64_t stamp = 0, seq = 0;
-  // Without states the loop still wakes this often to see the run's end and a stop request.
-  constexpr auto kIdleWake = std::chrono::milliseconds(50);
+ public:
+  World(const stt::Scenario& scenario, const ServiceOptions& o, spdlog::logger& logger)
+      : ServiceStage(kWorldNode, o, logger),
+        n_(scenario.dimension),
+        states_(participant, kPlantStateTopic,
+                QosProfileName(kPlantStateTopic, rt, Endpoint::kReader),
+                rt ? StateReader::Mode::kMailbox : StateReader::Mode::kQueue, &wake,
+                AcceptedByAdapter<msg::PlantState>(n_), &on_arrival),
+        measurements_(participant, kObstacleMeasurementsTopic,
+                      QosProfileName(kObstacleMeasurementsTopic, rt, Endpoint::kWriter)),
+        initial_(stt::InitialObstacles(scenario)),
+        sigma_(scenario.obstacles.measurement_noise),
+        seed_(scenario.obstacles.measurement_seed) {}
 
+  std::vector<MatchRequirement> endpoints() const override {
+    return {{&states_, 1}, {&measurements_, 1}};
+  }
+  const char* endpoints_text() const override { return "plant state, measurements (tracker)"; }
+  void on_matched() override { started_ = std::chrono::steady_clock::now(); }
+  stt::RunTimeBase* time_base() override { return &time_base_; }
+
+  // Lockstep: every state in order.
+  int lockstep_step() override {
+    int steps = 0;
+    while (states_.take(queued_)) steps += process(queued_);
+    return steps;
+  }
+  // Realtime: the newest state's batch, if it is new.
+  const char* realtime_step(SteadyTime now) override {
+    const Latest<msg::PlantState>* latest = states_.latest();
+    age_ = AgeOf(latest, now, started_);
+    if (states_.writer_lost()) return "plant state: writer liveliness lost";
+    if (!age_.fresh(options.stale)) return "plant state stale or missing";
+    if (latest->count != last_count_) {
+      last_count_ = latest->count;
+      process(latest->msg);
+    }
+    return "";
+  }
+  const char* lost_writer() override {
+    return states_.writer_lost() ? "the plant state's writer" : nullptr;
+  }
+  void fill_health(HealthReport& report) const override {
+    report.processed = processed_;
+    report.dropped = common.drops.total() + states_.rejected();
+    report.deadline_missed = states_.deadline_missed();
+  }
+  double input_age_s() const override { return age_.health_s(); }
+  std::string input_ages() const override { return "state age " + age_.text(); }
+  OutputStamp last_output() const override { return last_; }
+  Texts texts() const override {
+    return {"the plant", "no measurements", "inputs fresh: measurements published"};
+  }
+  void log_summary() const override {
+    log.info("published {} measurement batches, dropped {}", processed_, common.drops.total());
+  }
+
+ private:
   // Step: the true obstacles at the state's run time, measured; write with the state's header.
-  auto process = [&](const msg::PlantState& m) {
-    const auto in = FromMsg(m, n, common.drops);
+  int process(const msg::PlantState& m) {
+    const auto in = FromMsg(m, n_, common.drops);
     if (!in) {
       log.warn("dropped a plant state: {}", common.drops.last_reason());
-      return;
+      return 0;
     }
     const double t_plant = in->value.t;
-    const double t = time_base.relative(t_plant);
-    const std::vector<stt::Obstacle> truth = stt::TrueObstaclesAt(initial, t);
+    const double t = time_base_.relative(t_plant);
+    const std::vector<stt::Obstacle> truth = stt::TrueObstaclesAt(initial_, t);
     std::vector<stt::ObstacleMeasurement> batch =
-        stt::MeasureObstacles(truth, t, in->meta.seq, sigma, seed);
+        stt::MeasureObstacles(truth, t, in->meta.seq, sigma_, seed_);
     for (stt::ObstacleMeasurement& z : batch) z.t = t_plant;
     msg::ObstacleMeasurements out = ToMsg(MeasurementBatch{t_plant, std::move(batch)},
                                           Meta{in->meta.stamp_ns, in->meta.seq, kWorldNode});
-    if (!measurements.write(out)) log.warn("measurements for step {} not written", in->meta.seq);
-    stamp = in->meta.stamp_ns;
-    seq = in->meta.seq;
-    ++common.report.processed;
-    idle.fed();
-  };
-
-  auto report_health = [&] {
-    common.report.state = HealthState::kRunning;
-    common.report.dropped = common.drops.total();
-    common.report.deadline_missed = states.deadline_missed();
-    common.report.input_age = idle.idle_s();
-    common.health.update(common.report, stamp, seq);
-  };
-  // Realtime: the newest state's batch, if it is new; run under on_state's lock by the state
-  // listener on arrival or by the loop (a wake-up, every kIdleWake).
-  auto realtime_step = [&]() -> bool {
-    const Latest<msg::PlantState>* latest = states.latest();
-    if (latest && latest->count != last_count) {
-      last_count = latest->count;
-      process(latest->msg);
-    }
-    report_health();
-    return true;
-  };
-
-  int code = kExitOk;
-  if (rt) {
-    RunStepOnArrival(on_state, wake, kIdleWake, realtime_step,
-                     [&] { return !TakeRunEnded(common.events, common.drops, log, &time_base); });
+    if (!measurements_.write(out)) log.warn("measurements for step {} not written", in->meta.seq);
+    last_ = {in->meta.stamp_ns, in->meta.seq};
+    ++processed_;
+    return 1;
   }
-  // Lockstep: every state in order, run under on_state's lock by the listener on arrival or by
-  // the loop.
-  msg::PlantState queued;  // lockstep: the state taken from the queue
-  auto lockstep_step = [&]() -> bool {
-    while (states.take(queued)) process(queued);
-    return true;
-  };
-  // Lockstep supervision, by the loop (a wake-up, every kIdleWake) under the same lock before the
-  // step: the run's end, the idle watchdog, the health report. False ends the loop.
-  auto lockstep_supervise = [&]() -> bool {
-    if (TakeRunEnded(common.events, common.drops, log, &time_base)) return false;
-    lockstep_step();  // what arrived while the loop held the step
-    if (idle.expired()) {
-      log.error("fault: no plant state for {:.1f} s (plant gone?)", idle.idle_s());
-      code = kExitFault;
-      return false;
-    }
-    report_health();
-    return true;
-  };
-  if (!rt) RunStepOnArrival(on_state, wake, kIdleWake, lockstep_step, lockstep_supervise);
-  common.health.finish(common.report, code, stamp, seq);
-  log.info("published {} measurement batches, dropped {}", common.report.processed,
-           common.drops.total());
-  return code;
+
+  const int n_;
+  StateReader states_;
+  Writer<msg::ObstacleMeasurements, msg::ObstacleMeasurementsPubSubType> measurements_;
+  const std::vector<stt::Obstacle> initial_;
+  const double sigma_;
+  const std::uint64_t seed_;
+  stt::RunTimeBase time_base_;
+  SteadyTime started_ = std::chrono::steady_clock::now();
+  InputAge age_;  // realtime: the state's at the last pass
+  std::uint64_t last_count_ = 0;
+  std::uint64_t processed_ = 0;
+  OutputStamp last_;
+  msg::PlantState queued_;  // lockstep: the state taken from the queue
+};
+
+int Run(const stt::Scenario& scenario, const ServiceOptions& o, const StageOptions& opt,
+        spdlog::logger& log) {
+  World world(scenario, o, log);
+  return RunStage(world, opt);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return RunService<WorldOptions>(
+  return RunService<StageOptions>(
       argc, argv, kWorldNode,
       "Obstacle source of the STT stack (Fast DDS): the scenario's moving obstacles, measured",
       ServiceEndpoints{{kObstacleMeasurementsTopic, kHealthTopic},
                        {kPlantStateTopic, kRunControlTopic}},
-      [](CLI::App& app, WorldOptions& o) {
-        AddStageOptions(app, o,
-                        "unused: the realtime world measures on each plant state's arrival");
-      },
-      Run);
+      AddStageOptions, Run);
 }

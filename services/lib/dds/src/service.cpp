@@ -128,10 +128,7 @@ void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
       ->check(CLI::Range(0, 100));
 }
 
-void AddStageOptions(CLI::App& app, StageOptions& o, const std::string& rate_help) {
-  app.add_option("--rate-hz", o.rate_hz, rate_help)
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+void AddStageOptions(CLI::App& app, StageOptions& o) {
   app.add_option("--idle-timeout", o.idle_timeout_s,
                  "lockstep: s without input after the start before giving up")
       ->check(CLI::PositiveNumber)
@@ -270,19 +267,6 @@ void AnnounceReady(const std::string& node, const std::string& out_dir, const st
   std::cout << "READY " << node << " " << detail << std::endl;
 }
 
-void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
-                      std::chrono::steady_clock::duration supervise_period,
-                      StepOnArrival::Step step, const std::function<bool()>& keep_going) {
-  const StepScope scope(on_arrival, std::move(step));
-  // From generation 0: inputs that arrived before the step was set found no step and notified
-  // `wake` (their listener could not step them), so the first wait returns at once for them.
-  std::uint64_t seen = 0;
-  while (!StopRequested()) {
-    seen = wake.wait(seen, supervise_period);
-    if (!on_arrival.run(keep_going)) break;
-  }
-}
-
 bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::logger& log,
                   RunTimeBase* time_base) {
   stt_msgs::msg::RunControl m;
@@ -337,6 +321,34 @@ bool StageCommon::join(const std::vector<MatchRequirement>& endpoints, const std
   AnnounceReady(node, options.out, "matched");
   log.info("matched: {}", what);
   return true;
+}
+
+int RunStage(ServiceStage& stage, const StageOptions& o) {
+  StageCommon& common = stage.common;
+  spdlog::logger& log = stage.log;
+  if (!common.join(stage.endpoints(), stage.endpoints_text(), log)) {
+    return common.failed_start_code();
+  }
+  stage.on_matched();
+  RunTimeBase* time_base = stage.time_base();
+  StageLoop::Hooks hooks{[&common, &log, time_base] {
+                           return TakeRunEnded(common.events, common.drops, log, time_base);
+                         },
+                         [&common](const HealthReport& report, OutputStamp at, bool force) {
+                           common.health.update(report, at.stamp_ns, at.seq, force);
+                         }};
+  StageLoop::Limits limits;
+  limits.realtime = stage.options.realtime;
+  limits.stale_s = stage.options.stale;
+  limits.idle_timeout_s = o.idle_timeout_s;
+  limits.stale_fault_s = o.stale_fault_s;
+  StageLoop loop(stage, limits, std::move(hooks), common.report, log);
+  const StageEnd end = loop.run(stage.on_arrival, stage.wake, StopFlag());
+  const int code = end == StageEnd::kFault ? kExitFault : kExitOk;
+  const OutputStamp at = stage.last_output();
+  common.health.finish(common.report, code, at.stamp_ns, at.seq);
+  stage.log_summary();
+  return code;
 }
 
 HealthPublisher::HealthPublisher(Participant& participant, std::string node, double period_s)

@@ -1,8 +1,10 @@
 // The skeleton every service shares: command-line options, the checks that run before any DDS
 // entity exists, logging, signal handling, readiness files, the periodic health message, and the
 // input plumbing of the two clock modes (LockstepInputs joins two streams by seq; realtime
-// readers hand over their newest sample through a RealtimeBuffer). A service's main.cpp is then
-// one straight loop: read its inputs, call its stage's Step(), write its output.
+// readers hand over their newest sample through a RealtimeBuffer), and for the stages of the
+// stack ServiceStage and RunStage: a stage's main.cpp is then its options and its class (its
+// readers, writers and step: read its inputs, call the pure step, write its output); the loop
+// and its supervision are StageLoop's (stt/dds/stage_loop.hpp).
 #pragma once
 
 #include <atomic>
@@ -20,6 +22,7 @@
 #include "stt/dds/adapters.hpp"
 #include "stt/dds/participant.hpp"
 #include "stt/dds/seq_join.hpp"
+#include "stt/dds/stage_loop.hpp"
 #include "stt/run.hpp"
 #include "stt/run_time_base.hpp"
 #include "stt/scenario.hpp"
@@ -86,10 +89,6 @@ inline constexpr int kExitOk = ExitCode(RunOutcome::kTaskMet);
 inline constexpr int kExitConfig = ExitCode(RunOutcome::kBadInput);  // nothing ran
 inline constexpr int kExitFault = ExitCode(RunOutcome::kFault);  // no answer / no match / DDS error
 
-inline double Seconds(std::chrono::steady_clock::duration d) {
-  return std::chrono::duration<double>(d).count();
-}
-
 // Logger to stderr and, with --out, to DIR/<node>.log. Also registered as spdlog's default.
 std::shared_ptr<spdlog::logger> MakeLogger(const std::string& node, const std::string& out_dir);
 
@@ -135,14 +134,13 @@ int RunService(int argc, char** argv, const std::string& node, const std::string
       });
 }
 
-// Options of the three computing stages (tracker, tube generator, controller).
+// Options of the stages (world, tracker, tube generator, controller).
 struct StageOptions {
-  double rate_hz = 1000.0;       // realtime loop rate
   double idle_timeout_s = 60.0;  // lockstep: no input this long after the start is a fault
   double stale_fault_s = 10.0;   // realtime: inputs stale continuously this long is a fault
 };
-// --rate-hz (described by `rate_help`), --idle-timeout and --stale-fault.
-void AddStageOptions(CLI::App& app, StageOptions& options, const std::string& rate_help);
+// --idle-timeout and --stale-fault.
+void AddStageOptions(CLI::App& app, StageOptions& options);
 
 // Writes DIR/<node>.ready (one line) after matching, and prints "READY <node>" on stdout.
 void AnnounceReady(const std::string& node, const std::string& out_dir, const std::string& detail);
@@ -154,19 +152,6 @@ using RunControlReader = Reader<stt_msgs::msg::RunControl, stt_msgs::msg::RunCon
 // loop then). A RUN_STARTED announces the run's time origin to `time_base` (when given).
 bool TakeRunEnded(RunControlReader& run_control, DropCounter& drops, spdlog::logger& log,
                   RunTimeBase* time_base = nullptr);
-
-// The loop of an event-driven stage (realtime or lockstep) whose input readers run `step` on
-// each sample's arrival (Reader with `on_arrival`, the listener's thread): sets the step for the
-// loop's lifetime and, after each wake-up (a sample the listener could not step, also one that
-// came before the step was set; a liveliness change; the step finishing) or `supervise_period`,
-// until a stop request, under the step's lock asks `keep_going` (the run's end, supervision:
-// false leaves the loop) and runs the step (what arrived while the loop held it, or supervision
-// without a sample). The loop also ends once the step returned false (a fault), on whichever
-// thread. The step is cleared before this returns; a step that threw on the listener thread is
-// thrown here.
-void RunStepOnArrival(StepOnArrival& on_arrival, InputSignal& wake,
-                      std::chrono::steady_clock::duration supervise_period,
-                      StepOnArrival::Step step, const std::function<bool()>& keep_going);
 
 // The sim time of step k, exactly as stt::RunClosedLoop computes it (stt/step_clock.hpp).
 using ::stt::StepStampNs;
@@ -214,23 +199,47 @@ struct StageCommon {
   HealthReport report;
 };
 
-// Lockstep: a stage that has started gives up after `limit_s` of wall time without input (its
-// upstream is gone); before the first input it waits for the run to start.
-class IdleWatchdog {
+// A stage of the stack over DDS (stt-world, the tracker, the tube generator, the controller):
+// its participant, the signal and step its input readers share (create them with `wake` and
+// `on_arrival`), and what every stage has (StageCommon). A stage derives from it, keeps its
+// readers, writers and state in members and implements StageInterface; RunStage runs it.
+class ServiceStage : public StageInterface {
  public:
-  explicit IdleWatchdog(double limit_s) : limit_s_(limit_s) {}
-  void fed() {
-    started_ = true;
-    last_ = std::chrono::steady_clock::now();
-  }
-  double idle_s() const { return Seconds(std::chrono::steady_clock::now() - last_); }
-  bool expired() const { return started_ && idle_s() > limit_s_; }
+  // The endpoints that must match before the start, and their names for the log.
+  virtual std::vector<MatchRequirement> endpoints() const = 0;
+  virtual const char* endpoints_text() const = 0;
+  // After the match, before the first step (the tube generator resumes its checkpoint here).
+  virtual void on_matched() {}
+  // Where run control's RUN_STARTED goes (nullptr: the stage needs no time origin).
+  virtual RunTimeBase* time_base() { return nullptr; }
+  // The stage's last log lines (what it published, dropped).
+  virtual void log_summary() const {}
+
+ protected:
+  ServiceStage(const std::string& node, const ServiceOptions& o, spdlog::logger& logger)
+      : options(o),
+        rt(o.realtime),
+        log(logger),
+        participant(node, o.domain),
+        common(participant, node, o) {}
+
+  const ServiceOptions& options;
+  const bool rt;  // realtime clock mode
+  spdlog::logger& log;
+  Participant participant;   // first: every entity below lives in it
+  InputSignal wake;          // wakes the loop when a listener could not step
+  StepOnArrival on_arrival;  // the inputs' listeners run the step on arrival (RunStage sets it)
+  StageCommon common;
 
  private:
-  double limit_s_;
-  bool started_ = false;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  friend int RunStage(ServiceStage& stage, const StageOptions& options);
 };
+
+// The whole life of a stage after its construction: the start (StageCommon::join, on_matched),
+// the loop (StageLoop, in the clock mode of the options), the last health message and the
+// summary. kExitOk after the run's end or a stop request, kExitFault on a fault (or a failed
+// start: failed_start_code()).
+int RunStage(ServiceStage& stage, const StageOptions& options);
 
 // The filter of a realtime (mailbox) reader: accepts a sample when its adapter does (dimension n).
 // The drop is counted by the reader (Reader::rejected()), not in a DropCounter.
