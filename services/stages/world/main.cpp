@@ -54,17 +54,18 @@ class World final : public ServiceStage {
     while (states_.take(queued_)) steps += process(queued_);
     return steps;
   }
-  // Realtime: the newest state's batch, if it is new.
+  // Realtime: the newest state's batch, if it is new, whatever the supervision says (a state
+  // that arrived is measured even while its writer's liveliness is reported lost: the world
+  // has no safe behaviour to hold, and a batch withheld would starve the tracker).
   const char* realtime_step(SteadyTime now) override {
     const Latest<msg::PlantState>* latest = states_.latest();
-    age_ = AgeOf(latest, now, started_);
-    if (states_.writer_lost()) return "plant state: writer liveliness lost";
-    if (!age_.fresh(options.stale)) return "plant state stale or missing";
-    if (latest->count != last_count_) {
+    if (latest && latest->count != last_count_) {
       last_count_ = latest->count;
       process(latest->msg);
     }
-    return "";
+    age_ = AgeOf(latest, now, started_);
+    if (states_.writer_lost()) return "plant state: writer liveliness lost";
+    return age_.fresh(options.stale) ? "" : "plant state stale or missing";
   }
   const char* lost_writer() override {
     return states_.writer_lost() ? "the plant state's writer" : nullptr;
@@ -78,7 +79,7 @@ class World final : public ServiceStage {
   std::string input_ages() const override { return "state age " + age_.text(); }
   OutputStamp last_output() const override { return last_; }
   Texts texts() const override {
-    return {"the plant", "no measurements", "inputs fresh: measurements published"};
+    return {"the plant", "measuring each state that arrives", "inputs fresh"};
   }
   void log_summary() const override {
     log.info("published {} measurement batches, dropped {}", processed_, common.drops.total());
