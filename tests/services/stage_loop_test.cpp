@@ -129,19 +129,23 @@ TEST(StageLoopLockstep, WaitsForTheFirstInputWithoutAnIdleFault) {
   EXPECT_FALSE(h.logged("fault")) << h.log_text.str();
 }
 
-TEST(StageLoopLockstep, FaultsWhenAnInputsWriterIsLost) {
-  Harness h;
+// A stage that stepped once and whose input's writer is lost since.
+void LoseTheWriter(Harness& h) {
   h.stage.steps = 1;
   h.stage.lost = "the fake's writer";
   h.limits.idle_timeout_s = 5.0;
+}
+
+TEST(StageLoopLockstep, FaultsWhenAnInputsWriterIsLost) {
+  Harness h;
+  LoseTheWriter(h);
   EXPECT_EQ(h.run(), StageEnd::kFault) << h.log_text.str();
   EXPECT_TRUE(h.logged("fault: the fake's writer lost its liveliness")) << h.log_text.str();
 }
 
 TEST(StageLoopLockstep, AWriterLostAfterTheRunsEndIsTheNormalEnd) {
   Harness h;
-  h.stage.steps = 1;
-  h.stage.lost = "the fake's writer";
+  LoseTheWriter(h);
   h.end_after = 2;  // the first pass sees no end; the lost writer's second look does
   EXPECT_EQ(h.run(), StageEnd::kRunEnded) << h.log_text.str();
   EXPECT_FALSE(h.logged("fault")) << h.log_text.str();

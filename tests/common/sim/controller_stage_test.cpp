@@ -26,6 +26,15 @@ TubeSample Sample(double t, double radius, double radius_rate) {
 
 PlantState State(double t) { return PlantState{t, V2(0.45, 0.25), V2(0.01, 0.0)}; }
 
+// `held` moved by hand along its rates by `age_s`, with the radius `radius`.
+TubeSample MovedBy(const TubeSample& held, double age_s, double radius) {
+  TubeSample at = held;
+  at.t = held.t + age_s;
+  at.center = held.center + age_s * held.center_rate;
+  at.radius = radius;
+  return at;
+}
+
 TEST(ControllerStage, TheRadiusFloorIsTheGuaranteedRadiusWhenTheSampleIsAboveIt) {
   const Scenario s = Scenario2d();
   const ControllerStage stage(s);
@@ -55,13 +64,11 @@ TEST(ControllerStage, AnOlderSampleIsMovedAlongItsRatesToTheStatesTime) {
   const Scenario s = Scenario2d();
   const ControllerStage stage(s);
   const TubeSample held = Sample(1.0, 2.0 * RLo(s), -0.01);
-  TubeSample at = held;  // extrapolated by hand by 0.02 s
-  at.t = 1.02;
-  at.center = held.center + 0.02 * held.center_rate;
-  at.radius = held.radius + 0.02 * held.radius_rate;
   const std::optional<ControlOutput> u = stage.StepOnHeldTube(State(1.02), held, 1.02, 0.05);
   ASSERT_TRUE(u.has_value());
-  EXPECT_EQ(u->tau, stage.Step(State(1.02), at).tau);
+  EXPECT_EQ(
+      u->tau,
+      stage.Step(State(1.02), MovedBy(held, 0.02, held.radius + 0.02 * held.radius_rate)).tau);
   EXPECT_NE(u->tau, stage.Step(State(1.02), held).tau);  // the extrapolation changed the command
 }
 
@@ -70,13 +77,9 @@ TEST(ControllerStage, AShrinkingSampleIsHeldAtTheGuaranteedRadius) {
   const ControllerStage stage(s);
   const double r_lo = RLo(s);
   const TubeSample held = Sample(1.0, 1.01 * r_lo, -r_lo);  // 0.04 s on: 0.97 r_lo without floor
-  TubeSample at = held;
-  at.t = 1.04;
-  at.center = held.center + 0.04 * held.center_rate;
-  at.radius = r_lo;
   const std::optional<ControlOutput> u = stage.StepOnHeldTube(State(1.04), held, 1.04, 0.05);
   ASSERT_TRUE(u.has_value());
-  EXPECT_EQ(u->tau, stage.Step(State(1.04), at).tau);
+  EXPECT_EQ(u->tau, stage.Step(State(1.04), MovedBy(held, 0.04, r_lo)).tau);
 }
 
 TEST(ControllerStage, ASampleOlderThanTheAgeLimitGivesNoCommand) {
