@@ -1,3 +1,3 @@
-add_executable(stt_diffdrive_bridge main.cpp)
+add_executable(stt_diffdrive_bridge main.cpp bridge.cpp)
 set_target_properties(stt_diffdrive_bridge PROPERTIES OUTPUT_NAME stt-diffdrive-bridge RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(stt_diffdrive_bridge PRIVATE stt_dds ros_std_msgs stt_warnings)
