@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "../common/enum_names_check.hpp"
 #include "stt/dds/adapters.hpp"
 #include "stt/dds/topics.hpp"
 
@@ -226,6 +227,13 @@ TEST(Adapters, EventsAndHealth) {
   h.input_age = kNaN;
   EXPECT_FALSE(FromMsg(ToMsg(h, kMeta), drops));
   EXPECT_EQ(drops.total(), 2u);
+}
+
+TEST(HealthStateNames, NameEachStateOnceAndAValueOffTheWireUnknown) {
+  EXPECT_TRUE(stt::test::NamesEachValueOnce(kHealthStateNames, HealthState::kStarting,
+                                            HealthState::kStopping));
+  EXPECT_STREQ(ToString(HealthState::kDegraded), "degraded");
+  EXPECT_STREQ(ToString(static_cast<HealthState>(99)), "unknown");
 }
 
 TEST(Adapters, HeaderCarriesStampFrameSeqAndSource) {

@@ -410,21 +410,7 @@ void Validate(const std::vector<Parameter>& table) {
   }
 }
 
-const char* CompareText(Compare compare) {
-  switch (compare) {
-    case Compare::kLess:
-      return "<";
-    case Compare::kLessEqual:
-      return "<=";
-    case Compare::kGreater:
-      return ">";
-    case Compare::kGreaterEqual:
-      return ">=";
-    case Compare::kNone:
-      break;
-  }
-  return "?";
-}
+const char* CompareText(Compare compare) { return NameOf(kCompareTexts, compare); }
 
 std::string BoundName(const Parameter& p, int index) {
   std::string name = *p.relation.bound_name != '\0' ? p.relation.bound_name : p.relation.other;
@@ -600,21 +586,7 @@ std::string RelationText(const Parameter& p) {
   return out;
 }
 
-std::string LengthText(const Parameter& p) {
-  switch (p.length) {
-    case Length::kDimension:
-      return "n";
-    case Length::kDefinesDimension:
-      return "2 or 3 (= n)";
-    case Length::kTwo:
-      return "2";
-    case Length::kThree:
-      return "3";
-    case Length::kNone:
-      break;
-  }
-  return "";
-}
+std::string LengthText(const Parameter& p) { return NameOf(kLengthTexts, p.length, ""); }
 
 std::string FormatNumber(double value) {
   std::ostringstream out;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../enum_names_check.hpp"
 #include "../test_vec.hpp"
 #include "stt/controller.hpp"
 #include "stt/obstacle_tracker.hpp"
@@ -55,6 +56,18 @@ std::string MessageOf(Make make) {
     return e.what();
   }
   return "<accepted>";
+}
+
+TEST(TheComparisonAndLengthTexts, NameEachValueOnce) {
+  EXPECT_TRUE(test::NamesEachValueOnce(params::kCompareTexts, params::Compare::kLess,
+                                       params::Compare::kGreaterEqual));
+  EXPECT_TRUE(test::NamesEachValueOnce(params::kLengthTexts, params::Length::kNone,
+                                       params::Length::kThree));
+  params::Parameter p;
+  p.length = params::Length::kDefinesDimension;
+  EXPECT_EQ(params::LengthText(p), "2 or 3 (= n)");
+  p.length = params::Length::kNone;
+  EXPECT_EQ(params::LengthText(p), "");
 }
 
 TEST(TheParameterTable, HasOneEntryPerKeyAndRefusesToNameAnUnknownOne) {

@@ -15,13 +15,14 @@ struct EnumName {
   const char* name;
 };
 
-// The name of `value`, "?" when the table lacks it (only a value cast from an integer can be).
+// The name of `value`, `absent` when the table lacks it (only a value cast from an integer can
+// be).
 template <typename E, std::size_t N>
-constexpr const char* NameOf(const EnumName<E> (&table)[N], E value) {
+constexpr const char* NameOf(const EnumName<E> (&table)[N], E value, const char* absent = "?") {
   for (const EnumName<E>& entry : table) {
     if (entry.value == value) return entry.name;
   }
-  return "?";
+  return absent;
 }
 
 // The value named `name`, or nullptr.

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include "stt/enum_names.hpp"
 
 namespace stt::params {
 
@@ -31,6 +32,11 @@ enum class Length {
   kTwo,               // exactly 2
   kThree,             // exactly 3
 };
+// How a vector's length is written in docs/SCENARIO.md (LengthText).
+inline constexpr EnumName<Length> kLengthTexts[] = {
+    {Length::kNone, ""}, {Length::kDimension, "n"}, {Length::kDefinesDimension, "2 or 3 (= n)"},
+    {Length::kTwo, "2"}, {Length::kThree, "3"},
+};
 
 enum class Presence {
   kRequired,
@@ -48,6 +54,13 @@ struct Bound {
 // A rule that ties a key to another key: value COMPARE bound, with
 // bound = other (numerator == 0) or numerator / other, relaxed by the relative slack.
 enum class Compare { kNone, kLess, kLessEqual, kGreater, kGreaterEqual };
+// How a rule's comparison is written in messages (kNone has no text: "?").
+inline constexpr EnumName<Compare> kCompareTexts[] = {
+    {Compare::kLess, "<"},
+    {Compare::kLessEqual, "<="},
+    {Compare::kGreater, ">"},
+    {Compare::kGreaterEqual, ">="},
+};
 struct Relation {
   Compare compare = Compare::kNone;
   const char* other = "";       // the other key; "[i]" stands for the entry of the same index

@@ -120,23 +120,7 @@ std::string DropCounter::last_reason() const {
   return last_;
 }
 
-const char* ToString(HealthState s) {
-  switch (s) {
-    case HealthState::kStarting:
-      return "starting";
-    case HealthState::kReady:
-      return "ready";
-    case HealthState::kRunning:
-      return "running";
-    case HealthState::kDegraded:
-      return "degraded";
-    case HealthState::kFault:
-      return "fault";
-    case HealthState::kStopping:
-      return "stopping";
-  }
-  return "unknown";
-}
+const char* ToString(HealthState s) { return NameOf(kHealthStateNames, s, "unknown"); }
 
 std::int64_t TimeToNs(double t) {
   // The bound is checked in double before llround, whose overflow would be undefined.

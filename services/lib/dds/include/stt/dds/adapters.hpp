@@ -15,6 +15,7 @@
 #include "nav_msgs/msg/Odometry.h"
 #include "stt/controller.hpp"
 #include "stt/diff_drive.hpp"
+#include "stt/enum_names.hpp"
 #include "stt/obstacle_tracker.hpp"
 #include "stt/tube.hpp"
 #include "stt/types.hpp"
@@ -113,7 +114,12 @@ enum class HealthState : std::uint8_t {
   kFault = stt_msgs::msg::Health_Constants::HEALTH_FAULT,
   kStopping = stt_msgs::msg::Health_Constants::HEALTH_STOPPING,
 };
-const char* ToString(HealthState s);
+inline constexpr EnumName<HealthState> kHealthStateNames[] = {
+    {HealthState::kStarting, "starting"}, {HealthState::kReady, "ready"},
+    {HealthState::kRunning, "running"},   {HealthState::kDegraded, "degraded"},
+    {HealthState::kFault, "fault"},       {HealthState::kStopping, "stopping"},
+};
+const char* ToString(HealthState s);  // "unknown" for a value outside the table (off the wire)
 
 struct HealthReport {
   std::string node;
