@@ -25,19 +25,6 @@ std::string Indexed(const char* name, Eigen::Index i) {
 
 double InertiaRatioBound(const PlantBounds& b) { return b.m_i / b.m_lower; }
 
-FeasibilityCondition MakeCondition(std::string name, std::string description, double required,
-                                   double available, bool strict) {
-  FeasibilityCondition c;
-  c.name = std::move(name);
-  c.description = std::move(description);
-  c.required = required;
-  c.available = available;
-  c.margin = available - required;
-  // NaN anywhere makes a condition fail rather than pass silently.
-  c.holds = strict ? (available > required) : (available >= required);
-  return c;
-}
-
 void Add(FeasibilityReport& report, std::string name, std::string description, double required,
          double available, bool strict) {
   report.conditions.push_back(
@@ -137,14 +124,17 @@ double CellBoundOnUnitInterval(const BoundedTransform& psi, double k, bool overs
 
 }  // namespace
 
-const char* ToString(TimeModel model) {
-  switch (model) {
-    case TimeModel::kSampled:
-      return "sampled";
-    case TimeModel::kContinuous:
-      return "continuous";
-  }
-  return "?";
+FeasibilityCondition MakeCondition(std::string name, std::string description, double required,
+                                   double available, bool strict) {
+  FeasibilityCondition c;
+  c.name = std::move(name);
+  c.description = std::move(description);
+  c.required = required;
+  c.available = available;
+  c.margin = available - required;
+  // NaN anywhere makes a condition fail rather than pass silently.
+  c.holds = strict ? (available > required) : (available >= required);
+  return c;
 }
 
 SampledDataFunnelFigures ComputeSampledDataFunnel(const DesignInputs& design,
@@ -290,16 +280,6 @@ Vec SpacecraftVmBound(double j_low, double j_high, double damping_max, double sp
   Vec bound(3);
   bound << g / std::cos(psi_limit), g / std::cos(psi_limit), g;
   return bound;
-}
-
-const char* ToString(AccelerationBound bound) {
-  switch (bound) {
-    case AccelerationBound::kSound:
-      return "sound";
-    case AccelerationBound::kPaper:
-      return "paper";
-  }
-  return "?";
 }
 
 TubeRateBounds ComputeTubeRateBounds(double k1, double k2, double k3, double speed_bound) {

@@ -12,6 +12,8 @@
 #include <stdexcept>
 
 #include "stt/closed_loop.hpp"
+#include "stt/enum_names.hpp"
+#include "stt/feasibility.hpp"
 #include "stt/parameters.hpp"
 #include "stt/stages.hpp"
 #include "stt/step_clock.hpp"
@@ -53,35 +55,20 @@ std::string Join(const std::vector<std::string>& parts, const char* separator) {
   return out;
 }
 
-const char* ResultName(nlopt::result r) {
-  switch (r) {
-    case nlopt::FAILURE:
-      return "failure";
-    case nlopt::INVALID_ARGS:
-      return "invalid arguments";
-    case nlopt::OUT_OF_MEMORY:
-      return "out of memory";
-    case nlopt::ROUNDOFF_LIMITED:
-      return "roundoff limited";
-    case nlopt::FORCED_STOP:
-      return "forced stop";
-    case nlopt::SUCCESS:
-      return "success";
-    case nlopt::STOPVAL_REACHED:
-      return "stopval reached";
-    case nlopt::FTOL_REACHED:
-      return "ftol reached";
-    case nlopt::XTOL_REACHED:
-      return "xtol reached";
-    case nlopt::MAXEVAL_REACHED:
-      return "evaluation budget used";
-    case nlopt::MAXTIME_REACHED:
-      return "time limit";
-    default:
-      break;
-  }
-  return "?";
-}
+constexpr EnumName<nlopt::result> kResultNames[] = {
+    {nlopt::FAILURE, "failure"},
+    {nlopt::INVALID_ARGS, "invalid arguments"},
+    {nlopt::OUT_OF_MEMORY, "out of memory"},
+    {nlopt::ROUNDOFF_LIMITED, "roundoff limited"},
+    {nlopt::FORCED_STOP, "forced stop"},
+    {nlopt::SUCCESS, "success"},
+    {nlopt::STOPVAL_REACHED, "stopval reached"},
+    {nlopt::FTOL_REACHED, "ftol reached"},
+    {nlopt::XTOL_REACHED, "xtol reached"},
+    {nlopt::MAXEVAL_REACHED, "evaluation budget used"},
+    {nlopt::MAXTIME_REACHED, "time limit"},
+};
+const char* ResultName(nlopt::result r) { return NameOf(kResultNames, r); }
 
 // What a phase of the search minimizes.
 enum class Goal {
@@ -344,14 +331,7 @@ std::vector<FeasibilityCondition> CheckLimits(const Scenario& s,
                                               const DesignLimits& limits) {
   std::vector<FeasibilityCondition> rows;
   auto add = [&rows](std::string name, std::string description, double required, double available) {
-    FeasibilityCondition c;
-    c.name = std::move(name);
-    c.description = std::move(description);
-    c.required = required;
-    c.available = available;
-    c.margin = available - required;
-    c.holds = available >= required;  // NaN fails
-    rows.push_back(std::move(c));
+    rows.push_back(MakeCondition(std::move(name), std::move(description), required, available));
   };
   if (limits.max_speed > 0.0) {
     add("max_speed",

@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "../enum_names_check.hpp"
 #include "stt/bounded_transform.hpp"
 
 #include "test_parameters.hpp"
@@ -22,6 +23,15 @@ const FeasibilityCondition& Find(const FeasibilityReport& r, const std::string& 
     if (c.name == name) return c;
   }
   throw std::runtime_error("no condition " + name);
+}
+
+TEST(TimeModelAndAccelerationBoundNames, NameEachValueOnce) {
+  EXPECT_TRUE(
+      test::NamesEachValueOnce(kTimeModelNames, TimeModel::kSampled, TimeModel::kContinuous));
+  EXPECT_TRUE(test::NamesEachValueOnce(kAccelerationBoundNames, AccelerationBound::kSound,
+                                       AccelerationBound::kPaper));
+  EXPECT_STREQ(ToString(TimeModel::kContinuous), "continuous");
+  EXPECT_STREQ(ToString(AccelerationBound::kPaper), "paper");
 }
 
 TEST(TubeRateBounds, MatchLemmaSttBound) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stt/controller.hpp"
+#include "stt/enum_names.hpp"
 #include "stt/tube.hpp"
 #include "stt/types.hpp"
 
@@ -102,7 +103,11 @@ enum class TimeModel : std::uint8_t {
   // accepted this way can leave the velocity funnel when run.
   kContinuous = 1,
 };
-const char* ToString(TimeModel model);  // "sampled" or "continuous"
+inline constexpr EnumName<TimeModel> kTimeModelNames[] = {
+    {TimeModel::kSampled, "sampled"},
+    {TimeModel::kContinuous, "continuous"},
+};
+inline const char* ToString(TimeModel model) { return NameOf(kTimeModelNames, model); }
 
 // Which bound on ||d v_r / dt|| (Lemma lemm:a_r) enters eqn:tau_bar_feas.
 enum class AccelerationBound : std::uint8_t {
@@ -113,7 +118,13 @@ enum class AccelerationBound : std::uint8_t {
   // v_bar > 1 units/s. Kept for comparison only.
   kPaper = 1,
 };
-const char* ToString(AccelerationBound bound);  // "sound" or "paper"
+inline constexpr EnumName<AccelerationBound> kAccelerationBoundNames[] = {
+    {AccelerationBound::kSound, "sound"},
+    {AccelerationBound::kPaper, "paper"},
+};
+inline const char* ToString(AccelerationBound bound) {
+  return NameOf(kAccelerationBoundNames, bound);
+}
 
 // Lemma lem:STT_bound.
 struct TubeRateBounds {
@@ -146,6 +157,10 @@ struct FeasibilityCondition {
   double margin = 0.0;
   bool holds = false;
 };
+// The row `available` against `required`: holds iff available > required (strict) or >=; the
+// margin is available - required. NaN anywhere fails.
+FeasibilityCondition MakeCondition(std::string name, std::string description, double required,
+                                   double available, bool strict = false);
 
 // eqn:tau_bar_feas evaluated with one acceleration bound, for the side-by-side comparison.
 struct AccelerationBoundFigures {
