@@ -96,25 +96,14 @@ fdds::Topic* DeliveryTopic(Participant& p, const std::string& name, const std::s
 }
 
 // A writer with the profile's QoS and the delivery's data-sharing setting.
-class DeliveryWriter final : public stt::dds::Matchable {
+class DeliveryWriter final : public stt::dds::WriterEndpoint {
  public:
   DeliveryWriter(Participant& p, fdds::Topic* topic, const std::string& profile,
                  const std::string& delivery)
-      : description_("writer of " + topic->get_name() + " (profile " + profile + ", " + delivery +
-                     ")"),
-        writer_(p.create_writer(topic, WithDelivery(p.writer_qos(profile), delivery))) {}
-  [[nodiscard]] bool write(void* sample) { return writer_->write(sample); }
-  int matched() const override {
-    fdds::PublicationMatchedStatus status;
-    writer_->get_publication_matched_status(status);
-    return status.current_count;
-  }
-  const std::string& description() const override { return description_; }
-  bool is_writer() const override { return true; }
-
- private:
-  std::string description_;
-  fdds::DataWriter* writer_ = nullptr;
+      : WriterEndpoint(
+            "writer of " + topic->get_name() + " (profile " + profile + ", " + delivery + ")",
+            p.create_writer(topic, WithDelivery(p.writer_qos(profile), delivery))) {}
+  [[nodiscard]] bool write(void* sample) { return writer()->write(sample); }
 };
 
 std::int64_t NowNs() {

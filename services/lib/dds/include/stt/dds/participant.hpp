@@ -201,17 +201,11 @@ class NoThrowType final : public PubSubType {
   }
 };
 
-template <class Msg, class PubSubType>
-class Writer final : public Matchable {
+// A created DataWriter as a Matchable: what Writer and the benchmarks' writers share.
+class WriterEndpoint : public Matchable {
  public:
-  Writer(Participant& participant, const std::string& topic, const std::string& profile)
-      : description_("writer of " + topic + " (profile " + profile + ")") {
-    eprosima::fastdds::dds::Topic* t =
-        participant.topic(topic, [] { return new NoThrowType<PubSubType>(); });
-    writer_ = participant.create_writer(t, profile);
-  }
-  // False when DDS refused the sample (e.g. a reliable writer blocked beyond max_blocking_time).
-  [[nodiscard]] bool write(Msg& msg) { return writer_->write(&msg); }
+  WriterEndpoint(std::string description, eprosima::fastdds::dds::DataWriter* writer)
+      : description_(std::move(description)), writer_(writer) {}
   // Waits until every matched reliable reader acknowledged every sample written so far, at most
   // `seconds`; false on timeout.
   [[nodiscard]] bool wait_for_acknowledgments(double seconds) {
@@ -226,9 +220,24 @@ class Writer final : public Matchable {
   const std::string& description() const override { return description_; }
   bool is_writer() const override { return true; }
 
+ protected:
+  eprosima::fastdds::dds::DataWriter* writer() const { return writer_; }
+
  private:
   std::string description_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+template <class Msg, class PubSubType>
+class Writer final : public WriterEndpoint {
+ public:
+  Writer(Participant& participant, const std::string& topic, const std::string& profile)
+      : WriterEndpoint(
+            "writer of " + topic + " (profile " + profile + ")",
+            participant.create_writer(
+                participant.topic(topic, [] { return new NoThrowType<PubSubType>(); }), profile)) {}
+  // False when DDS refused the sample (e.g. a reliable writer blocked beyond max_blocking_time).
+  [[nodiscard]] bool write(Msg& msg) { return writer()->write(&msg); }
 };
 
 // Latest-sample mailbox for the realtime loops: the DDS listener thread stores the newest sample
