@@ -83,21 +83,14 @@ class Checker {
         opt_(opt),
         log_(log),
         participant_(kPlantCheckNode, o.domain),
-        states_(participant_, kPlantStateTopic, Profile(kPlantStateTopic, Endpoint::kReader),
-                StateReader::Mode::kQueue),
+        states_(QueueReader<StateReader>(kPlantStateTopic)),
         // Stand-ins of the world's and the tube generator's state readers.
-        state_world_(participant_, kPlantStateTopic, Profile(kPlantStateTopic, Endpoint::kReader),
-                     StateReader::Mode::kQueue),
-        state_tube_(participant_, kPlantStateTopic, Profile(kPlantStateTopic, Endpoint::kReader),
-                    StateReader::Mode::kQueue),
-        run_a_(participant_, kRunControlTopic, Profile(kRunControlTopic, Endpoint::kReader),
-               RunControlReader::Mode::kQueue),
-        run_b_(participant_, kRunControlTopic, Profile(kRunControlTopic, Endpoint::kReader),
-               RunControlReader::Mode::kQueue),
-        run_c_(participant_, kRunControlTopic, Profile(kRunControlTopic, Endpoint::kReader),
-               RunControlReader::Mode::kQueue),
-        health_(participant_, kHealthTopic, Profile(kHealthTopic, Endpoint::kReader),
-                HealthReader::Mode::kQueue),
+        state_world_(QueueReader<StateReader>(kPlantStateTopic)),
+        state_tube_(QueueReader<StateReader>(kPlantStateTopic)),
+        run_a_(QueueReader<RunControlReader>(kRunControlTopic)),
+        run_b_(QueueReader<RunControlReader>(kRunControlTopic)),
+        run_c_(QueueReader<RunControlReader>(kRunControlTopic)),
+        health_(QueueReader<HealthReader>(kHealthTopic)),
         commands_(participant_, kCommandTopic, Profile(kCommandTopic, Endpoint::kWriter)),
         tubes_(participant_, kTubeTopic, Profile(kTubeTopic, Endpoint::kWriter)) {}
 
@@ -155,6 +148,11 @@ class Checker {
  private:
   std::string Profile(const char* topic, Endpoint e) const {
     return QosProfileName(topic, true, e);
+  }
+  // A queueing reader of `topic` with the topic's reader profile.
+  template <class R>
+  R QueueReader(const char* topic) {
+    return R(participant_, topic, Profile(topic, Endpoint::kReader), R::Mode::kQueue);
   }
 
   void item(bool ok, bool required, const std::string& what) {
