@@ -9,6 +9,17 @@
 
 #include "design_tool.hpp"
 
+namespace {
+
+// An option whose value `check` validates and whose default --help shows.
+template <typename T>
+void AddChecked(CLI::App& app, const char* name, T& value, const char* description,
+                const CLI::Validator& check) {
+  app.add_option(name, value, description)->check(check)->capture_default_str();
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{
       "Searches the tube and controller keys for the fastest design the sound feasibility "
@@ -24,14 +35,12 @@ int main(int argc, char** argv) {
   app.add_option("scenario", tool.path, "scenario YAML file (method input_constrained)")
       ->required();
   app.add_option("--out", tool.out_path, "the designed scenario (YAML) to write")->required();
-  app.add_option("--evaluations", options.evaluations,
-                 "tube runs (objective evaluations) of the global and the local phase")
-      ->check(CLI::Range(2, 1000000))
-      ->capture_default_str();
-  app.add_option("--certificate-evaluations", options.certificate_evaluations,
-                 "budget of the first phase (the widest certified tube; no tube runs)")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
+  AddChecked(app, "--evaluations", options.evaluations,
+             "tube runs (objective evaluations) of the global and the local phase",
+             CLI::Range(2, 1000000));
+  AddChecked(app, "--certificate-evaluations", options.certificate_evaluations,
+             "budget of the first phase (the widest certified tube; no tube runs)",
+             CLI::Range(1, 1000000));
   app.add_option("--seed", options.seed, "random seed of the global phase")->capture_default_str();
   app.add_option("--max-speed", options.limits.max_speed,
                  "extra constraint v_max + ||p_v|| <= V (units/s): the speed the scenario's "
@@ -41,24 +50,20 @@ int main(int argc, char** argv) {
                  "dt (s) of the tube runs during the search (default: 10 sim.dt, at most 0.01, "
                  "never finer than sim.dt); the result is always verified at sim.dt")
       ->check(CLI::Range(1e-6, 0.1));
-  app.add_option("--global-fraction", options.global_fraction,
-                 "share of the evaluations for the global phase (GN_ISRES); 0: local only")
-      ->check(CLI::Range(0.0, 0.95))
-      ->capture_default_str();
-  app.add_option("--global-algorithm", options.global_algorithm,
-                 "isres (GN_ISRES, seeded) or direct (GN_ORIG_DIRECT_L, deterministic)")
-      ->check(CLI::IsMember({"isres", "direct"}))
-      ->capture_default_str();
-  app.add_option("--spread", options.spread,
-                 "the search box reaches this factor either side of the input's values "
-                 "(psi_a: its square root)")
-      ->check(CLI::Range(1.01, 1e6))
-      ->capture_default_str();
-  app.add_option("--verify", tool.verify,
-                 "how many of the best certified candidates to try in the closed loop, best "
-                 "first, until one meets the task")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
+  AddChecked(app, "--global-fraction", options.global_fraction,
+             "share of the evaluations for the global phase (GN_ISRES); 0: local only",
+             CLI::Range(0.0, 0.95));
+  AddChecked(app, "--global-algorithm", options.global_algorithm,
+             "isres (GN_ISRES, seeded) or direct (GN_ORIG_DIRECT_L, deterministic)",
+             CLI::IsMember({"isres", "direct"}));
+  AddChecked(app, "--spread", options.spread,
+             "the search box reaches this factor either side of the input's values "
+             "(psi_a: its square root)",
+             CLI::Range(1.01, 1e6));
+  AddChecked(app, "--verify", tool.verify,
+             "how many of the best certified candidates to try in the closed loop, best "
+             "first, until one meets the task",
+             CLI::Range(1, 1000));
   app.add_option("--name", tool.name, "the designed scenario's name (default: the input's)");
   app.add_flag("--quiet", tool.quiet, "no progress line");
   app.add_option("--log", tool.log_path, "write every evaluation of the search to this CSV file");
