@@ -10,6 +10,16 @@ add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/plants/diffdrive_bridge ${CMAKE_CURRE
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/plants/diffdrive_sim ${CMAKE_CURRENT_BINARY_DIR}/plants/diffdrive_sim)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/plants/plant_check ${CMAKE_CURRENT_BINARY_DIR}/plants/plant_check)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/tools/stt_topic ${CMAKE_CURRENT_BINARY_DIR}/tools/stt_topic)
+# A recording tool: the library <name>_lib of `lib_source` (on the bag and DDS libraries;
+# unit-tested) and the command line main.cpp, installed as bin/<output>.
+function(stt_add_recording_tool name output lib_source)
+  add_library(${name}_lib ${lib_source})
+  target_include_directories(${name}_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name}_lib PUBLIC stt_bag stt_dds PRIVATE stt_warnings)
+  add_executable(${name} main.cpp)
+  set_target_properties(${name} PROPERTIES OUTPUT_NAME ${output} RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  target_link_libraries(${name} PRIVATE ${name}_lib stt_warnings)
+endfunction()
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/recording/stt_record ${CMAKE_CURRENT_BINARY_DIR}/recording/stt_record)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/recording/stt_bag ${CMAKE_CURRENT_BINARY_DIR}/recording/stt_bag)
 add_subdirectory(${CMAKE_CURRENT_LIST_DIR}/recording/stt_replay ${CMAKE_CURRENT_BINARY_DIR}/recording/stt_replay)
