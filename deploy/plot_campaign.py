@@ -49,6 +49,17 @@ def quantile(values, q):
     return values[below] + (position - below) * (values[above] - values[below])
 
 
+def save(fig, ax, out, xlabel, ylabel, title):
+    """Labels, legend and the PNG every figure of this script gets."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
 def plot_reach_times(campaigns, out):
     fig, ax = plt.subplots(figsize=(8, 4.5))
     all_times = sorted(
@@ -66,13 +77,9 @@ def plot_reach_times(campaigns, out):
     for q, style in ((0.5, "--"), (0.9, ":")):
         ax.axvline(quantile(all_times, q), color="k", linestyle=style, linewidth=1,
                    label=f"all: {'median' if q == 0.5 else 'p90'} {quantile(all_times, q):.1f} s")
-    ax.set_xlabel("reach time [s] (first entry into T that lasted to the end of the run)")
-    ax.set_ylabel("runs")
-    ax.set_title("stt-campaign: reach times of the reached runs")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save(fig, ax, out, "reach time [s] (first entry into T that lasted to the end of the run)",
+         "runs",
+         "stt-campaign: reach times of the reached runs")
 
 
 def plot_gap(campaigns, out):
@@ -85,13 +92,9 @@ def plot_gap(campaigns, out):
     ax.axvline(1.0, color="k", linestyle="--", linewidth=1, label="sampled-data index 1")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("sampled-data index  max_i sup_s (K_i Psi(s) - s) + D_i")
-    ax.set_ylabel("max_i |e_v,i| / rho_v,i over the run")
-    ax.set_title("Funnel exits of certified designs against the sampled-data index")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save(fig, ax, out, "sampled-data index  max_i sup_s (K_i Psi(s) - s) + D_i",
+         "max_i |e_v,i| / rho_v,i over the run",
+         "Funnel exits of certified designs against the sampled-data index")
 
 
 def main():
