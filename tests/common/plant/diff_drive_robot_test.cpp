@@ -7,22 +7,32 @@
 namespace stt::plant {
 namespace {
 
+struct PoseAndTwist {
+  UnicyclePose pose;
+  UnicycleTwist twist;
+};
+
+// Where a default robot starting at rest at `start` is after `command` held for `seconds`.
+PoseAndTwist After(UnicyclePose start, UnicycleTwist command, double seconds) {
+  DiffDriveRobot robot(DiffDriveRobotParameters{}, start);
+  robot.step(command, seconds);
+  return {robot.pose(), robot.twist()};
+}
+
 TEST(DiffDriveRobot, DrivesForwardAtTheCommandedSpeed) {
-  DiffDriveRobot robot(DiffDriveRobotParameters{}, UnicyclePose{1.0, 2.0, 0.0});
-  robot.step(UnicycleTwist{0.3, 0.0}, 2.0);
-  EXPECT_NEAR(robot.twist().v, 0.3, 0.02);
-  EXPECT_NEAR(robot.twist().omega, 0.0, 0.02);
-  EXPECT_GT(robot.pose().x, 1.3);
-  EXPECT_NEAR(robot.pose().y, 2.0, 0.02);
-  EXPECT_NEAR(robot.pose().theta, 0.0, 0.02);
+  const PoseAndTwist end = After(UnicyclePose{1.0, 2.0, 0.0}, UnicycleTwist{0.3, 0.0}, 2.0);
+  EXPECT_NEAR(end.twist.v, 0.3, 0.02);
+  EXPECT_NEAR(end.twist.omega, 0.0, 0.02);
+  EXPECT_GT(end.pose.x, 1.3);
+  EXPECT_NEAR(end.pose.y, 2.0, 0.02);
+  EXPECT_NEAR(end.pose.theta, 0.0, 0.02);
 }
 
 TEST(DiffDriveRobot, TurnsInPlaceAtTheCommandedYawRate) {
-  DiffDriveRobot robot(DiffDriveRobotParameters{}, UnicyclePose{0.0, 0.0, 0.5});
-  robot.step(UnicycleTwist{0.0, 1.0}, 1.0);
-  EXPECT_NEAR(robot.twist().omega, 1.0, 0.05);
-  EXPECT_NEAR(robot.pose().x, 0.0, 0.02);
-  EXPECT_GT(robot.pose().theta, 1.2);
+  const PoseAndTwist end = After(UnicyclePose{0.0, 0.0, 0.5}, UnicycleTwist{0.0, 1.0}, 1.0);
+  EXPECT_NEAR(end.twist.omega, 1.0, 0.05);
+  EXPECT_NEAR(end.pose.x, 0.0, 0.02);
+  EXPECT_GT(end.pose.theta, 1.2);
 }
 
 TEST(DiffDriveRobot, StopsWhenCommandedZero) {
