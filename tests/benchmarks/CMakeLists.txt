@@ -12,7 +12,7 @@ set_target_properties(stt_bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJE
 # Raw Fast DDS ping-pong with the stack's message types and realtime QoS (deploy/bench_latency.sh).
 if(TARGET stt_dds)
   add_executable(stt_dds_pingpong dds_pingpong.cpp)
-  target_link_libraries(stt_dds_pingpong PRIVATE stt_dds stt_msgs stt_warnings)
+  target_link_libraries(stt_dds_pingpong PRIVATE stt_dds stt_msgs stt_cli stt_warnings)
   target_compile_definitions(stt_dds_pingpong PRIVATE
     STT_DEFAULT_PROFILE="${PROJECT_SOURCE_DIR}/deploy/profiles/loopback.xml")
   set_target_properties(stt_dds_pingpong PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -48,6 +48,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "stt/cli_options.hpp"
 #include "stt/dds/participant.hpp"
 #include "stt/dds/service.hpp"
 #include "stt/dds/topics.hpp"
@@ -416,30 +417,24 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{"Fast DDS ping-pong with the stack's PlantState/Command types and realtime QoS"};
   app.add_option("--profile", o.profile, "Fast DDS XML profile file")->capture_default_str();
-  app.add_option("--domain", o.domain, "DDS domain id")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
+  stt::cli::AddChecked(app, "--domain", o.domain, "DDS domain id", CLI::Range(0, 232));
   app.add_option("--role", o.role, "ping (default; starts the ponger) or pong")
       ->check(CLI::IsMember({"ping", "pong"}));
-  app.add_option("--samples", o.samples, "measured round trips")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
-      ->capture_default_str();
-  app.add_option("--warmup", o.warmup, "round trips discarded first")
-      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000}))
-      ->capture_default_str();
-  app.add_option("--rate-hz", o.rate_hz, "ping rate")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--dim", o.dim, "n: sequence lengths of the messages (the stack's dimension)")
-      ->check(CLI::Range(1, 3))
-      ->capture_default_str();
+  stt::cli::AddChecked(app, "--samples", o.samples, "measured round trips",
+                       CLI::Range(std::int64_t{1}, std::int64_t{100000000}));
+  stt::cli::AddChecked(app, "--warmup", o.warmup, "round trips discarded first",
+                       CLI::Range(std::int64_t{0}, std::int64_t{1000000}));
+  stt::cli::AddChecked(app, "--rate-hz", o.rate_hz, "ping rate", CLI::PositiveNumber);
+  stt::cli::AddChecked(app, "--dim", o.dim,
+                       "n: sequence lengths of the messages (the stack's dimension)",
+                       CLI::Range(1, 3));
   app.add_option("--match-timeout", o.match_timeout, "s to wait for the ponger")
       ->capture_default_str();
-  app.add_option("--delivery", o.delivery,
-                 "transport (data-sharing off, the stack's case) or datasharing (data-sharing on, "
-                 "the types declared bounded)")
-      ->check(CLI::IsMember({"transport", "datasharing"}))
-      ->capture_default_str();
+  stt::cli::AddChecked(
+      app, "--delivery", o.delivery,
+      "transport (data-sharing off, the stack's case) or datasharing (data-sharing on, "
+      "the types declared bounded)",
+      CLI::IsMember({"transport", "datasharing"}));
   app.add_option("--json", o.json, "also write the figures to this JSON file");
   CLI11_PARSE(app, argc, argv);
   try {

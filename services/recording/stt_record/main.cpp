@@ -18,6 +18,7 @@
 
 #include "record.hpp"
 #include "stt/bag/bag.hpp"
+#include "stt/cli_options.hpp"
 #include "stt/dds/participant.hpp"
 #include "stt/dds/service.hpp"
 
@@ -33,12 +34,9 @@ int main(int argc, char** argv) {
   app.add_option("-e,--regex", o.regex, "record only topics whose ROS name matches this regex");
   app.add_option("-x,--exclude", o.exclude,
                  "skip topics whose ROS name matches (regex; repeatable)");
-  app.add_option("--batch", o.batch, "messages per transaction")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  app.add_option("--batch-ms", o.batch_ms, "ms at most between commits")
-      ->check(CLI::Range(1.0, 60000.0))
-      ->capture_default_str();
+  stt::cli::AddChecked(app, "--batch", o.batch, "messages per transaction", CLI::Range(1, 1000000));
+  stt::cli::AddChecked(app, "--batch-ms", o.batch_ms, "ms at most between commits",
+                       CLI::Range(1.0, 60000.0));
   app.add_option("--definitions", o.definitions, "IDL folders searched for message definitions")
       ->capture_default_str();
   app.add_flag("--source-timestamp", o.source_timestamp,
@@ -46,11 +44,11 @@ int main(int argc, char** argv) {
   app.add_option("--duration", o.duration, "stop after this many s (0: at SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--ready-file", o.ready_file, "file written once the recorder is listening");
-  app.add_option("--receive-queue", o.receive_queue,
-                 "messages the receive side holds while the recorder is not scheduled (shared "
-                 "memory port queue, UDP receive buffer; 0: the profile's, Fast DDS's 512)")
-      ->check(CLI::Range(0, 1000000))
-      ->capture_default_str();
+  stt::cli::AddChecked(
+      app, "--receive-queue", o.receive_queue,
+      "messages the receive side holds while the recorder is not scheduled (shared "
+      "memory port queue, UDP receive buffer; 0: the profile's, Fast DDS's 512)",
+      CLI::Range(0, 1000000));
   app.add_flag("-q,--quiet", o.quiet, "no progress line, no subscription messages");
   try {
     app.parse(argc, argv);

@@ -19,4 +19,4 @@ target_link_libraries(stt_design_command PUBLIC stt_design stt_scenario PRIVATE 
 
 add_executable(stt_design_tool main.cpp)
 set_target_properties(stt_design_tool PROPERTIES OUTPUT_NAME stt-design RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(stt_design_tool PRIVATE stt_design_command CLI11::CLI11 stt_warnings)
+target_link_libraries(stt_design_tool PRIVATE stt_design_command stt_cli stt_warnings)

@@ -8,19 +8,10 @@
 #include <CLI/CLI.hpp>
 
 #include "design_tool.hpp"
-
-namespace {
-
-// An option whose value `check` validates and whose default --help shows.
-template <typename T>
-void AddChecked(CLI::App& app, const char* name, T& value, const char* description,
-                const CLI::Validator& check) {
-  app.add_option(name, value, description)->check(check)->capture_default_str();
-}
-
-}  // namespace
+#include "stt/cli_options.hpp"
 
 int main(int argc, char** argv) {
+  using stt::cli::AddChecked;
   CLI::App app{
       "Searches the tube and controller keys for the fastest design the sound feasibility "
       "certificate accepts (NLopt: LN_COBYLA for the widest certified tube, then GN_ISRES and "
