@@ -10,7 +10,7 @@ add_library(stt_dds
   src/service.cpp
   src/stage_loop.cpp)
 target_include_directories(stt_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(stt_dds PUBLIC stt_msgs stt_core stt_scenario stt_run fastrtps spdlog::spdlog
+target_link_libraries(stt_dds PUBLIC stt_cli stt_msgs stt_core stt_scenario stt_run fastrtps spdlog::spdlog
                                      CLI11::CLI11 Threads::Threads
                               PRIVATE stt_warnings OpenSSL::Crypto)
 target_compile_definitions(stt_dds PRIVATE

@@ -1,9 +1,12 @@
 // stt-tube-generator: obstacle estimates + plant state (time base) -> stt::TubeStage -> tube;
 // the stage is tube_generator.hpp's TubeGenerator, run by stt::dds::RunStage.
+#include "stt/cli_options.hpp"
 #include "stt/dds/topics.hpp"
 #include "tube_generator.hpp"
 
 namespace {
+
+using stt::cli::AddChecked;
 
 using namespace stt::dds;
 
@@ -23,25 +26,22 @@ int main(int argc, char** argv) {
           {kPlantStateTopic, kObstacleEstimatesTopic, kRunControlTopic, kTubeCheckpointTopic}},
       [](CLI::App& app, TubeGeneratorOptions& o) {
         AddStageOptions(app, o);
-        app.add_option("--resume-after", o.resume_after_s,
-                       "realtime: a first plant state later than this (s after the run's start "
-                       "announced by run control) means a restart in a running run; the tube then "
-                       "resumes from its checkpoint, else on the plant's configuration")
-            ->check(CLI::NonNegativeNumber)
-            ->capture_default_str();
-        app.add_option("--tube-readers", o.tube_readers,
-                       "readers of rt/stt/tube to wait for before the first tube: the controller "
-                       "and the plant (1: a plant that ignores the tube; deploy/launch.sh passes 1 "
-                       "with --plant none or CMD)")
-            ->check(CLI::Range(1, 100))
-            ->capture_default_str();
-        app.add_option("--estimates-age", o.estimates_age_s,
-                       "realtime: largest |t_state - t_estimates| in s of the obstacle estimates "
-                       "a tube is made with (their balls grown by obstacles.speed_bound x this "
-                       "limit); beyond: no tube (the controller brakes), a fault after "
-                       "--stale-fault")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
+        AddChecked(app, "--resume-after", o.resume_after_s,
+                   "realtime: a first plant state later than this (s after the run's start "
+                   "announced by run control) means a restart in a running run; the tube then "
+                   "resumes from its checkpoint, else on the plant's configuration",
+                   CLI::NonNegativeNumber);
+        AddChecked(app, "--tube-readers", o.tube_readers,
+                   "readers of rt/stt/tube to wait for before the first tube: the controller "
+                   "and the plant (1: a plant that ignores the tube; deploy/launch.sh passes 1 "
+                   "with --plant none or CMD)",
+                   CLI::Range(1, 100));
+        AddChecked(app, "--estimates-age", o.estimates_age_s,
+                   "realtime: largest |t_state - t_estimates| in s of the obstacle estimates "
+                   "a tube is made with (their balls grown by obstacles.speed_bound x this "
+                   "limit); beyond: no tube (the controller brakes), a fault after "
+                   "--stale-fault",
+                   CLI::PositiveNumber);
         AddCheckpointOptions(app, o.checkpoint);
       },
       Run);

@@ -36,9 +36,8 @@ inline TubeParameters MobileRobot2DTube() { return Shipped("mobile_robot_2d.yaml
 inline ControllerParameters MobileRobot2DController() {
   return Shipped("mobile_robot_2d.yaml").controller;
 }
-inline PlantBounds MobileRobot2DBounds() { return Shipped("mobile_robot_2d.yaml").bounds; }
 // bounds.tau_max, the plant's input bound the controller is constructed with.
-inline Vec MobileRobot2DTauMax() { return MobileRobot2DBounds().tau_max; }
+inline Vec MobileRobot2DTauMax() { return Shipped("mobile_robot_2d.yaml").bounds.tau_max; }
 
 // The whole design of the scenario but its obstacles and horizon (stt-check: required tau =
 // 11.82 N).
@@ -63,8 +62,6 @@ inline TubeParameters SpacecraftAttitudeTube() { return Shipped("spacecraft_atti
 inline ControllerParameters SpacecraftAttitudeController() {
   return Shipped("spacecraft_attitude.yaml").controller;
 }
-inline PlantBounds SpacecraftAttitudeBounds() { return Shipped("spacecraft_attitude.yaml").bounds; }
-inline Vec SpacecraftAttitudeTauMax() { return SpacecraftAttitudeBounds().tau_max; }
 
 // The whole design, with its unsafe attitude, body-torque limit, Euler-angle model and horizon.
 inline DesignInputs SpacecraftAttitudeDesign() {

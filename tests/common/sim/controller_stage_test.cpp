@@ -35,34 +35,33 @@ TubeSample MovedBy(const TubeSample& held, double age_s, double radius) {
   return at;
 }
 
-TEST(ControllerStage, TheRadiusFloorIsTheGuaranteedRadiusWhenTheSampleIsAboveIt) {
+// The controller stage of the 2-D case study.
+class ControllerStageOf2dCase : public ::testing::Test {
+ protected:
   const Scenario s = Scenario2d();
-  const ControllerStage stage(s);
+  const ControllerStage stage{s};
+};
+
+TEST_F(ControllerStageOf2dCase, TheRadiusFloorIsTheGuaranteedRadiusWhenTheSampleIsAboveIt) {
   const double r_lo = RLo(s);
   ASSERT_GT(r_lo, 0.0);
   EXPECT_EQ(stage.TubeRadiusFloor(Sample(0.0, r_lo, 0.0)), r_lo);
   EXPECT_EQ(stage.TubeRadiusFloor(Sample(0.0, 2.0 * r_lo, 0.0)), r_lo);
 }
 
-TEST(ControllerStage, TheRadiusFloorIsHalfTheSamplesRadiusBelowTheGuaranteedOne) {
-  const Scenario s = Scenario2d();
-  const ControllerStage stage(s);
+TEST_F(ControllerStageOf2dCase, TheRadiusFloorIsHalfTheSamplesRadiusBelowTheGuaranteedOne) {
   const double below = 0.8 * RLo(s);
   EXPECT_EQ(stage.TubeRadiusFloor(Sample(0.0, below, 0.0)), 0.5 * below);
 }
 
-TEST(ControllerStage, ASampleOfTheStatesTimeGivesTheStepsCommand) {
-  const Scenario s = Scenario2d();
-  const ControllerStage stage(s);
+TEST_F(ControllerStageOf2dCase, ASampleOfTheStatesTimeGivesTheStepsCommand) {
   const TubeSample tube = Sample(1.0, 2.0 * RLo(s), -0.01);
   const std::optional<ControlOutput> u = stage.StepOnHeldTube(State(1.0), tube, 1.0, 0.05);
   ASSERT_TRUE(u.has_value());
   EXPECT_EQ(u->tau, stage.Step(State(1.0), tube).tau);
 }
 
-TEST(ControllerStage, AnOlderSampleIsMovedAlongItsRatesToTheStatesTime) {
-  const Scenario s = Scenario2d();
-  const ControllerStage stage(s);
+TEST_F(ControllerStageOf2dCase, AnOlderSampleIsMovedAlongItsRatesToTheStatesTime) {
   const TubeSample held = Sample(1.0, 2.0 * RLo(s), -0.01);
   const std::optional<ControlOutput> u = stage.StepOnHeldTube(State(1.02), held, 1.02, 0.05);
   ASSERT_TRUE(u.has_value());
@@ -72,9 +71,7 @@ TEST(ControllerStage, AnOlderSampleIsMovedAlongItsRatesToTheStatesTime) {
   EXPECT_NE(u->tau, stage.Step(State(1.02), held).tau);  // the extrapolation changed the command
 }
 
-TEST(ControllerStage, AShrinkingSampleIsHeldAtTheGuaranteedRadius) {
-  const Scenario s = Scenario2d();
-  const ControllerStage stage(s);
+TEST_F(ControllerStageOf2dCase, AShrinkingSampleIsHeldAtTheGuaranteedRadius) {
   const double r_lo = RLo(s);
   const TubeSample held = Sample(1.0, 1.01 * r_lo, -r_lo);  // 0.04 s on: 0.97 r_lo without floor
   const std::optional<ControlOutput> u = stage.StepOnHeldTube(State(1.04), held, 1.04, 0.05);
@@ -82,9 +79,7 @@ TEST(ControllerStage, AShrinkingSampleIsHeldAtTheGuaranteedRadius) {
   EXPECT_EQ(u->tau, stage.Step(State(1.04), MovedBy(held, 0.04, r_lo)).tau);
 }
 
-TEST(ControllerStage, ASampleOlderThanTheAgeLimitGivesNoCommand) {
-  const Scenario s = Scenario2d();
-  const ControllerStage stage(s);
+TEST_F(ControllerStageOf2dCase, ASampleOlderThanTheAgeLimitGivesNoCommand) {
   const TubeSample held = Sample(1.0, 2.0 * RLo(s), 0.0);
   EXPECT_FALSE(stage.StepOnHeldTube(State(1.06), held, 1.06, 0.05).has_value());
   EXPECT_FALSE(stage.StepOnHeldTube(State(0.94), held, 0.94, 0.05).has_value());  // or newer

@@ -1,5 +1,7 @@
 #include "stt/dds/service.hpp"
 
+#include "stt/cli_options.hpp"
+
 #include <sched.h>
 
 #include <cerrno>
@@ -98,31 +100,28 @@ std::string RejectionMessage(const std::exception& error) {
   return std::string("configuration error: ") + error.what();
 }
 
+using ::stt::cli::AddChecked;
+
 void AddServiceOptions(CLI::App& app, ServiceOptions& o) {
   app.add_option("--scenario", o.scenario, "scenario YAML file")->required();
   AddParticipantOptions(app, o, PartitionChoice::kOne);
   app.add_option("--out", o.out, "output folder (log file, readiness file, run outputs)");
   app.add_flag("--realtime", o.realtime,
                "run on wall time with the latest inputs (default: the scenario's sim.clock)");
-  app.add_option("--timeout", o.timeout, "lockstep: s to wait for a stage's answer (fault after)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--match-timeout", o.match_timeout, "s to wait for the other processes")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--stale", o.stale,
-                 "realtime: input age in s beyond which the bounded stale brake is commanded")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--health-period", o.health_period, "s between health messages")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--rt-priority", o.rt_priority,
-                 "realtime: run the process (and every DDS thread it creates) under SCHED_FIFO "
-                 "with this priority, so a loaded host does not starve the 1 kHz loop (0: off; "
-                 "not permitted: a warning, normal scheduling)")
-      ->check(CLI::Range(0, 99))
-      ->capture_default_str();
+  AddChecked(app, "--timeout", o.timeout, "lockstep: s to wait for a stage's answer (fault after)",
+             CLI::PositiveNumber);
+  AddChecked(app, "--match-timeout", o.match_timeout, "s to wait for the other processes",
+             CLI::PositiveNumber);
+  AddChecked(app, "--stale", o.stale,
+             "realtime: input age in s beyond which the bounded stale brake is commanded",
+             CLI::PositiveNumber);
+  AddChecked(app, "--health-period", o.health_period, "s between health messages",
+             CLI::PositiveNumber);
+  AddChecked(app, "--rt-priority", o.rt_priority,
+             "realtime: run the process (and every DDS thread it creates) under SCHED_FIFO "
+             "with this priority, so a loaded host does not starve the 1 kHz loop (0: off; "
+             "not permitted: a warning, normal scheduling)",
+             CLI::Range(0, 99));
   app.add_option("--extra-readers", o.extra_readers,
                  "readers outside the stack (e.g. stt-record) each writer must also match before "
                  "its first sample")
