@@ -1,5 +1,5 @@
-// The tube generator's checkpoint (services/stages/tube_generator/checkpoint.hpp) across a restart: the
-// newest offered tube, persisted by one participant's writer, is read back by the next one's
+// The tube generator's checkpoint (services/stages/tube_generator/checkpoint.hpp) across a restart:
+// the newest offered tube, persisted by one participant's writer, is read back by the next one's
 // (same file, same run), and refused when the file holds another run's. DDS participants on
 // domain 191: run in the loopback guard.
 #include "checkpoint.hpp"
