@@ -226,4 +226,13 @@ set(stt_realtime_stack_tests
     stt_dds_flood_plant_state)
 set_tests_properties(${stt_realtime_stack_tests} PROPERTIES RESOURCE_GROUPS cpus:3
                                                             RESOURCE_LOCK stt_dds_cpu)
+# The tests that check /dev/shm for the Fast DDS files their own processes left (Ctrl-C, the kill
+# matrix, the process library's stand-ins) run alone: a stack test beside them has files there too.
+set(stt_shm_checking_tests stt_processes_lib stt_dds_ctrl_c_cleanup)
+foreach(mode lockstep realtime)
+  foreach(victim tracker tube controller plant)
+    list(APPEND stt_shm_checking_tests stt_dds_kill_${mode}_${victim})
+  endforeach()
+endforeach()
+set_tests_properties(${stt_shm_checking_tests} PROPERTIES RUN_SERIAL TRUE)
 stt_test_resources()
